@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.13)
+
+# deal.II provides ParameterHandler (dem), the FE machinery (fem) and, through
+# its configuration, MPI, PETSc and HDF5.
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Build type" FORCE)
+endif()
+deal_ii_initialize_cached_variables()
+
+project(torshear VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+
+option(TORSHEAR_WARNINGS "Compile with -Wall -Wextra" ON)
+
+# Common settings of every torshear target.
+function(torshear_setup_target target)
+  deal_ii_setup_target(${target})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} OpenMP::OpenMP_CXX Eigen3::Eigen)
+  if(TORSHEAR_WARNINGS)
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+  endif()
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${target} PRIVATE -O3)
+  endif()
+endfunction()
+
+add_subdirectory(dem)
+add_subdirectory(fem)
+add_subdirectory(coupling)
+add_subdirectory(apps)
+
+enable_testing()
+add_subdirectory(tests)

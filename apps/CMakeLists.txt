@@ -1,0 +1,8 @@
+add_executable(torshear
+  torshear.cc
+  dem_command.cc
+  prm_check_command.cc
+  prm_template_command.cc
+)
+torshear_setup_target(torshear)
+target_link_libraries(torshear torshear_dem)

@@ -1,0 +1,18 @@
+#ifndef TORSHEAR_APPS_COMMANDS_H
+#define TORSHEAR_APPS_COMMANDS_H
+
+#include <string>
+#include <vector>
+
+namespace torshear::apps
+{
+  /** Each returns the process exit status (0 ok, 2 bad input). */
+  int dem_command(const std::vector<std::string> &args);
+  int prm_template_command(const std::vector<std::string> &args);
+  int prm_check_command(const std::vector<std::string> &args);
+
+  /** @brief Directory part of a path ("." if none). */
+  std::string directory_of(const std::string &path);
+} // namespace torshear::apps
+
+#endif

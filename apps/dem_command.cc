@@ -1,0 +1,59 @@
+// torshear dem CASE.prm: a DEM scenario from a .prm file.
+#include "apps/commands.h"
+#include "dem/dem_output.h"
+#include "dem/dem_parameters.h"
+#include "dem/dem_solver.h"
+#include "dem/errors.h"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+namespace torshear::apps
+{
+  std::string directory_of(const std::string &path)
+  {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? "." : path.substr(0, slash);
+  }
+
+  int dem_command(const std::vector<std::string> &args)
+  {
+    if (args.size() != 1)
+      throw InputError("usage: torshear dem CASE.prm");
+    dealii::ParameterHandler prm;
+    dem::DemParameters::declare(prm);
+    dem::read_parameter_file(args[0], prm);
+    dem::DemParameters parameters;
+    parameters.parse(prm);
+    parameters.input_directory = directory_of(args[0]);
+
+    dem::DemSolver solver(parameters); // validates everything, writes nothing
+    std::cout << solver.header();
+
+    dem::DemOutput output(solver, parameters.output_directory);
+    {
+      std::ofstream used(output.directory() + "/parameters_used.prm");
+      prm.print_parameters(used, dealii::ParameterHandler::PRM);
+    }
+    output.write_row(solver);
+    const double end = parameters.end_time;
+    double next_output = parameters.output_interval;
+    while (solver.time() < end * (1.0 - 1.0e-12))
+      {
+        solver.step();
+        if (solver.time() >= next_output * (1.0 - 1.0e-12))
+          {
+            output.write_row(solver);
+            next_output += parameters.output_interval;
+          }
+        output.progress(solver, "dem", end, parameters.progress_interval,
+                        std::cout);
+      }
+    output.write_final(solver);
+    std::cout << "output written to " << output.directory()
+              << "/ (energies.csv, final_state.csv, parameters_used.prm)"
+              << std::endl;
+    return 0;
+  }
+} // namespace torshear::apps

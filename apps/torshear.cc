@@ -1,0 +1,65 @@
+// torshear: one front door with subcommands.
+#include "apps/commands.h"
+#include "dem/errors.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <iostream>
+
+namespace
+{
+  void usage(std::ostream &out)
+  {
+    out << "usage: torshear <command> [arguments]\n"
+           "commands:\n"
+           "  dem CASE.prm            run a DEM scenario\n"
+           "  prm-template [--markdown]\n"
+           "                          print every parameter with default, "
+           "unit, range\n"
+           "  prm-check CASE.prm      parse and validate; exit 0 or 2\n";
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  if (argc < 2)
+    {
+      usage(std::cerr);
+      return 2;
+    }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try
+    {
+      if (command == "dem")
+        return torshear::apps::dem_command(args);
+      if (command == "prm-template")
+        return torshear::apps::prm_template_command(args);
+      if (command == "prm-check")
+        return torshear::apps::prm_check_command(args);
+      if (command == "-h" || command == "--help" || command == "help")
+        {
+          usage(std::cout);
+          return 0;
+        }
+      std::cerr << "torshear: unknown command '" << command << "'\n";
+      usage(std::cerr);
+      return 2;
+    }
+  catch (const torshear::InputError &e)
+    {
+      std::cerr << e.what() << std::endl;
+      return 2;
+    }
+  catch (const torshear::PhysicsError &e)
+    {
+      std::cerr << e.what() << std::endl;
+      return 3;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "torshear: " << e.what() << std::endl;
+      return 1;
+    }
+}

@@ -1,0 +1,1 @@
+# coupling: DEM-FE exchange (see docs/architecture.md)

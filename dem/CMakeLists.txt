@@ -1,0 +1,18 @@
+add_library(torshear_dem
+  errors.cc
+  particle_arrays.cc
+  material_table.cc
+  contact_law_registry.cc
+  cell_grid.cc
+  neighbor_list.cc
+  force_accumulator.cc
+  time_step.cc
+  motion_group.cc
+  velocity_verlet.cc
+  dem_parameters.cc
+  particle_io.cc
+  particle_insertion.cc
+  dem_solver.cc
+  dem_output.cc
+)
+torshear_setup_target(torshear_dem)

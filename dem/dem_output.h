@@ -1,0 +1,49 @@
+#ifndef TORSHEAR_DEM_DEM_OUTPUT_H
+#define TORSHEAR_DEM_DEM_OUTPUT_H
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace torshear::dem
+{
+  class DemSolver;
+
+  /**
+   * @brief Writes a DEM run's files (energies.csv, particle_<id>.csv,
+   * final_state.csv) and prints progress lines with an ETA.
+   */
+  class DemOutput
+  {
+  public:
+    /** @brief Creates the directory and opens the time series files. */
+    DemOutput(const DemSolver &solver, const std::string &directory);
+
+    /** @brief Appends one row to every time series. */
+    void write_row(const DemSolver &solver);
+
+    /** @brief Writes the final state CSV (temporary name, renamed). */
+    void write_final(const DemSolver &solver) const;
+
+    /**
+     * @brief Prints "phase, simulated time, fraction, particle-steps/s,
+     * ETA" when at least `interval` wall seconds passed since the last line.
+     */
+    void progress(const DemSolver &solver, const std::string &phase,
+                  double end_time, double interval, std::ostream &out);
+
+    const std::string &directory() const { return directory_; }
+
+  private:
+    std::string directory_;
+    std::ofstream energies_;
+    std::vector<std::unique_ptr<std::ofstream>> tracked_;
+    std::chrono::steady_clock::time_point start_, last_print_;
+    unsigned long start_step_ = 0;
+  };
+} // namespace torshear::dem
+
+#endif

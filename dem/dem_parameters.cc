@@ -1,0 +1,495 @@
+#include "dem/dem_parameters.h"
+
+#include "dem/errors.h"
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace torshear::dem
+{
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+  using dealii::Patterns::Selection;
+
+  namespace internal
+  {
+    std::array<double, 3> vector3(const std::string &text)
+    {
+      const auto parts = dealii::Utilities::split_string_list(text, ',');
+      std::array<double, 3> v{{0.0, 0.0, 0.0}};
+      for (unsigned int d = 0; d < 3 && d < parts.size(); ++d)
+        v[d] = dealii::Utilities::string_to_double(parts[d]);
+      return v;
+    }
+
+    const auto vector_pattern = List(Double(), 3, 3);
+
+    void declare_material(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("name", "glass", dealii::Patterns::Anything(),
+                        "Name used to refer to this material [-].");
+      prm.declare_entry("young modulus", "63e9", Double(1.0e3, 1.0e30),
+                        "Young modulus E [Pa]. Range [1e3, 1e30]; use 1e30 "
+                        "for a rigid wall.");
+      prm.declare_entry("poisson ratio", "0.256", Double(0.0, 0.49),
+                        "Poisson ratio nu [-]. Range [0, 0.49].");
+      prm.declare_entry("density", "2500", Double(1.0, 1.0e30),
+                        "Density rho [kg/m^3]. Range [1, 1e30].");
+      prm.declare_entry("restitution", "0.2", Double(0.01, 1.0),
+                        "Coefficient of restitution e [-]; a pair takes the "
+                        "smaller value of its two materials. Range [0.01, 1].");
+      prm.declare_entry("friction", "0.2", Double(0.0, 2.0),
+                        "Sliding friction coefficient mu [-]; a pair takes "
+                        "the smaller value. Range [0, 2].");
+      prm.declare_entry("rolling friction", "0", Double(0.0, 1.0),
+                        "Rolling friction coefficient mu_r [-] (used by the "
+                        "epsd rolling model). Range [0, 1].");
+    }
+  } // namespace internal
+
+  void DemParameters::declare(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("dem");
+    {
+      prm.enter_subsection("simulation");
+      prm.declare_entry("end time", "0.1", Double(0.0, 1.0e6),
+                        "Simulated time at which the run stops [s]. "
+                        "Range [0, 1e6].");
+      prm.declare_entry("time step", "0", Double(0.0, 1.0),
+                        "Time step [s]; 0 selects 'time step fraction' of the "
+                        "Rayleigh time step of the smallest particle. Range "
+                        "[0, 1]; refused above 0.3 Rayleigh or 0.2 Hertz "
+                        "contact times.");
+      prm.declare_entry("time step fraction", "0.1", Double(1.0e-4, 0.3),
+                        "Time step as a fraction of the Rayleigh time step "
+                        "[-]. Range [1e-4, 0.3].");
+      prm.declare_entry("threads", "0", Integer(0, 256),
+                        "Number of threads; 0 uses all cores [-]. Range "
+                        "[0, 256].");
+      prm.declare_entry("gravity", "0, 0, -9.81", internal::vector_pattern,
+                        "Gravitational acceleration g_x, g_y, g_z [m/s^2].");
+      prm.declare_entry("neighbor skin", "4e-4", Double(0.0, 1.0),
+                        "Verlet list skin [m]; the list is rebuilt when a "
+                        "particle moved more than half of it. Range [0, 1].");
+      prm.leave_subsection();
+
+      prm.enter_subsection("materials");
+      prm.declare_entry("number of materials", "1", Integer(1, max_materials),
+                        "Number of 'material k' subsections used [-]. Range "
+                        "[1, 8].");
+      for (unsigned int k = 0; k < max_materials; ++k)
+        {
+          prm.enter_subsection("material " + std::to_string(k));
+          internal::declare_material(prm);
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("contact");
+      prm.declare_entry("normal model", "hertz", Selection("hertz"),
+                        "Normal force model [-]: hertz.");
+      prm.declare_entry("damping model", "viscoelastic",
+                        Selection("viscoelastic|none"),
+                        "Contact dashpots [-]: viscoelastic (LIGGGHTS' "
+                        "restitution-based Hertz damping) or none.");
+      prm.declare_entry("tangential model", "mindlin",
+                        Selection("mindlin|none"),
+                        "Tangential force model [-]: mindlin (no-slip spring "
+                        "with history and Coulomb limit) or none.");
+      prm.declare_entry("rolling model", "none", Selection("none|epsd"),
+                        "Rolling resistance [-]: none or epsd "
+                        "(elastic-plastic spring).");
+      prm.declare_entry("allow tension", "true", Bool(),
+                        "Let the damped normal force become attractive while "
+                        "the spheres overlap (LIGGGHTS default, "
+                        "limitForce off) [-].");
+      prm.leave_subsection();
+
+      prm.enter_subsection("walls");
+      prm.declare_entry("number of planes", "0", Integer(0, max_planes),
+                        "Number of 'plane k' subsections used [-]. Range "
+                        "[0, 6].");
+      for (unsigned int k = 0; k < max_planes; ++k)
+        {
+          prm.enter_subsection("plane " + std::to_string(k));
+          prm.declare_entry("point", "0, 0, 0", internal::vector_pattern,
+                            "A point of the plane [m].");
+          prm.declare_entry("normal", "0, 0, 1", internal::vector_pattern,
+                            "Normal pointing to the particles [-]; need not "
+                            "be unit length, must not be zero.");
+          prm.declare_entry("velocity", "0, 0, 0", internal::vector_pattern,
+                            "Constant velocity of the plane [m/s].");
+          prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
+                            "Name of the plane's material [-].");
+          prm.leave_subsection();
+        }
+      prm.declare_entry("number of cylinders", "0", Integer(0, max_cylinders),
+                        "Number of 'cylinder k' subsections used [-]. Range "
+                        "[0, 2].");
+      for (unsigned int k = 0; k < max_cylinders; ++k)
+        {
+          prm.enter_subsection("cylinder " + std::to_string(k));
+          prm.declare_entry("axis point", "0, 0", List(Double(), 2, 2),
+                            "x, y of the vertical axis [m].");
+          prm.declare_entry("radius", "0.025", Double(1.0e-6, 1.0e3),
+                            "Inner radius [m]. Range [1e-6, 1e3].");
+          prm.declare_entry("z min", "0", Double(),
+                            "Lower end of the cylinder [m].");
+          prm.declare_entry("z max", "0.15", Double(),
+                            "Upper end of the cylinder [m]; above 'z min'.");
+          prm.declare_entry("angular velocity", "0", Double(-1.0e4, 1.0e4),
+                            "Spin about +z [rad/s]. Range [-1e4, 1e4].");
+          prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
+                            "Name of the cylinder's material [-].");
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("particles");
+      prm.declare_entry("source", "insert", Selection("insert|csv"),
+                        "Where the particles come from [-]: insert (random "
+                        "non-overlapping placement) or csv.");
+      prm.declare_entry("csv file", "", dealii::Patterns::Anything(),
+                        "CSV with header x,y,z,vx,vy,vz,wx,wy,wz,radius,"
+                        "material (SI units, material by name), relative to "
+                        "the .prm file.");
+      prm.enter_subsection("insertion");
+      prm.declare_entry("number of particles", "100", Integer(1, 100000000),
+                        "Number of spheres [-]. Range [1, 1e8].");
+      prm.declare_entry("radius min", "1.5e-3", Double(1.0e-7, 1.0),
+                        "Smallest radius [m]; radii are uniform in "
+                        "[min, max]. Range [1e-7, 1].");
+      prm.declare_entry("radius max", "1.5e-3", Double(1.0e-7, 1.0),
+                        "Largest radius [m]. Range [1e-7, 1].");
+      prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
+                        "Material name of the inserted spheres [-].");
+      prm.declare_entry("region", "box", Selection("box|cylinder"),
+                        "Insertion region [-]: box or vertical cylinder "
+                        "about the z axis.");
+      prm.declare_entry("box min", "-0.02, -0.02, 0", internal::vector_pattern,
+                        "Lower corner of the box [m].");
+      prm.declare_entry("box max", "0.02, 0.02, 0.04",
+                        internal::vector_pattern, "Upper corner of the box [m].");
+      prm.declare_entry("cylinder radius", "0.025", Double(1.0e-6, 1.0e3),
+                        "Radius of the cylindrical region [m].");
+      prm.declare_entry("cylinder z min", "0", Double(),
+                        "Bottom of the cylindrical region [m].");
+      prm.declare_entry("cylinder z max", "0.1", Double(),
+                        "Top of the cylindrical region [m].");
+      prm.declare_entry("velocity", "0, 0, 0", internal::vector_pattern,
+                        "Initial velocity of every sphere [m/s].");
+      prm.declare_entry("seed", "1", Integer(0),
+                        "Random seed [-]; the same seed gives the same "
+                        "particles.");
+      prm.leave_subsection();
+      prm.leave_subsection();
+
+      prm.enter_subsection("motion");
+      prm.declare_entry("number of groups", "0", Integer(0, max_motion_groups),
+                        "Number of 'group k' subsections with prescribed "
+                        "motion [-]. Range [0, 4].");
+      for (unsigned int k = 0; k < max_motion_groups; ++k)
+        {
+          prm.enter_subsection("group " + std::to_string(k));
+          prm.declare_entry("kind", "fixed",
+                            Selection("fixed|velocity|rotation"),
+                            "Prescribed motion [-]: fixed, velocity "
+                            "(constant), rotation (about a vertical axis, "
+                            "theta = amplitude sin(2 pi f t) + rate t).");
+          prm.declare_entry("id min", "0", Integer(0),
+                            "Members: global ids in [id min, id max] [-].");
+          prm.declare_entry("id max", "0", Integer(0),
+                            "See 'id min' [-].");
+          prm.declare_entry("z min", "-1e9", Double(),
+                            "Members must also lie at z >= z min at t = 0 [m].");
+          prm.declare_entry("z max", "1e9", Double(),
+                            "Members must also lie at z <= z max at t = 0 [m].");
+          prm.declare_entry("velocity", "0, 0, 0", internal::vector_pattern,
+                            "Velocity for kind = velocity [m/s].");
+          prm.declare_entry("axis point", "0, 0", List(Double(), 2, 2),
+                            "x, y of the rotation axis [m].");
+          prm.declare_entry("amplitude", "0", Double(-10.0, 10.0),
+                            "Angle amplitude theta_0 [rad]. Range [-10, 10].");
+          prm.declare_entry("frequency", "0", Double(0.0, 1.0e6),
+                            "Frequency f [Hz]. Range [0, 1e6].");
+          prm.declare_entry("angular rate", "0", Double(-1.0e4, 1.0e4),
+                            "Constant rate omega_0 [rad/s]. Range [-1e4, 1e4].");
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("output");
+      prm.declare_entry("directory", "output", dealii::Patterns::Anything(),
+                        "Output directory, relative to the working "
+                        "directory [-].");
+      prm.declare_entry("interval", "1e-3", Double(1.0e-12, 1.0e6),
+                        "Simulated time between two output rows [s]. Range "
+                        "[1e-12, 1e6].");
+      prm.declare_entry("tracked particles", "", List(Integer(0)),
+                        "Global ids (0-based row of the input) whose time "
+                        "series are written [-].");
+      prm.declare_entry("progress interval", "2", Double(0.0, 1.0e6),
+                        "Wall-clock time between progress lines [s].");
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+  }
+
+  void DemParameters::parse(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("dem");
+    {
+      prm.enter_subsection("simulation");
+      end_time = prm.get_double("end time");
+      time_step = prm.get_double("time step");
+      time_step_fraction = prm.get_double("time step fraction");
+      n_threads = static_cast<unsigned int>(prm.get_integer("threads"));
+      gravity = internal::vector3(prm.get("gravity"));
+      skin = prm.get_double("neighbor skin");
+      prm.leave_subsection();
+
+      prm.enter_subsection("materials");
+      const unsigned int n_materials =
+        static_cast<unsigned int>(prm.get_integer("number of materials"));
+      materials.clear();
+      for (unsigned int k = 0; k < n_materials; ++k)
+        {
+          prm.enter_subsection("material " + std::to_string(k));
+          Material m;
+          m.name = prm.get("name");
+          m.young_modulus = prm.get_double("young modulus");
+          m.poisson_ratio = prm.get_double("poisson ratio");
+          m.density = prm.get_double("density");
+          m.restitution = prm.get_double("restitution");
+          m.friction = prm.get_double("friction");
+          m.rolling_friction = prm.get_double("rolling friction");
+          materials.push_back(m);
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("contact");
+      law.normal = prm.get("normal model");
+      law.damping = prm.get("damping model");
+      law.tangential = prm.get("tangential model");
+      law.rolling = prm.get("rolling model");
+      allow_tension = prm.get_bool("allow tension");
+      prm.leave_subsection();
+
+      prm.enter_subsection("walls");
+      planes.clear();
+      const int n_planes = prm.get_integer("number of planes");
+      for (int k = 0; k < n_planes; ++k)
+        {
+          prm.enter_subsection("plane " + std::to_string(k));
+          PlaneSpec s;
+          const auto point = internal::vector3(prm.get("point"));
+          const auto normal = internal::vector3(prm.get("normal"));
+          const auto velocity = internal::vector3(prm.get("velocity"));
+          s.wall.px = point[0];
+          s.wall.py = point[1];
+          s.wall.pz = point[2];
+          s.wall.nx = normal[0];
+          s.wall.ny = normal[1];
+          s.wall.nz = normal[2];
+          s.wall.vx = velocity[0];
+          s.wall.vy = velocity[1];
+          s.wall.vz = velocity[2];
+          s.material = prm.get("material");
+          planes.push_back(s);
+          prm.leave_subsection();
+        }
+      cylinders.clear();
+      const int n_cylinders = prm.get_integer("number of cylinders");
+      for (int k = 0; k < n_cylinders; ++k)
+        {
+          prm.enter_subsection("cylinder " + std::to_string(k));
+          CylinderSpec s;
+          const auto axis =
+            dealii::Utilities::split_string_list(prm.get("axis point"), ',');
+          s.wall.cx = dealii::Utilities::string_to_double(axis[0]);
+          s.wall.cy = dealii::Utilities::string_to_double(axis[1]);
+          s.wall.radius = prm.get_double("radius");
+          s.wall.z_min = prm.get_double("z min");
+          s.wall.z_max = prm.get_double("z max");
+          s.wall.angular_velocity = prm.get_double("angular velocity");
+          s.material = prm.get("material");
+          cylinders.push_back(s);
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("particles");
+      particle_source = prm.get("source");
+      csv_file = prm.get("csv file");
+      prm.enter_subsection("insertion");
+      insertion.n_particles =
+        static_cast<unsigned int>(prm.get_integer("number of particles"));
+      insertion.radius_min = prm.get_double("radius min");
+      insertion.radius_max = prm.get_double("radius max");
+      insertion.material = prm.get("material");
+      insertion.region = prm.get("region");
+      insertion.box_min = internal::vector3(prm.get("box min"));
+      insertion.box_max = internal::vector3(prm.get("box max"));
+      insertion.cylinder_radius = prm.get_double("cylinder radius");
+      insertion.cylinder_z_min = prm.get_double("cylinder z min");
+      insertion.cylinder_z_max = prm.get_double("cylinder z max");
+      insertion.velocity = internal::vector3(prm.get("velocity"));
+      insertion.seed = static_cast<std::uint64_t>(prm.get_integer("seed"));
+      prm.leave_subsection();
+      prm.leave_subsection();
+
+      prm.enter_subsection("motion");
+      motion_groups.clear();
+      const int n_groups = prm.get_integer("number of groups");
+      for (int k = 0; k < n_groups; ++k)
+        {
+          prm.enter_subsection("group " + std::to_string(k));
+          MotionSpec s;
+          const std::string kind = prm.get("kind");
+          s.motion.kind = kind == "fixed"    ? MotionGroup::Kind::fixed :
+                          kind == "velocity" ? MotionGroup::Kind::velocity :
+                                               MotionGroup::Kind::rotation;
+          s.id_min = static_cast<std::uint64_t>(prm.get_integer("id min"));
+          s.id_max = static_cast<std::uint64_t>(prm.get_integer("id max"));
+          s.z_min = prm.get_double("z min");
+          s.z_max = prm.get_double("z max");
+          const auto v = internal::vector3(prm.get("velocity"));
+          s.motion.vx = v[0];
+          s.motion.vy = v[1];
+          s.motion.vz = v[2];
+          const auto axis =
+            dealii::Utilities::split_string_list(prm.get("axis point"), ',');
+          s.motion.axis_x = dealii::Utilities::string_to_double(axis[0]);
+          s.motion.axis_y = dealii::Utilities::string_to_double(axis[1]);
+          s.motion.amplitude = prm.get_double("amplitude");
+          s.motion.frequency = prm.get_double("frequency");
+          s.motion.angular_rate = prm.get_double("angular rate");
+          motion_groups.push_back(s);
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("output");
+      output_directory = prm.get("directory");
+      output_interval = prm.get_double("interval");
+      tracked_ids.clear();
+      for (const auto &s :
+           dealii::Utilities::split_string_list(prm.get("tracked particles"),
+                                                ','))
+        tracked_ids.push_back(
+          static_cast<std::uint64_t>(dealii::Utilities::string_to_int(s)));
+      progress_interval = prm.get_double("progress interval");
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+  }
+
+  void DemParameters::validate() const
+  {
+    std::set<std::string> names;
+    for (unsigned int k = 0; k < materials.size(); ++k)
+      if (!names.insert(materials[k].name).second)
+        throw InputError("'dem/materials/material " + std::to_string(k) +
+                         "/name' = " + materials[k].name +
+                         " repeats an earlier material name; names must be "
+                         "unique.");
+    auto check_material = [&](const std::string &name,
+                              const std::string &path) {
+      if (names.count(name) == 0)
+        {
+          std::string known;
+          for (const auto &n : names)
+            known += (known.empty() ? "" : ", ") + n;
+          throw InputError("'" + path + "' = " + name +
+                           " names no declared material; declared: {" + known +
+                           "}.");
+        }
+    };
+    for (unsigned int k = 0; k < planes.size(); ++k)
+      {
+        const std::string path = "dem/walls/plane " + std::to_string(k);
+        check_material(planes[k].material, path + "/material");
+        const auto &w = planes[k].wall;
+        if (w.nx * w.nx + w.ny * w.ny + w.nz * w.nz == 0.0)
+          throw InputError("'" + path +
+                           "/normal' = 0, 0, 0 [-] must be a non-zero vector.");
+      }
+    for (unsigned int k = 0; k < cylinders.size(); ++k)
+      {
+        const std::string path = "dem/walls/cylinder " + std::to_string(k);
+        check_material(cylinders[k].material, path + "/material");
+        if (cylinders[k].wall.z_max <= cylinders[k].wall.z_min)
+          throw InputError(out_of_range_message(
+            path + "/z max", std::to_string(cylinders[k].wall.z_max), "m",
+            "(z min, inf) = (" + std::to_string(cylinders[k].wall.z_min) +
+              ", inf)"));
+      }
+    if (particle_source == "csv")
+      {
+        if (csv_file.empty())
+          throw InputError("'dem/particles/csv file' is empty but "
+                           "'dem/particles/source' = csv needs a file.");
+      }
+    else
+      {
+        check_material(insertion.material,
+                       "dem/particles/insertion/material");
+        if (insertion.radius_max < insertion.radius_min)
+          throw InputError(out_of_range_message(
+            "dem/particles/insertion/radius max",
+            std::to_string(insertion.radius_max), "m",
+            "[radius min, 1] = [" + std::to_string(insertion.radius_min) +
+              ", 1]"));
+        for (unsigned int d = 0; d < 3; ++d)
+          if (insertion.region == "box" &&
+              insertion.box_max[d] - insertion.box_min[d] <
+                2.0 * insertion.radius_max)
+            throw InputError(
+              "'dem/particles/insertion/box max' must exceed 'box min' by at "
+              "least one diameter (" +
+              std::to_string(2.0 * insertion.radius_max) +
+              " m) in every direction.");
+        if (insertion.region == "cylinder" &&
+            (insertion.cylinder_radius < insertion.radius_max ||
+             insertion.cylinder_z_max - insertion.cylinder_z_min <
+               2.0 * insertion.radius_max))
+          throw InputError("'dem/particles/insertion/cylinder radius' and the "
+                           "z range must hold at least one sphere of radius "
+                           "'radius max' = " +
+                           std::to_string(insertion.radius_max) + " m.");
+      }
+    for (unsigned int k = 0; k < motion_groups.size(); ++k)
+      if (motion_groups[k].id_max < motion_groups[k].id_min)
+        throw InputError(out_of_range_message(
+          "dem/motion/group " + std::to_string(k) + "/id max",
+          std::to_string(motion_groups[k].id_max), "-",
+          "[id min, inf) = [" + std::to_string(motion_groups[k].id_min) +
+            ", inf)"));
+  }
+
+  void read_parameter_file(const std::string &file_name,
+                           dealii::ParameterHandler &prm)
+  {
+    std::ifstream probe(file_name);
+    if (!probe)
+      throw InputError("cannot open the parameter file '" + file_name + "'.");
+    try
+      {
+        prm.parse_input(file_name, "", false, false);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        std::ostringstream info;
+        e.print_info(info);
+        throw InputError("in parameter file '" + file_name + "': " +
+                         info.str());
+      }
+  }
+} // namespace torshear::dem

@@ -1,0 +1,110 @@
+#ifndef TORSHEAR_DEM_DEM_PARAMETERS_H
+#define TORSHEAR_DEM_DEM_PARAMETERS_H
+
+#include "dem/contact_law_registry.h"
+#include "dem/material_table.h"
+#include "dem/motion_group.h"
+#include "dem/walls/wall_cylinder.h"
+#include "dem/walls/wall_plane.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace torshear::dem
+{
+  /** Fixed maximum counts of the repeated .prm groups. */
+  constexpr unsigned int max_materials = 8;
+  constexpr unsigned int max_planes = 6;
+  constexpr unsigned int max_cylinders = 2;
+  constexpr unsigned int max_motion_groups = 4;
+
+  /**
+   * @brief Every input of a DEM run ('dem' subsection of the .prm),
+   * declared with default, bounded pattern, unit and range
+   * (docs/parameters/dem.md).
+   */
+  struct DemParameters
+  {
+    // subsection simulation
+    double end_time = 0.1;              ///< [s]
+    double time_step = 0.0;             ///< [s], 0: fraction x Rayleigh
+    double time_step_fraction = 0.1;    ///< of the Rayleigh step [-]
+    unsigned int n_threads = 0;         ///< 0: all cores
+    std::array<double, 3> gravity{{0.0, 0.0, -9.81}}; ///< [m/s^2]
+    double skin = 4.0e-4;               ///< neighbour list skin [m]
+
+    // subsection materials
+    std::vector<Material> materials;
+
+    // subsection contact
+    LawChoice law;
+    bool allow_tension = true;          ///< LIGGGHTS default (no limitForce)
+
+    // subsection walls
+    struct PlaneSpec
+    {
+      WallPlane wall;
+      std::string material;
+    };
+    struct CylinderSpec
+    {
+      WallCylinder wall;
+      std::string material;
+    };
+    std::vector<PlaneSpec> planes;
+    std::vector<CylinderSpec> cylinders;
+
+    // subsection particles
+    std::string particle_source = "insert"; ///< csv | insert
+    std::string csv_file;                   ///< relative to the .prm file
+    struct Insertion
+    {
+      unsigned int n_particles = 100;
+      double radius_min = 1.5e-3, radius_max = 1.5e-3; ///< [m]
+      std::string material;
+      std::string region = "box";  ///< box | cylinder
+      std::array<double, 3> box_min{{-0.02, -0.02, 0.0}};
+      std::array<double, 3> box_max{{0.02, 0.02, 0.04}};
+      double cylinder_radius = 0.025;        ///< [m]
+      double cylinder_z_min = 0.0, cylinder_z_max = 0.1; ///< [m]
+      std::array<double, 3> velocity{{0.0, 0.0, 0.0}}; ///< [m/s]
+      std::uint64_t seed = 1;
+    } insertion;
+
+    // subsection motion
+    struct MotionSpec
+    {
+      MotionGroup motion;
+      std::uint64_t id_min = 0, id_max = 0;
+      double z_min = -1.0e9, z_max = 1.0e9;
+    };
+    std::vector<MotionSpec> motion_groups;
+
+    // subsection output
+    std::string output_directory = "output";
+    double output_interval = 1.0e-3;    ///< [s]
+    std::vector<std::uint64_t> tracked_ids;
+    double progress_interval = 2.0;     ///< wall-clock seconds [s]
+
+    /** Directory of the .prm file; relative paths are resolved from it. */
+    std::string input_directory = ".";
+
+    static void declare(dealii::ParameterHandler &prm);
+    void parse(dealii::ParameterHandler &prm);
+    /** @brief Cross-entry checks; throws InputError naming the path. */
+    void validate() const;
+  };
+
+  /**
+   * @brief Parses a .prm file into p (declare + parse + validate); every
+   * failure becomes an InputError naming file, line, entry and pattern.
+   */
+  void read_parameter_file(const std::string &file_name,
+                           dealii::ParameterHandler &prm);
+} // namespace torshear::dem
+
+#endif

@@ -1,0 +1,143 @@
+#ifndef TORSHEAR_DEM_DEM_SOLVER_H
+#define TORSHEAR_DEM_DEM_SOLVER_H
+
+#include "dem/cell_grid.h"
+#include "dem/contact_law_registry.h"
+#include "dem/contact_tally.h"
+#include "dem/dem_parameters.h"
+#include "dem/force_accumulator.h"
+#include "dem/material_table.h"
+#include "dem/neighbor_list.h"
+#include "dem/particle_arrays.h"
+#include "dem/walls/wall_history.h"
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace torshear::dem
+{
+  /** @brief Per-pair parameter tables of one law (particles and walls). */
+  template <class Law>
+  struct LawTables
+  {
+    using LawType = Law;
+    std::vector<typename Law::Params> pairs;              ///< n x n
+    std::vector<std::vector<typename Law::Params>> walls; ///< per wall: n
+  };
+
+  template <class V>
+  struct TablesOf;
+  template <class... L>
+  struct TablesOf<std::variant<L...>>
+  {
+    using type = std::variant<LawTables<L>...>;
+  };
+  using ActiveTables = TablesOf<ActiveLaw>::type;
+
+  /** @brief Energy budget at one instant [J]. */
+  struct EnergyState
+  {
+    double kinetic_translational = 0.0;
+    double kinetic_rotational = 0.0;
+    double elastic = 0.0;
+    double gravitational = 0.0;
+    double dissipated = 0.0; ///< cumulative since the start
+    double total() const
+    {
+      return kinetic_translational + kinetic_rotational + elastic +
+             gravitational + dissipated;
+    }
+  };
+
+  /**
+   * @brief Owns the state of one DEM run and advances it; holds the step
+   * order only (docs/architecture.md). Prints and writes nothing.
+   */
+  class DemSolver
+  {
+  public:
+    /**
+     * @brief Builds the run: materials, law, walls, particles (from the
+     * parameters, or `initial` if given), motion groups and the time step.
+     * Throws InputError for anything unusable, before any output exists.
+     */
+    explicit DemSolver(const DemParameters &parameters,
+                       const ParticleArrays *initial = nullptr);
+
+    /** @brief Advances by one time step. */
+    void step();
+
+    /** @brief Advances until time() >= end_time (or by n steps). */
+    void run_steps(unsigned long n);
+
+    double time() const { return time_; }
+    double time_step() const { return dt_; }
+    unsigned long n_steps() const { return n_steps_; }
+    double rayleigh_time_step() const { return dt_rayleigh_; }
+    unsigned int n_threads() const { return n_threads_; }
+
+    const ParticleArrays &particles() const { return particles_; }
+    ParticleArrays &particles() { return particles_; }
+    const MaterialTable &materials() const { return materials_; }
+    const NeighborList &neighbors() const { return neighbors_; }
+    const DemParameters &parameters() const { return parameters_; }
+    const std::vector<WallPlane> &planes() const { return planes_; }
+
+    /** @brief Local index of a global id. */
+    unsigned int index_of(const std::uint64_t id) const
+    {
+      return index_of_id_[id];
+    }
+
+    /** @brief Energy budget at the current time. */
+    EnergyState energies() const;
+
+    /** @brief Tally of the last force evaluation. */
+    const ContactTally &last_tally() const { return tally_; }
+
+    /** @brief Force of the particles on plane k at the last step [N]. */
+    const std::array<double, 3> &plane_force(unsigned int k) const
+    {
+      return plane_forces_[k];
+    }
+
+    /** @brief Run header: law and policy references, time step, warnings. */
+    std::string header() const;
+
+    /** @brief Forces a neighbour list rebuild (and re-sort) now. */
+    void rebuild_neighbors();
+
+  private:
+    void compute_forces();
+    void setup_time_step();
+
+    DemParameters parameters_;
+    MaterialTable materials_;
+    ActiveLaw law_;
+    ActiveTables tables_;
+    ParticleArrays particles_;
+    CellGrid grid_;
+    NeighborList neighbors_;
+    ForceAccumulator accumulator_;
+    std::vector<WallPlane> planes_;
+    std::vector<WallCylinder> cylinders_;
+    std::vector<WallHistory> wall_histories_; ///< planes, then cylinders
+    std::vector<std::array<double, 3>> plane_forces_;
+    std::vector<MotionGroup> motion_groups_;
+    std::vector<unsigned int> index_of_id_;
+    ContactTally tally_;
+    std::vector<std::string> warnings_;
+
+    unsigned int n_threads_ = 1;
+    double dt_ = 0.0;
+    double dt_rayleigh_ = 0.0;
+    double dt_hertz_ = 0.0;
+    double time_ = 0.0;
+    double dissipated_ = 0.0;
+    double max_radius_ = 0.0;
+    unsigned long n_steps_ = 0;
+  };
+} // namespace torshear::dem
+
+#endif

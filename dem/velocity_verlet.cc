@@ -1,0 +1,51 @@
+#include "dem/velocity_verlet.h"
+
+#include "dem/particle_arrays.h"
+
+namespace torshear::dem
+{
+  void VelocityVerlet::first_half(ParticleArrays &p, const double dt,
+                                  const unsigned int n_threads)
+  {
+    const unsigned int n = p.n_local;
+    const double h = 0.5 * dt;
+#pragma omp parallel for num_threads(n_threads) schedule(static)
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        if (p.group[i] != 0)
+          continue;
+        const double inv_m = 1.0 / p.mass[i];
+        const double inv_i = 1.0 / p.inertia[i];
+        p.vx[i] += h * p.fx[i] * inv_m;
+        p.vy[i] += h * p.fy[i] * inv_m;
+        p.vz[i] += h * p.fz[i] * inv_m;
+        p.wx[i] += h * p.tx[i] * inv_i;
+        p.wy[i] += h * p.ty[i] * inv_i;
+        p.wz[i] += h * p.tz[i] * inv_i;
+        p.x[i] += dt * p.vx[i];
+        p.y[i] += dt * p.vy[i];
+        p.z[i] += dt * p.vz[i];
+      }
+  }
+
+  void VelocityVerlet::second_half(ParticleArrays &p, const double dt,
+                                   const unsigned int n_threads)
+  {
+    const unsigned int n = p.n_local;
+    const double h = 0.5 * dt;
+#pragma omp parallel for num_threads(n_threads) schedule(static)
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        if (p.group[i] != 0)
+          continue;
+        const double inv_m = 1.0 / p.mass[i];
+        const double inv_i = 1.0 / p.inertia[i];
+        p.vx[i] += h * p.fx[i] * inv_m;
+        p.vy[i] += h * p.fy[i] * inv_m;
+        p.vz[i] += h * p.fz[i] * inv_m;
+        p.wx[i] += h * p.tx[i] * inv_i;
+        p.wy[i] += h * p.ty[i] * inv_i;
+        p.wz[i] += h * p.tz[i] * inv_i;
+      }
+  }
+} // namespace torshear::dem

@@ -1,0 +1,117 @@
+#ifndef TORSHEAR_DEM_WALL_FORCES_H
+#define TORSHEAR_DEM_WALL_FORCES_H
+
+#include "dem/contact_tally.h"
+#include "dem/particle_arrays.h"
+#include "dem/walls/wall_history.h"
+
+#include <cmath>
+#include <vector>
+
+namespace torshear::dem
+{
+  /**
+   * @brief Contacts of every particle with one wall through the same law as
+   * particle-particle contacts: the wall is a partner of infinite radius
+   * and mass (R* = r_i, m* = m_i). Each particle writes only its own
+   * accumulators, so the loop is threaded without buffers.
+   * @param[in] params per particle material: params[type] for this wall
+   * @param[out] wall_force total force of the particles on the wall [N]
+   */
+  template <class Law, class Wall>
+  void accumulate_wall_forces(const std::vector<typename Law::Params> &params,
+                              const Wall &wall, ParticleArrays &p,
+                              WallHistory &h, const double dt,
+                              const unsigned int n_threads,
+                              ContactTally &tally, double wall_force[3])
+  {
+    const unsigned int n = p.n_local;
+    double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0, wfz = 0.0;
+    double worst = 0.0;
+    unsigned int worst_i = 0;
+    unsigned long long n_contacts = 0;
+#pragma omp parallel for num_threads(n_threads) schedule(static) \
+  reduction(+ : elastic, dissipated, wfx, wfy, wfz, n_contacts)
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        Kinematics kin;
+        const double dist = wall.distance(p.x[i], p.y[i], p.z[i], kin.nx,
+                                          kin.ny, kin.nz);
+        const double ri = p.radius[i];
+        if (dist >= ri)
+          {
+            h.spring_x[i] = h.spring_y[i] = h.spring_z[i] = 0.0;
+            h.roll_x[i] = h.roll_y[i] = h.roll_z[i] = 0.0;
+            continue;
+          }
+        kin.overlap = ri - dist;
+        kin.r_star = ri;
+        kin.m_star = p.mass[i];
+        kin.lever_i = dist;
+        kin.lever_j = 0.0;
+        double uwx, uwy, uwz;
+        const double cpx = p.x[i] - dist * kin.nx;
+        const double cpy = p.y[i] - dist * kin.ny;
+        const double cpz = p.z[i] - dist * kin.nz;
+        wall.velocity_at(cpx, cpy, cpz, uwx, uwy, uwz);
+        const double ax = dist * p.wx[i], ay = dist * p.wy[i],
+                     az = dist * p.wz[i];
+        const double rvx = p.vx[i] - uwx - (ay * kin.nz - az * kin.ny);
+        const double rvy = p.vy[i] - uwy - (az * kin.nx - ax * kin.nz);
+        const double rvz = p.vz[i] - uwz - (ax * kin.ny - ay * kin.nx);
+        const double vn = rvx * kin.nx + rvy * kin.ny + rvz * kin.nz;
+        kin.normal_velocity = vn;
+        kin.vtx = rvx - vn * kin.nx;
+        kin.vty = rvy - vn * kin.ny;
+        kin.vtz = rvz - vn * kin.nz;
+        kin.wrx = p.wx[i];
+        kin.wry = p.wy[i];
+        kin.wrz = p.wz[i];
+        typename Law::History hist{
+          {h.spring_x[i], h.spring_y[i], h.spring_z[i]},
+          {h.roll_x[i], h.roll_y[i], h.roll_z[i]}};
+        const PairForce f = Law::evaluate(params[p.type[i]], kin, hist, dt);
+        h.spring_x[i] = hist.t.sx;
+        h.spring_y[i] = hist.t.sy;
+        h.spring_z[i] = hist.t.sz;
+        h.roll_x[i] = hist.r.mx;
+        h.roll_y[i] = hist.r.my;
+        h.roll_z[i] = hist.r.mz;
+        p.fx[i] += f.fx;
+        p.fy[i] += f.fy;
+        p.fz[i] += f.fz;
+        p.tx[i] += f.tix;
+        p.ty[i] += f.tiy;
+        p.tz[i] += f.tiz;
+        wfx -= f.fx;
+        wfy -= f.fy;
+        wfz -= f.fz;
+        elastic += f.elastic_energy;
+        dissipated += f.dissipated_energy;
+        ++n_contacts;
+        const double ratio = kin.overlap / ri;
+        if (ratio > worst)
+          {
+#pragma omp critical(torshear_wall_worst)
+            if (ratio > worst)
+              {
+                worst = ratio;
+                worst_i = i;
+              }
+          }
+      }
+    ContactTally t;
+    t.elastic_energy = elastic;
+    t.dissipated_energy = dissipated;
+    t.n_contacts = n_contacts;
+    t.worst_overlap_ratio = worst;
+    t.worst_i = worst_i;
+    t.worst_j = worst_i;
+    tally.add(t);
+    wall_force[0] += wfx;
+    wall_force[1] += wfy;
+    wall_force[2] += wfz;
+  }
+} // namespace torshear::dem
+
+#endif

@@ -1,0 +1,1 @@
+# fem: deal.II continuum reference (see docs/architecture.md)

@@ -1,0 +1,3 @@
+torshear_add_gtest(dem_unit_tests unit
+  contact_policies_test.cc
+)
