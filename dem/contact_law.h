@@ -32,6 +32,8 @@ namespace torshear::dem
       /// lower bound of the total normal force: -huge (LIGGGHTS default,
       /// attraction allowed while overlapping) or 0 (no tension) [N]
       double normal_force_floor;
+      /// 1 with a tangential dashpot (LIGGGHTS default), 0 without [-]
+      double tangential_damping;
     };
 
     struct History
@@ -49,13 +51,15 @@ namespace torshear::dem
 
     /** @brief Per-pair parameters from mixed material properties. */
     static Params make_params(const PairProperties &pp,
-                              const bool allow_tension)
+                              const bool allow_tension,
+                              const bool tangential_damping)
     {
       return Params{{pp.e_star},
                     {pp.beta},
                     {pp.g_star, pp.friction},
                     {pp.rolling_friction},
-                    allow_tension ? -1.0e300 : 0.0};
+                    allow_tension ? -1.0e300 : 0.0,
+                    tangential_damping ? 1.0 : 0.0};
     }
 
     /** eq. (15): F = (F_n n + F_t); T_i = -a_i n x F_t + M_r. */
@@ -69,7 +73,8 @@ namespace torshear::dem
         std::max(nr.elastic_force - gamma_n * k.normal_velocity,
                  p.normal_force_floor);
       const double kt = Tangential::stiffness(p.t, k.overlap, k.r_star);
-      const double gamma_t = Damping::coefficient(p.d, kt, k.m_star);
+      const double gamma_t =
+        p.tangential_damping * Damping::coefficient(p.d, kt, k.m_star);
       const TangentialResult tr =
         Tangential::evaluate(p.t, k, kt, fn, gamma_t, h.t, dt);
       const RollingResult rr = Rolling::evaluate(

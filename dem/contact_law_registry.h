@@ -8,6 +8,7 @@
 #include "dem/contact_models/rolling_epsd.h"
 #include "dem/contact_models/rolling_none.h"
 #include "dem/contact_models/tangential_mindlin.h"
+#include "dem/contact_models/tangential_mindlin_incremental.h"
 #include "dem/contact_models/tangential_none.h"
 
 #include <string>
@@ -30,10 +31,18 @@ namespace torshear::dem
     ContactLaw<HertzNormal, NoDamping, NoTangential, NoRolling>;
   using HertzMindlinEpsdUndampedLaw =
     ContactLaw<HertzNormal, NoDamping, MindlinTangential, EpsdRolling>;
+  using HertzMindlinIncrementalLaw =
+    ContactLaw<HertzNormal, ViscoelasticDamping, MindlinIncrementalTangential,
+               NoRolling>;
+  using HertzMindlinIncrementalUndampedLaw =
+    ContactLaw<HertzNormal, NoDamping, MindlinIncrementalTangential,
+               NoRolling>;
 
   using ActiveLaw = std::variant<HertzMindlinLaw, HertzMindlinEpsdLaw,
                                  HertzFrictionlessLaw, HertzMindlinUndampedLaw,
-                                 HertzElasticLaw, HertzMindlinEpsdUndampedLaw>;
+                                 HertzElasticLaw, HertzMindlinEpsdUndampedLaw,
+                                 HertzMindlinIncrementalLaw,
+                                 HertzMindlinIncrementalUndampedLaw>;
 
   /** @brief Names of the policies of each role, for Patterns::Selection. */
   struct LawChoice

@@ -99,9 +99,12 @@ namespace torshear::dem
                         "Contact dashpots [-]: viscoelastic (LIGGGHTS' "
                         "restitution-based Hertz damping) or none.");
       prm.declare_entry("tangential model", "mindlin",
-                        Selection("mindlin|none"),
+                        Selection("mindlin|mindlin_incremental|none"),
                         "Tangential force model [-]: mindlin (no-slip spring "
-                        "with history and Coulomb limit) or none.");
+                        "on the total displacement with the current "
+                        "stiffness, Coulomb limit; LIGGGHTS), "
+                        "mindlin_incremental (force updated by k_t d xi; "
+                        "YADE, Kratos) or none.");
       prm.declare_entry("rolling model", "none", Selection("none|epsd"),
                         "Rolling resistance [-]: none or epsd "
                         "(elastic-plastic spring).");
@@ -109,6 +112,9 @@ namespace torshear::dem
                         "Let the damped normal force become attractive while "
                         "the spheres overlap (LIGGGHTS default, "
                         "limitForce off) [-].");
+      prm.declare_entry("tangential damping", "true", Bool(),
+                        "Add the tangential dashpot while sticking "
+                        "(LIGGGHTS default tangential_damping on) [-].");
       prm.leave_subsection();
 
       prm.enter_subsection("walls");
@@ -280,6 +286,7 @@ namespace torshear::dem
       law.tangential = prm.get("tangential model");
       law.rolling = prm.get("rolling model");
       allow_tension = prm.get_bool("allow tension");
+      tangential_damping = prm.get_bool("tangential damping");
       prm.leave_subsection();
 
       prm.enter_subsection("walls");

@@ -43,6 +43,7 @@ namespace torshear::dem
     // subsection contact
     LawChoice law;
     bool allow_tension = true;          ///< LIGGGHTS default (no limitForce)
+    bool tangential_damping = true;     ///< LIGGGHTS default
 
     // subsection walls
     struct PlaneSpec

@@ -21,19 +21,22 @@ namespace torshear::dem
     template <class Law>
     LawTables<Law> make_tables(const MaterialTable &m,
                                const std::vector<unsigned int> &wall_materials,
-                               const bool allow_tension)
+                               const bool allow_tension,
+                               const bool tangential_damping)
     {
       LawTables<Law> t;
       const unsigned int n = m.n_types();
       for (unsigned int a = 0; a < n; ++a)
         for (unsigned int b = 0; b < n; ++b)
-          t.pairs.push_back(Law::make_params(m.pair(a, b), allow_tension));
+          t.pairs.push_back(Law::make_params(m.pair(a, b), allow_tension,
+                                             tangential_damping));
       for (const unsigned int w : wall_materials)
         {
           t.walls.emplace_back();
           for (unsigned int a = 0; a < n; ++a)
             t.walls.back().push_back(
-              Law::make_params(m.pair(a, w), allow_tension));
+              Law::make_params(m.pair(a, w), allow_tension,
+                               tangential_damping));
         }
       return t;
     }
@@ -82,7 +85,8 @@ namespace torshear::dem
       [&](const auto &law) {
         using Law = std::decay_t<decltype(law)>;
         tables_ = internal::make_tables<Law>(materials_, wall_materials,
-                                             parameters_.allow_tension);
+                                             parameters_.allow_tension,
+                                             parameters_.tangential_damping);
       },
       law_);
 

@@ -47,15 +47,16 @@ namespace torshear::dem
         kin.overlap = ri - dist;
         kin.r_star = ri;
         kin.m_star = p.mass[i];
-        kin.lever_i = dist;
+        // lever arm r - delta/2 as LIGGGHTS (surface_model_default.h)
+        kin.lever_i = ri - 0.5 * kin.overlap;
         kin.lever_j = 0.0;
         double uwx, uwy, uwz;
         const double cpx = p.x[i] - dist * kin.nx;
         const double cpy = p.y[i] - dist * kin.ny;
         const double cpz = p.z[i] - dist * kin.nz;
         wall.velocity_at(cpx, cpy, cpz, uwx, uwy, uwz);
-        const double ax = dist * p.wx[i], ay = dist * p.wy[i],
-                     az = dist * p.wz[i];
+        const double ax = kin.lever_i * p.wx[i], ay = kin.lever_i * p.wy[i],
+                     az = kin.lever_i * p.wz[i];
         const double rvx = p.vx[i] - uwx - (ay * kin.nz - az * kin.ny);
         const double rvy = p.vy[i] - uwy - (az * kin.nx - ax * kin.nz);
         const double rvz = p.vz[i] - uwz - (ax * kin.ny - ay * kin.nx);

@@ -1,1 +1,3 @@
-
+torshear_add_gtest(dem_verification_tests verification
+  chung_ooi_test.cc
+)
