@@ -1,3 +1,6 @@
 torshear_add_gtest(dem_unit_tests unit
   contact_policies_test.cc
+  time_step_test.cc
+  neighbor_list_test.cc
+  parameters_test.cc
 )

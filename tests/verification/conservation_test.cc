@@ -1,0 +1,211 @@
+// Conservation laws and closed-form motions of the DEM core
+// (docs/verification/dem_core.md).
+#include "../common/case_loader.h"
+#include "../common/scenario.h"
+#include "dem/dem_solver.h"
+#include "dem/particle_insertion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace torshear;
+using test_support::close;
+
+namespace
+{
+  /** 10 x 10 x 10 lattice of 1.5 mm spheres, 10 um overlaps, six walls. */
+  dem::DemSolver dense_elastic_box(const unsigned int n_threads)
+  {
+    auto m = test_support::glass(1.0, 0.0);
+    auto prm = test_support::scenario(m);
+    prm.law.tangential = "none";
+    prm.n_threads = n_threads;
+    // The pre-compressed lattice breathes coherently against the walls;
+    // Verlet's O(dt^2) energy error peaks (measured, no secular drift) at
+    // 3.7e-4 (0.1 x Rayleigh), 2.3e-4 (0.05), 5.8e-5 (0.025).
+    prm.time_step_fraction = 0.025;
+    const double r = 1.5e-3, spacing = 2.0 * r - 1.0e-5;
+    const double lo = -1.0e-5, hi = 9.0 * spacing + 2.0 * r + 1.0e-5;
+    test_support::add_plane(prm, lo, 0, 0, 1, 0, 0);
+    test_support::add_plane(prm, hi, 0, 0, -1, 0, 0);
+    test_support::add_plane(prm, 0, lo, 0, 0, 1, 0);
+    test_support::add_plane(prm, 0, hi, 0, 0, -1, 0);
+    test_support::add_plane(prm, 0, 0, lo, 0, 0, 1);
+    test_support::add_plane(prm, 0, 0, hi, 0, 0, -1);
+    dem::ParticleArrays p;
+    std::uint64_t state = 7;
+    for (unsigned int k = 0; k < 1000; ++k)
+      {
+        const unsigned int ix = k % 10, iy = (k / 10) % 10, iz = k / 100;
+        p.add(k, r + ix * spacing, r + iy * spacing, r + iz * spacing, r,
+              m.density, 0);
+        p.vx[k] = 0.05 * (2.0 * dem::uniform01(state) - 1.0);
+        p.vy[k] = 0.05 * (2.0 * dem::uniform01(state) - 1.0);
+        p.vz[k] = 0.05 * (2.0 * dem::uniform01(state) - 1.0);
+      }
+    return dem::DemSolver(prm, &p);
+  }
+} // namespace
+
+// Restitution 1, no friction: Hertz forces are conservative and velocity
+// Verlet is symplectic, so the total energy only oscillates at O(dt^2).
+// Criterion of the issue: relative drift < 1e-4 over 1e5 steps; checked as
+// the largest deviation from the initial energy, sampled every 1000 steps.
+TEST(Conservation, EnergyOfDenseElasticBoxDriftsLessThan1e4)
+{
+  dem::DemSolver s = dense_elastic_box(0);
+  const double e0 = s.energies().total();
+  ASSERT_GT(s.energies().elastic, 0.1 * e0); // dense: many loaded contacts
+  double worst = 0.0;
+  for (unsigned int block = 0; block < 100; ++block)
+    {
+      s.run_steps(1000);
+      worst = std::max(worst, std::abs(s.energies().total() - e0) / e0);
+    }
+  std::cout << "energy: worst relative deviation over 1e5 steps " << worst
+            << ", contacts " << s.last_tally().n_contacts << "\n";
+  EXPECT_LT(worst, 1.0e-4);
+}
+
+// Free, frictional, damped collisions: pair forces act at one common contact
+// point, so the total angular momentum about the origin is conserved to
+// round-off (criterion 1e-10 relative to sum |L_i|).
+TEST(Conservation, AngularMomentumInFreeCollisions)
+{
+  auto m = test_support::glass(0.5, 0.5);
+  auto prm = test_support::scenario(m);
+  prm.insertion.n_particles = 60;
+  prm.insertion.radius_min = 1.0e-3;
+  prm.insertion.radius_max = 2.0e-3;
+  prm.insertion.box_min = {{-0.01, -0.01, -0.01}};
+  prm.insertion.box_max = {{0.01, 0.01, 0.01}};
+  dem::ParticleArrays p;
+  dem::insert_particles(prm.insertion, 0, m.density, p);
+  std::uint64_t state = 3;
+  for (unsigned int i = 0; i < p.size(); ++i)
+    {
+      p.vx[i] = -20.0 * p.x[i] + 0.1 * dem::uniform01(state);
+      p.vy[i] = -20.0 * p.y[i] + 0.1 * dem::uniform01(state);
+      p.vz[i] = -20.0 * p.z[i];
+      p.wx[i] = 50.0 * (dem::uniform01(state) - 0.5);
+      p.wz[i] = 50.0 * (dem::uniform01(state) - 0.5);
+    }
+  dem::DemSolver s(prm, &p);
+  auto momentum = [&](double &scale) {
+    const auto &q = s.particles();
+    double l[3] = {0, 0, 0};
+    scale = 0.0;
+    for (unsigned int i = 0; i < q.size(); ++i)
+      {
+        const double c[3] = {q.y[i] * q.vz[i] - q.z[i] * q.vy[i],
+                             q.z[i] * q.vx[i] - q.x[i] * q.vz[i],
+                             q.x[i] * q.vy[i] - q.y[i] * q.vx[i]};
+        const double w[3] = {q.wx[i], q.wy[i], q.wz[i]};
+        for (int d = 0; d < 3; ++d)
+          {
+            l[d] += q.mass[i] * c[d] + q.inertia[i] * w[d];
+            scale += std::abs(q.mass[i] * c[d]) + std::abs(q.inertia[i] * w[d]);
+          }
+      }
+    return std::array<double, 3>{{l[0], l[1], l[2]}};
+  };
+  double scale0;
+  const auto l0 = momentum(scale0);
+  s.run_steps(20000);
+  double scale1;
+  const auto l1 = momentum(scale1);
+  EXPECT_GT(s.energies().dissipated, 0.0); // collisions did happen
+  for (int d = 0; d < 3; ++d)
+    EXPECT_LT(std::abs(l1[d] - l0[d]) / scale0, 1.0e-10) << "component " << d;
+}
+
+// Constant force: velocity Verlet is exact, z = z0 + v0 t - g t^2 / 2, up
+// to the round-off of 2e5 additions (1e-10 relative).
+TEST(Motion, FreeFallIsExact)
+{
+  auto prm = test_support::scenario(test_support::glass(0.2, 0.2));
+  prm.gravity = {{0.0, 0.0, -9.81}};
+  dem::ParticleArrays p;
+  p.add(0, 0.0, 0.0, 1.0, 1.0e-3, 2500.0, 0);
+  p.vz[0] = 2.0;
+  dem::DemSolver s(prm, &p);
+  s.run_steps(100000);
+  const double t = s.time();
+  EXPECT_TRUE(close(s.particles().z[0], 1.0 + 2.0 * t - 0.5 * 9.81 * t * t,
+                    1e-10));
+  EXPECT_TRUE(close(s.particles().vz[0], 2.0 - 9.81 * t, 1e-10));
+}
+
+namespace
+{
+  /** A sphere of radius R resting on the plane z = 0 at its static overlap. */
+  dem::DemSolver sphere_on_plane(dem::DemParameters prm, const double vx,
+                                 const double wy, const double radius)
+  {
+    prm.gravity = {{0.0, 0.0, -9.81}};
+    test_support::add_plane(prm, 0, 0, 0, 0, 0, 1);
+    const auto &m = prm.materials[0];
+    const double e_star =
+      m.young_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
+    const double mass = 4.0 / 3.0 * M_PI * std::pow(radius, 3) * m.density;
+    const double delta = std::pow(mass * 9.81 /
+                                    (4.0 / 3.0 * e_star * std::sqrt(radius)),
+                                  2.0 / 3.0);
+    dem::ParticleArrays p;
+    p.add(0, 0.0, 0.0, radius - delta, radius, m.density, 0);
+    p.vx[0] = vx;
+    p.wy[0] = wy;
+    return dem::DemSolver(prm, &p);
+  }
+} // namespace
+
+// A sliding sphere ends up rolling at 5/7 of its initial speed (rigid-body
+// result for a solid sphere, independent of mu); tolerance 0.5 %.
+TEST(Motion, SlidingSphereRollsAtFiveSeventhsOfItsSpeed)
+{
+  const double v0 = 1.0, mu = 0.3;
+  dem::DemSolver s = sphere_on_plane(
+    test_support::scenario(test_support::glass(0.2, mu)), v0, 0.0, 5.0e-3);
+  const double t_slide = 2.0 * v0 / (7.0 * mu * 9.81);
+  s.run_steps(static_cast<unsigned long>(2.5 * t_slide / s.time_step()));
+  const auto &p = s.particles();
+  EXPECT_TRUE(close(p.vx[0], 5.0 / 7.0 * v0, 0.005)) << p.vx[0];
+  EXPECT_TRUE(close(p.radius[0] * p.wy[0], 5.0 / 7.0 * v0, 0.005));
+}
+
+// EPSD rolling resistance: a rolling sphere decelerates at
+// a = (5/7) mu_r g (moment mu_r R m g about the contact, inertia 7/5 m R^2);
+// the slope of v(t) is checked to 2 %.
+TEST(Motion, RollingResistanceDeceleratesAtFiveSeventhsMuRG)
+{
+  const double v0 = 0.1, mu_r = 0.05, r = 5.0e-3;
+  auto prm = test_support::scenario(test_support::glass(0.5, 0.5, mu_r));
+  prm.law.rolling = "epsd";
+  dem::DemSolver s = sphere_on_plane(prm, v0, v0 / r, r);
+  s.run_steps(static_cast<unsigned long>(0.05 / s.time_step()));
+  const double t1 = s.time(), v1 = s.particles().vx[0];
+  s.run_steps(static_cast<unsigned long>(0.15 / s.time_step()));
+  const double t2 = s.time(), v2 = s.particles().vx[0];
+  const double a = (v1 - v2) / (t2 - t1);
+  EXPECT_TRUE(close(a, 5.0 / 7.0 * mu_r * 9.81, 0.02)) << a;
+}
+
+// Same input and seed: bitwise identical trajectories run to run, serial and
+// with two threads (fixed per-thread accumulation order).
+TEST(Determinism, SameInputGivesBitwiseIdenticalResults)
+{
+  auto run = [](const unsigned int threads) {
+    auto prm = test_support::load_case("examples/settling_column_g1.prm");
+    prm.n_threads = threads;
+    prm.insertion.n_particles = 300;
+    dem::DemSolver s(prm);
+    s.run_steps(4000);
+    std::vector<double> z(s.particles().size());
+    for (std::uint64_t id = 0; id < z.size(); ++id)
+      z[id] = s.particles().z[s.index_of(id)] + s.particles().wx[s.index_of(id)];
+    return z;
+  };
+  EXPECT_EQ(run(1), run(1));
+  EXPECT_EQ(run(2), run(2));
+}
