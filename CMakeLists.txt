@@ -20,6 +20,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 
 option(TORSHEAR_WARNINGS "Compile with -Wall -Wextra" ON)
+option(TORSHEAR_NATIVE "Tune for the build machine (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-march=native" TORSHEAR_HAS_MARCH_NATIVE)
 
 # Common settings of every torshear target.
 function(torshear_setup_target target)
@@ -29,8 +32,13 @@ function(torshear_setup_target target)
   if(TORSHEAR_WARNINGS)
     target_compile_options(${target} PRIVATE -Wall -Wextra)
   endif()
+  # sqrt without errno: inlined and shared between the contact policies
+  target_compile_options(${target} PRIVATE -fno-math-errno)
   if(CMAKE_BUILD_TYPE STREQUAL "Release")
     target_compile_options(${target} PRIVATE -O3)
+  endif()
+  if(TORSHEAR_NATIVE AND TORSHEAR_HAS_MARCH_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
   endif()
 endfunction()
 

@@ -5,6 +5,7 @@
 #include "dem/dem_solver.h"
 #include "dem/errors.h"
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -39,6 +40,7 @@ namespace torshear::apps
     output.write_row(solver);
     const double end = parameters.end_time;
     double next_output = parameters.output_interval;
+    const auto loop_start = std::chrono::steady_clock::now();
     while (solver.time() < end * (1.0 - 1.0e-12))
       {
         solver.step();
@@ -50,6 +52,15 @@ namespace torshear::apps
         output.progress(solver, "dem", end, parameters.progress_interval,
                         std::cout);
       }
+    const double loop_seconds = std::chrono::duration<double>(
+                                  std::chrono::steady_clock::now() - loop_start)
+                                  .count();
+    std::cout << "stepping loop: " << solver.n_steps() << " steps, "
+              << loop_seconds << " s, "
+              << solver.n_steps() * double(solver.particles().n_local) /
+                   loop_seconds
+              << " particle-steps/s, " << solver.neighbors().n_builds
+              << " neighbour list builds" << std::endl;
     output.write_final(solver);
     std::cout << "output written to " << output.directory()
               << "/ (energies.csv, final_state.csv, parameters_used.prm)"

@@ -101,6 +101,7 @@ namespace torshear::dem
     for (auto *v :
          {&spring_x, &spring_y, &spring_z, &roll_x, &roll_y, &roll_z})
       v->assign(m, 0.0);
+    touching.assign(m, 0);
     std::size_t c = 0;
     for (unsigned int i = 0; i < n && c < carried.size(); ++i)
       for (std::uint32_t k = first[i]; k < first[i + 1] && c < carried.size();
@@ -120,6 +121,7 @@ namespace torshear::dem
               roll_x[k] = h[3];
               roll_y[k] = h[4];
               roll_z[k] = h[5];
+              touching[k] = 1;
               ++c;
             }
         }

@@ -20,6 +20,9 @@ namespace torshear::dem
     std::vector<std::uint32_t> partner; ///< j of entries [first[i], first[i+1])
     std::vector<double> spring_x, spring_y, spring_z; ///< tangential xi [m]
     std::vector<double> roll_x, roll_y, roll_z;       ///< rolling torque [N m]
+    /// 1 while the pair touches; a pair that stops touching has its history
+    /// zeroed once, so untouched pairs cost one byte read per step
+    std::vector<std::uint8_t> touching;
 
     double skin = 0.0;                  ///< [m]
     std::vector<double> x0, y0, z0;     ///< positions at the last build [m]

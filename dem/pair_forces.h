@@ -40,6 +40,7 @@ namespace torshear::dem
            *sz = nl.spring_z.data();
     double *rx = nl.roll_x.data(), *ry = nl.roll_y.data(),
            *rz = nl.roll_z.data();
+    std::uint8_t *touching = nl.touching.data();
 
 #pragma omp parallel num_threads(n_threads)
     {
@@ -61,10 +62,15 @@ namespace torshear::dem
               const double rsum = ri + rad[j];
               if (d2 >= rsum * rsum)
                 {
-                  sx[k] = sy[k] = sz[k] = 0.0;
-                  rx[k] = ry[k] = rz[k] = 0.0;
+                  if (touching[k])
+                    {
+                      sx[k] = sy[k] = sz[k] = 0.0;
+                      rx[k] = ry[k] = rz[k] = 0.0;
+                      touching[k] = 0;
+                    }
                   continue;
                 }
+              touching[k] = 1;
               const double d = std::sqrt(d2);
               const double inv_d = 1.0 / d;
               Kinematics kin;
@@ -118,11 +124,10 @@ namespace torshear::dem
               local.elastic_energy += f.elastic_energy;
               local.dissipated_energy += f.dissipated_energy;
               ++local.n_contacts;
-              const double ratio =
-                kin.overlap / (ri < rad[j] ? ri : rad[j]);
-              if (ratio > local.worst_overlap_ratio)
+              const double min_radius = ri < rad[j] ? ri : rad[j];
+              if (kin.overlap > local.worst_overlap_ratio * min_radius)
                 {
-                  local.worst_overlap_ratio = ratio;
+                  local.worst_overlap_ratio = kin.overlap / min_radius;
                   local.worst_i = i;
                   local.worst_j = j;
                 }

@@ -36,6 +36,8 @@ namespace torshear::dem
     radius.push_back(particle_radius);
     mass.push_back(m);
     inertia.push_back((2.0 / 5.0) * m * particle_radius * particle_radius);
+    inv_mass.push_back(1.0 / m);
+    inv_inertia.push_back(1.0 / inertia.back());
     type.push_back(material);
     group.push_back(0);
     n_local = size();
@@ -55,7 +57,7 @@ namespace torshear::dem
   {
     std::vector<double> scratch;
     for (auto *v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz,
-                    &tx, &ty, &tz, &radius, &mass, &inertia})
+                    &tx, &ty, &tz, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
       internal::permute(*v, order, scratch);
     std::vector<std::uint64_t> scratch_id;
     internal::permute(id, order, scratch_id);
@@ -67,7 +69,7 @@ namespace torshear::dem
   void ParticleArrays::clear()
   {
     for (auto *v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz,
-                    &tx, &ty, &tz, &radius, &mass, &inertia})
+                    &tx, &ty, &tz, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
       v->clear();
     id.clear();
     type.clear();

@@ -24,6 +24,8 @@ namespace torshear::dem
     std::vector<double> radius;          ///< [m]
     std::vector<double> mass;            ///< [kg]
     std::vector<double> inertia;         ///< moment of inertia 2/5 m r^2 [kg m^2]
+    std::vector<double> inv_mass;        ///< 1 / mass [1/kg]
+    std::vector<double> inv_inertia;     ///< 1 / inertia [1/(kg m^2)]
     std::vector<std::uint16_t> type;     ///< row in the MaterialTable
     std::vector<std::uint16_t> group;    ///< motion group, 0 = free [-]
 

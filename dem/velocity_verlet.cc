@@ -14,8 +14,8 @@ namespace torshear::dem
       {
         if (p.group[i] != 0)
           continue;
-        const double inv_m = 1.0 / p.mass[i];
-        const double inv_i = 1.0 / p.inertia[i];
+        const double inv_m = p.inv_mass[i];
+        const double inv_i = p.inv_inertia[i];
         p.vx[i] += h * p.fx[i] * inv_m;
         p.vy[i] += h * p.fy[i] * inv_m;
         p.vz[i] += h * p.fz[i] * inv_m;
@@ -38,8 +38,8 @@ namespace torshear::dem
       {
         if (p.group[i] != 0)
           continue;
-        const double inv_m = 1.0 / p.mass[i];
-        const double inv_i = 1.0 / p.inertia[i];
+        const double inv_m = p.inv_mass[i];
+        const double inv_i = p.inv_inertia[i];
         p.vx[i] += h * p.fx[i] * inv_m;
         p.vy[i] += h * p.fy[i] * inv_m;
         p.vz[i] += h * p.fz[i] * inv_m;

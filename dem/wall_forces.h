@@ -34,16 +34,24 @@ namespace torshear::dem
   reduction(+ : elastic, dissipated, wfx, wfy, wfz, n_contacts)
     for (unsigned int i = 0; i < n; ++i)
       {
-        Kinematics kin;
-        const double dist = wall.distance(p.x[i], p.y[i], p.z[i], kin.nx,
-                                          kin.ny, kin.nz);
         const double ri = p.radius[i];
+        Kinematics kin;
+        const bool near =
+          wall.may_touch(p.x[i], p.y[i], p.z[i], ri);
+        const double dist =
+          near ? wall.distance(p.x[i], p.y[i], p.z[i], kin.nx, kin.ny, kin.nz) :
+                 ri;
         if (dist >= ri)
           {
-            h.spring_x[i] = h.spring_y[i] = h.spring_z[i] = 0.0;
-            h.roll_x[i] = h.roll_y[i] = h.roll_z[i] = 0.0;
+            if (h.touching[i])
+              {
+                h.spring_x[i] = h.spring_y[i] = h.spring_z[i] = 0.0;
+                h.roll_x[i] = h.roll_y[i] = h.roll_z[i] = 0.0;
+                h.touching[i] = 0;
+              }
             continue;
           }
+        h.touching[i] = 1;
         kin.overlap = ri - dist;
         kin.r_star = ri;
         kin.m_star = p.mass[i];

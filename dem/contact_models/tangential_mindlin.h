@@ -56,12 +56,13 @@ namespace torshear::dem
       double fx = -kt * sx;
       double fy = -kt * sy;
       double fz = -kt * sz;
-      const double spring_force = kt * std::sqrt(sx * sx + sy * sy + sz * sz);
+      const double xi2 = sx * sx + sy * sy + sz * sz;
       const double limit = p.friction * std::fabs(normal_force);
       TangentialResult r{0.0, 0.0, 0.0, 0.0, 0.0};
-      if (spring_force > limit)
+      if (kt * kt * xi2 > limit * limit) // |k_t xi| > mu |F_n|, no sqrt
         {
           // eq. (13): gross sliding, force on the Coulomb cone, no dashpot.
+          const double spring_force = kt * std::sqrt(xi2);
           if (spring_force > 0.0)
             {
               const double ratio = limit / spring_force;

@@ -39,6 +39,16 @@ namespace torshear::dem
       return radius - rho;
     }
 
+    /** @brief Cheap test without sqrt; false only if surely not touching. */
+    bool may_touch(const double x, const double y, const double z,
+                   const double r) const noexcept
+    {
+      const double dx = x - cx, dy = y - cy;
+      const double inner = radius - r;
+      return z >= z_min && z <= z_max &&
+             (inner <= 0.0 || dx * dx + dy * dy > inner * inner);
+    }
+
     void move(const double) noexcept {}
 
     void velocity_at(const double x, const double y, const double,

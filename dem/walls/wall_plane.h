@@ -29,6 +29,13 @@ namespace torshear::dem
       return (x - px) * nx + (y - py) * ny + (z - pz) * nz;
     }
 
+    /** @brief Cheap test; false only if the sphere surely does not touch. */
+    bool may_touch(const double, const double, const double,
+                   const double) const noexcept
+    {
+      return true;
+    }
+
     /** @brief Advances the plane by its velocity over dt [s]. */
     void move(const double dt) noexcept
     {
