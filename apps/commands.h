@@ -15,4 +15,16 @@ namespace torshear::apps
   std::string directory_of(const std::string &path);
 } // namespace torshear::apps
 
+#include "dem/dem_parameters.h"
+
+namespace torshear::apps
+{
+  /**
+   * @brief Declares, reads, parses and validates the DEM parameters of a
+   * .prm file; InputError on any problem.
+   */
+  dem::DemParameters load_dem_parameters(const std::string &file,
+                                         dealii::ParameterHandler &prm);
+} // namespace torshear::apps
+
 #endif

@@ -12,22 +12,12 @@
 
 namespace torshear::apps
 {
-  std::string directory_of(const std::string &path)
-  {
-    const auto slash = path.find_last_of('/');
-    return slash == std::string::npos ? "." : path.substr(0, slash);
-  }
-
   int dem_command(const std::vector<std::string> &args)
   {
     if (args.size() != 1)
       throw InputError("usage: torshear dem CASE.prm");
     dealii::ParameterHandler prm;
-    dem::DemParameters::declare(prm);
-    dem::read_parameter_file(args[0], prm);
-    dem::DemParameters parameters;
-    parameters.parse(prm);
-    parameters.input_directory = directory_of(args[0]);
+    const dem::DemParameters parameters = load_dem_parameters(args[0], prm);
 
     dem::DemSolver solver(parameters); // validates everything, writes nothing
     std::cout << solver.header();

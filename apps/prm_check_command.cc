@@ -13,11 +13,7 @@ namespace torshear::apps
     if (args.size() != 1)
       throw InputError("usage: torshear prm-check CASE.prm");
     dealii::ParameterHandler prm;
-    dem::DemParameters::declare(prm);
-    dem::read_parameter_file(args[0], prm);
-    dem::DemParameters parameters;
-    parameters.parse(prm);
-    parameters.input_directory = directory_of(args[0]);
+    const dem::DemParameters parameters = load_dem_parameters(args[0], prm);
     // Building the solver loads the particles and checks the time step.
     const dem::DemSolver solver(parameters);
     std::cout << args[0] << ": ok (" << solver.particles().n_local

@@ -1,0 +1,23 @@
+// Shared by the subcommands: .prm file -> validated DEM parameters.
+#include "apps/commands.h"
+
+namespace torshear::apps
+{
+  std::string directory_of(const std::string &path)
+  {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? "." : path.substr(0, slash);
+  }
+
+  dem::DemParameters load_dem_parameters(const std::string &file,
+                                         dealii::ParameterHandler &prm)
+  {
+    dem::DemParameters::declare(prm);
+    dem::read_parameter_file(file, prm);
+    dem::DemParameters parameters;
+    parameters.parse(prm);
+    parameters.input_directory = directory_of(file);
+    parameters.validate();
+    return parameters;
+  }
+} // namespace torshear::apps
