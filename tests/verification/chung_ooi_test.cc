@@ -236,7 +236,8 @@ TEST(ChungOoi, Test4ObliqueImpactSlidingBranchAndCompliantRange)
 
 // Test 5: Vn = 5 m/s, Vt = x mu Vn. Sliding (x > 7): recoil x - 7 (checked
 // as the impulse x - recoil = 7) within 2 % and spin -5 within 2 % (steel)
-// or 3 % (polyethylene, see below). The compliant range (x < 7) is compared with the curves
+// or 3 % (polyethylene, see below); L1 < 10 % against the digitised sliding
+// branch, as Kratos checks tests 5 and 6. The compliant range (x < 7) is compared with the curves
 // digitised from the paper and the relative L1 error is printed; it is not
 // within 10 % for the LIGGGHTS formulation (docs/verification/chung_ooi.md).
 TEST(ChungOoi, Test5ObliqueImpactVaryingTangentialSpeed)
@@ -270,6 +271,11 @@ TEST(ChungOoi, Test5ObliqueImpactVaryingTangentialSpeed)
         }
       if (std::string(m) != "steel")
         continue;
+      // Kratos' criterion for tests 5 and 6: L1 < 10 % against the digitised
+      // curve on the sliding branch (steel: x = 10 -> 3.01, 13 -> 6.01).
+      const double sliding_err =
+        std::abs(recoil[10] - 3.01) + std::abs(recoil[11] - 6.01);
+      EXPECT_LT(sliding_err / (3.01 + 6.01), 0.10);
       const double recoil_ref[6] = {-1.00, -1.53, -2.44, -2.79, -2.00, -1.01};
       double err = 0, sum = 0;
       for (unsigned int k = 0; k < 6; ++k)
