@@ -4,6 +4,10 @@ add_executable(torshear
   prm_check_command.cc
   prm_template_command.cc
   load_parameters.cc
+  loops_command.cc
+  curves_command.cc
 )
 torshear_setup_target(torshear)
-target_link_libraries(torshear torshear_dem)
+target_link_libraries(torshear torshear_coupling torshear_dem)
+target_compile_definitions(torshear PRIVATE
+  TORSHEAR_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -10,6 +10,8 @@ namespace torshear::apps
   int dem_command(const std::vector<std::string> &args);
   int prm_template_command(const std::vector<std::string> &args);
   int prm_check_command(const std::vector<std::string> &args);
+  int loops_command(const std::vector<std::string> &args);
+  int curves_command(const std::vector<std::string> &args);
 
   /** @brief Directory part of a path ("." if none). */
   std::string directory_of(const std::string &path);
@@ -25,6 +27,9 @@ namespace torshear::apps
    */
   dem::DemParameters load_dem_parameters(const std::string &file,
                                          dealii::ParameterHandler &prm);
+
+  /** @brief Declares the parameters of every module (dem, curves). */
+  void declare_all_parameters(dealii::ParameterHandler &prm);
 } // namespace torshear::apps
 
 #endif

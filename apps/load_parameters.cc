@@ -1,5 +1,6 @@
 // Shared by the subcommands: .prm file -> validated DEM parameters.
 #include "apps/commands.h"
+#include "coupling/curves_parameters.h"
 
 namespace torshear::apps
 {
@@ -7,6 +8,12 @@ namespace torshear::apps
   {
     const auto slash = path.find_last_of('/');
     return slash == std::string::npos ? "." : path.substr(0, slash);
+  }
+
+  void declare_all_parameters(dealii::ParameterHandler &prm)
+  {
+    dem::DemParameters::declare(prm);
+    coupling::CurvesParameters::declare(prm);
   }
 
   dem::DemParameters load_dem_parameters(const std::string &file,

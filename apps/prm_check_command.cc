@@ -1,23 +1,64 @@
-// torshear prm-check CASE.prm: parse and validate, write nothing.
+// torshear prm-check CASE.prm: parse and validate every module the file
+// uses (dem, curves); write nothing; exit 0, or 2 with the message.
 #include "apps/commands.h"
+#include "coupling/curves_parameters.h"
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
 #include "dem/errors.h"
 
+#include <fstream>
 #include <iostream>
+#include <regex>
+#include <sstream>
 
 namespace torshear::apps
 {
+  namespace
+  {
+    bool uses(const std::string &text, const std::string &section)
+    {
+      return std::regex_search(
+        text, std::regex("(^|\\n)\\s*subsection\\s+" + section + "\\s*(\\n|$)"));
+    }
+  } // namespace
+
   int prm_check_command(const std::vector<std::string> &args)
   {
     if (args.size() != 1)
       throw InputError("usage: torshear prm-check CASE.prm");
+    std::ifstream in(args[0]);
+    if (!in)
+      throw InputError("cannot open the parameter file '" + args[0] + "'.");
+    std::stringstream text;
+    text << in.rdbuf();
     dealii::ParameterHandler prm;
-    const dem::DemParameters parameters = load_dem_parameters(args[0], prm);
-    // Building the solver loads the particles and checks the time step.
-    const dem::DemSolver solver(parameters);
-    std::cout << args[0] << ": ok (" << solver.particles().n_local
-              << " particles, time step " << solver.time_step() << " s)\n";
+    declare_all_parameters(prm);
+    dem::read_parameter_file(args[0], prm);
+    std::string summary;
+    if (uses(text.str(), "dem"))
+      {
+        dem::DemParameters p;
+        p.parse(prm);
+        p.input_directory = directory_of(args[0]);
+        // Building the solver loads the particles and checks the time step.
+        const dem::DemSolver solver(p);
+        std::ostringstream s;
+        s << "dem: " << solver.particles().n_local << " particles, time step "
+          << solver.time_step() << " s";
+        summary += s.str();
+      }
+    if (uses(text.str(), "curves"))
+      {
+        coupling::CurvesParameters p;
+        p.parse(prm);
+        p.validate();
+        summary += std::string(summary.empty() ? "" : "; ") + "curves: " +
+                   std::to_string(p.tests.size()) + " tests";
+      }
+    if (summary.empty())
+      throw InputError(args[0] + " uses no known module (subsection dem or "
+                                 "curves).");
+    std::cout << args[0] << ": ok (" << summary << ")\n";
     return 0;
   }
 } // namespace torshear::apps

@@ -44,7 +44,7 @@ namespace torshear::apps
   int prm_template_command(const std::vector<std::string> &args)
   {
     dealii::ParameterHandler prm;
-    dem::DemParameters::declare(prm);
+    declare_all_parameters(prm);
     if (args.empty())
       {
         prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);

@@ -16,7 +16,11 @@ namespace
            "  prm-template [--markdown]\n"
            "                          print every parameter with default, "
            "unit, range\n"
-           "  prm-check CASE.prm      parse and validate; exit 0 or 2\n";
+           "  prm-check CASE.prm      parse and validate; exit 0 or 2\n"
+           "  loops SERIES.csv        G and D per cycle of a time,gamma,tau "
+           "record\n"
+           "  curves CASE.prm         lab curves, model fits, noise floor, "
+           "tables and plots\n";
   }
 } // namespace
 
@@ -38,6 +42,10 @@ int main(int argc, char **argv)
         return torshear::apps::prm_template_command(args);
       if (command == "prm-check")
         return torshear::apps::prm_check_command(args);
+      if (command == "loops")
+        return torshear::apps::loops_command(args);
+      if (command == "curves")
+        return torshear::apps::curves_command(args);
       if (command == "-h" || command == "--help" || command == "help")
         {
           usage(std::cout);

@@ -1,1 +1,11 @@
-# coupling: DEM-FE exchange (see docs/architecture.md)
+add_library(torshear_coupling
+  hysteresis_loops.cc
+  degradation_models.cc
+  curve_fit.cc
+  lab_data.cc
+  curve_comparison.cc
+  curves_parameters.cc
+  curves_report.cc
+)
+torshear_setup_target(torshear_coupling)
+target_link_libraries(torshear_coupling torshear_dem)

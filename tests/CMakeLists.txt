@@ -35,3 +35,31 @@ add_test(NAME cli_bad_input_exits_2_and_writes_nothing
     ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:torshear>
     ${PROJECT_SOURCE_DIR}/tests/data/bad_friction.prm)
 set_tests_properties(cli_bad_input_exits_2_and_writes_nothing PROPERTIES LABELS unit)
+
+# torshear loops: one row per complete cycle of a closed-form Masing record
+# (gamma_a = 1e-4, gamma_r = 6e-4: D = 3.268 % from science notes 3.5), and
+# exit status 2 without output for a record of less than one cycle.
+add_test(NAME cli_loops_masing_record
+  COMMAND bash -c "out=$(\"$0\" loops \"$1\") || exit 1; echo \"$out\"; \
+    echo \"$out\" | awk -F, 'NR == 2 { d = $4 - 0.032684; exit !(d < 2e-4 && d > -2e-4) }'"
+    $<TARGET_FILE:torshear>
+    ${PROJECT_SOURCE_DIR}/examples/curves_data/masing_loops_1e-2pc.csv)
+add_test(NAME cli_loops_bad_record_exits_2
+  COMMAND bash -c "printf 'time,gamma,tau\\n0,0,0\\n1,1,1\\n2,nan,0\\n' > short.csv; \
+    out=$(\"$0\" loops short.csv 2> err.txt); status=$?; cat err.txt; \
+    test $status -eq 2 && test -z \"$out\" && grep -q 'short.csv:4' err.txt"
+    $<TARGET_FILE:torshear>)
+set_tests_properties(cli_loops_masing_record cli_loops_bad_record_exits_2
+  PROPERTIES LABELS unit)
+
+# torshear curves: the shipped lab example end to end (tables and plots)
+add_test(NAME cli_curves_lab_example
+  COMMAND bash -c "sed -e 's|= ../data|= ${PROJECT_SOURCE_DIR}/data|' \
+    -e 's|curves_data/|${PROJECT_SOURCE_DIR}/examples/curves_data/|g' \
+    -e 's|docs/figures/lab_curves|curves_out|' \"$1\" > lab_curves.prm && \
+    rm -rf curves_out && \"$0\" curves lab_curves.prm && \
+    test -s curves_out/fits.md && test -s curves_out/curves_TS1-100-01.png && \
+    test -s curves_out/curves_TS2-100-01.svg && test -s curves_out/loops.png && \
+    grep -q darendeli curves_out/fits.csv"
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/examples/lab_curves.prm)
+set_tests_properties(cli_curves_lab_example PROPERTIES LABELS verification)

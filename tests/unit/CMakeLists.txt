@@ -1,1 +1,2 @@
 add_subdirectory(dem)
+add_subdirectory(coupling)

@@ -1,0 +1,265 @@
+#include "coupling/hysteresis_loops.h"
+
+#include "dem/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace torshear::coupling
+{
+  namespace internal
+  {
+    void check_finite(const LoopSeries &s)
+    {
+      if (s.time.size() != s.gamma.size() || s.time.size() != s.tau.size())
+        throw InputError(s.source + ": time, gamma and tau differ in length.");
+      if (s.time.size() < 3)
+        throw InputError(s.source + ": " + std::to_string(s.time.size()) +
+                         " samples; a loop needs at least one full cycle.");
+      for (std::size_t k = 0; k < s.time.size(); ++k)
+        if (!std::isfinite(s.time[k]) || !std::isfinite(s.gamma[k]) ||
+            !std::isfinite(s.tau[k]))
+          throw InputError(s.source + ": sample " + std::to_string(k + 1) +
+                           " is not finite.");
+      for (std::size_t k = 1; k < s.time.size(); ++k)
+        if (!(s.time[k] > s.time[k - 1]))
+          throw InputError(s.source + ": time is not increasing at sample " +
+                           std::to_string(k + 1) + ".");
+    }
+
+    /** Least-squares line a + b t of v. */
+    void fit_line(const std::vector<double> &t, const std::vector<double> &v,
+                  double &a, double &b)
+    {
+      const double n = static_cast<double>(t.size());
+      double st = 0, sv = 0, stt = 0, stv = 0;
+      for (std::size_t k = 0; k < t.size(); ++k)
+        {
+          st += t[k];
+          sv += v[k];
+          stt += t[k] * t[k];
+          stv += t[k] * v[k];
+        }
+      const double den = n * stt - st * st;
+      b = den != 0.0 ? (n * stv - st * sv) / den : 0.0;
+      a = (sv - b * st) / n;
+    }
+
+    void detrend(LoopSeries &s, const LoopOptions &o)
+    {
+      if (o.detrend == "none")
+        return;
+      if (o.detrend == "linear")
+        {
+          for (auto *v : {&s.gamma, &s.tau})
+            {
+              double a, b;
+              fit_line(s.time, *v, a, b);
+              for (std::size_t k = 0; k < v->size(); ++k)
+                (*v)[k] -= a + b * s.time[k];
+            }
+          return;
+        }
+      // mean of the lead-in (whole record if lead_in = 0)
+      const double t_end = o.lead_in > 0.0 ? s.time.front() + o.lead_in :
+                                             s.time.back();
+      for (auto *v : {&s.gamma, &s.tau})
+        {
+          double sum = 0.0;
+          std::size_t n = 0;
+          for (std::size_t k = 0; k < v->size() && s.time[k] <= t_end; ++k)
+            {
+              sum += (*v)[k];
+              ++n;
+            }
+          const double mean = n > 0 ? sum / n : 0.0;
+          for (double &x : *v)
+            x -= mean;
+        }
+    }
+
+    double polygon_area(const std::vector<double> &x,
+                        const std::vector<double> &y)
+    {
+      // eq. (3): shoelace formula of the closed polygon
+      double a = 0.0;
+      const std::size_t n = x.size();
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          const std::size_t m = (k + 1) % n;
+          a += x[k] * y[m] - x[m] * y[k];
+        }
+      return 0.5 * std::abs(a);
+    }
+  } // namespace internal
+
+  std::vector<CycleResult> analyse_loops(const LoopSeries &input,
+                                         const LoopOptions &options)
+  {
+    internal::check_finite(input);
+    LoopSeries s = input;
+    internal::detrend(s, options);
+
+    // Robust amplitude: half the distance between the 2nd and 98th
+    // percentiles of gamma.
+    std::vector<double> sorted = s.gamma;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    const double amplitude =
+      0.5 * (sorted[(98 * (n - 1)) / 100] - sorted[(2 * (n - 1)) / 100]);
+    if (!(amplitude > 0.0))
+      throw InputError(input.source +
+                       ": the strain has no reversal (constant signal).");
+    const double band = options.crossing_band * amplitude;
+
+    // Up-crossings with hysteresis: armed below -band, fired above +band;
+    // the crossing instant is the last zero crossing before firing.
+    std::vector<std::size_t> starts;
+    bool armed = false;
+    std::size_t last_zero = 0;
+    for (std::size_t k = 1; k < n; ++k)
+      {
+        if (s.gamma[k - 1] < 0.0 && s.gamma[k] >= 0.0)
+          last_zero = k;
+        if (s.gamma[k] < -band)
+          armed = true;
+        else if (armed && s.gamma[k] > band)
+          {
+            starts.push_back(last_zero);
+            armed = false;
+          }
+      }
+    if (starts.size() < 2)
+      throw InputError(input.source + ": " +
+                       (starts.empty() ? std::string("no strain reversal") :
+                                         std::string("fewer than one full "
+                                                     "cycle")) +
+                       " found (" + std::to_string(starts.size()) +
+                       " up-crossings of the detrended strain).");
+
+    std::vector<CycleResult> cycles;
+    for (std::size_t c = 0; c + 1 < starts.size(); ++c)
+      {
+        const std::size_t b = starts[c], e = starts[c + 1];
+        std::vector<double> g(s.gamma.begin() + b, s.gamma.begin() + e);
+        std::vector<double> t(s.tau.begin() + b, s.tau.begin() + e);
+        const auto [gmin, gmax] = std::minmax_element(g.begin(), g.end());
+        const auto [tmin, tmax] = std::minmax_element(t.begin(), t.end());
+        CycleResult r;
+        r.cycle = static_cast<unsigned int>(c + 1);
+        r.t_start = s.time[b];
+        r.t_end = s.time[e];
+        r.n_samples = static_cast<unsigned int>(e - b);
+        const double gamma_pp = *gmax - *gmin;
+        const double tau_pp = *tmax - *tmin;
+        r.gamma_amplitude = 0.5 * gamma_pp;
+        r.tau_amplitude = 0.5 * tau_pp;
+        // eq. (1): secant modulus from peak-to-peak values
+        r.secant_modulus = tau_pp / gamma_pp;
+        r.loop_area = internal::polygon_area(g, t);
+        // eq. (2): triangle under the secant from the origin to the loop tip
+        // (the stress at the strain extremes)
+        const double tau_tip =
+          0.5 * (t[gmax - g.begin()] - t[gmin - g.begin()]);
+        r.triangle_area = 0.5 * r.gamma_amplitude * std::abs(tau_tip);
+        // eq. (4)
+        r.damping_ratio = r.loop_area / (4.0 * M_PI * r.triangle_area);
+        cycles.push_back(r);
+      }
+    return cycles;
+  }
+
+  CycleResult average_cycles(const std::vector<CycleResult> &cycles,
+                             unsigned int first, unsigned int last)
+  {
+    if (cycles.empty())
+      throw InputError("no complete cycle to average.");
+    first = std::max(1u, first);
+    last = std::min<unsigned int>(last, static_cast<unsigned int>(cycles.size()));
+    if (last < first)
+      throw InputError("cycle range [" + std::to_string(first) + ", " +
+                       std::to_string(last) + "] is empty; the record has " +
+                       std::to_string(cycles.size()) + " cycles.");
+    CycleResult m = cycles[first - 1];
+    double g = 0, d = 0, ga = 0, ta = 0;
+    for (unsigned int c = first; c <= last; ++c)
+      {
+        g += cycles[c - 1].secant_modulus;
+        d += cycles[c - 1].damping_ratio;
+        ga += cycles[c - 1].gamma_amplitude;
+        ta += cycles[c - 1].tau_amplitude;
+      }
+    const double k = last - first + 1;
+    m.secant_modulus = g / k;
+    m.damping_ratio = d / k;
+    m.gamma_amplitude = ga / k;
+    m.tau_amplitude = ta / k;
+    m.t_end = cycles[last - 1].t_end;
+    return m;
+  }
+
+  LoopSeries read_loop_csv(const std::string &file_name)
+  {
+    std::ifstream in(file_name);
+    if (!in)
+      throw InputError("cannot open the loop series '" + file_name + "'.");
+    LoopSeries s;
+    s.source = file_name;
+    std::string line;
+    unsigned int line_number = 0;
+    bool header = false;
+    int col[3] = {-1, -1, -1};
+    while (std::getline(in, line))
+      {
+        ++line_number;
+        if (!line.empty() && line.back() == '\r')
+          line.pop_back();
+        if (line.empty() || line[0] == '#')
+          continue;
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        std::string item;
+        while (std::getline(ss, item, ','))
+          {
+            item.erase(0, item.find_first_not_of(" \t"));
+            item.erase(item.find_last_not_of(" \t") + 1);
+            f.push_back(item);
+          }
+        const std::string where = file_name + ":" + std::to_string(line_number);
+        if (!header)
+          {
+            const char *names[3] = {"time", "gamma", "tau"};
+            for (int c = 0; c < 3; ++c)
+              for (std::size_t k = 0; k < f.size(); ++k)
+                if (f[k] == names[c])
+                  col[c] = static_cast<int>(k);
+            if (col[0] < 0 || col[1] < 0 || col[2] < 0)
+              throw InputError(where + ": the header must name the columns "
+                                       "time,gamma,tau (s, -, Pa).");
+            header = true;
+            continue;
+          }
+        double v[3];
+        for (int c = 0; c < 3; ++c)
+          {
+            if (col[c] >= static_cast<int>(f.size()))
+              throw InputError(where + ": " + std::to_string(f.size()) +
+                               " fields, the header has more.");
+            char *end = nullptr;
+            v[c] = std::strtod(f[col[c]].c_str(), &end);
+            if (f[col[c]].empty() || *end != '\0' || !std::isfinite(v[c]))
+              throw InputError(where + ": '" + f[col[c]] +
+                               "' is not a finite number.");
+          }
+        s.time.push_back(v[0]);
+        s.gamma.push_back(v[1]);
+        s.tau.push_back(v[2]);
+      }
+    if (!header)
+      throw InputError(file_name + ": empty file; expected a header "
+                                   "time,gamma,tau.");
+    return s;
+  }
+} // namespace torshear::coupling

@@ -1,0 +1,173 @@
+// Loop analysis against closed forms (docs/theory/hysteresis_analysis.md).
+// Tolerance: 0.5 % relative or 0.02 percentage points (the issue's), with
+// 4000 samples per cycle (polygon area error O(h^2)).
+#include "../../common/synthetic_loops.h"
+#include "coupling/degradation_models.h"
+#include "coupling/hysteresis_loops.h"
+#include "dem/errors.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace torshear;
+
+namespace
+{
+  bool close_d(const double d, const double ref)
+  {
+    return std::abs(d - ref) <= std::max(0.005 * std::abs(ref), 2.0e-4);
+  }
+} // namespace
+
+TEST(HysteresisLoops, KelvinVoigtDampingIsOmegaEtaOverTwoG)
+{
+  const double g = 100e6, eta = 2.0e6, f = 1.0, w = 2.0 * M_PI * f,
+               ga = 1e-4;
+  coupling::LoopSeries s;
+  for (unsigned int k = 0; k <= 4 * 4000; ++k)
+    {
+      const double t = k / 4000.0;
+      s.time.push_back(t);
+      s.gamma.push_back(ga * std::sin(w * t));
+      s.tau.push_back(g * ga * std::sin(w * t) + eta * ga * w * std::cos(w * t));
+    }
+  const auto c = coupling::analyse_loops(s);
+  ASSERT_EQ(c.size(), 2u); // up-crossings at t = 1, 2, 3
+  for (const auto &r : c)
+    {
+      EXPECT_TRUE(close_d(r.damping_ratio, w * eta / (2.0 * g))) << r.damping_ratio;
+      EXPECT_NEAR(r.gamma_amplitude, ga, 1e-9);
+      // tau_pp / gamma_pp = sqrt(G^2 + (eta w)^2) for this loop
+      EXPECT_NEAR(r.secant_modulus, std::hypot(g, eta * w), 1e-4 * g);
+    }
+}
+
+TEST(HysteresisLoops, MasingHyperbolicMatchesClosedForm)
+{
+  const double g0 = 150e6, gr = 5e-4;
+  auto backbone = [&](double x) { return g0 * x / (1.0 + std::abs(x) / gr); };
+  for (const double x : {0.01, 0.1, 1.0, 10.0})
+    {
+      const auto c = coupling::analyse_loops(
+        test_support::masing_series(backbone, x * gr, 4, 4000));
+      ASSERT_GE(c.size(), 2u);
+      const auto &r = c[1];
+      EXPECT_TRUE(close_d(r.damping_ratio, coupling::masing_damping_closed_form(x)))
+        << "x " << x << ": " << r.damping_ratio << " vs "
+        << coupling::masing_damping_closed_form(x);
+      EXPECT_NEAR(r.secant_modulus / (g0 / (1.0 + x)), 1.0, 1e-6);
+    }
+}
+
+TEST(HysteresisLoops, RambergOsgoodMatchesClosedForm)
+{
+  // gamma = tau/G0 (1 + alpha |tau/tau_y|^(R-1)); Masing loops, stress driven
+  const double g0 = 100e6, tau_y = 50e3, alpha = 1.0, rr = 3.0;
+  auto strain = [&](double tau) {
+    return tau / g0 * (1.0 + alpha * std::pow(std::abs(tau / tau_y), rr - 1.0));
+  };
+  for (const double ta : {10e3, 50e3, 150e3})
+    {
+      coupling::LoopSeries s;
+      const unsigned int m = 4000;
+      for (unsigned int k = 0; k <= 4 * m; ++k)
+        {
+          const double t = double(k) / m, phase = std::fmod(t, 1.0);
+          const double tau = ta * std::sin(2.0 * M_PI * t);
+          double g;
+          if (t <= 0.25)
+            g = strain(tau);
+          else
+            {
+              const bool loading = phase < 0.25 || phase >= 0.75;
+              const double tr = loading ? -ta : ta;
+              g = strain(tr) + 2.0 * strain((tau - tr) / 2.0);
+            }
+          s.time.push_back(t);
+          s.gamma.push_back(g);
+          s.tau.push_back(tau);
+        }
+      const auto c = coupling::analyse_loops(s);
+      const double ratio = ta / strain(ta) / g0; // G/G0
+      const double d = 2.0 / M_PI * (rr - 1.0) / (rr + 1.0) * (1.0 - ratio);
+      EXPECT_TRUE(close_d(c[1].damping_ratio, d)) << c[1].damping_ratio << " vs " << d;
+    }
+}
+
+TEST(HysteresisLoops, OffsetsAndLinearDriftAreRemoved)
+{
+  const double g0 = 150e6, gr = 5e-4;
+  auto backbone = [&](double x) { return g0 * x / (1.0 + std::abs(x) / gr); };
+  const auto clean = test_support::masing_series(backbone, gr, 6, 2000);
+  auto shifted = clean;
+  for (std::size_t k = 0; k < shifted.time.size(); ++k)
+    {
+      shifted.gamma[k] += 3e-4 + 2e-6 * shifted.time[k];
+      shifted.tau[k] += 20e3 - 500.0 * shifted.time[k];
+    }
+  coupling::LoopOptions linear;
+  linear.detrend = "linear";
+  const auto a = coupling::analyse_loops(clean);
+  const auto b = coupling::analyse_loops(shifted, linear);
+  ASSERT_EQ(a.size(), b.size());
+  // 2e-6 drift over a cycle is 0.4 % of gamma_a; detrended loops agree
+  EXPECT_NEAR(b[2].secant_modulus / a[2].secant_modulus, 1.0, 2e-3);
+  EXPECT_NEAR(b[2].damping_ratio, a[2].damping_ratio, 2e-3);
+  // the first two cycles, as the study reports
+  const auto m = coupling::average_cycles(a, 1, 2);
+  EXPECT_NEAR(m.secant_modulus, 0.5 * (a[0].secant_modulus + a[1].secant_modulus), 1e-6);
+}
+
+TEST(HysteresisLoops, BadRecordsGetClearErrors)
+{
+  coupling::LoopSeries s;
+  s.source = "series.csv";
+  for (int k = 0; k < 100; ++k)
+    {
+      s.time.push_back(k * 0.01);
+      s.gamma.push_back(std::sin(2 * M_PI * k * 0.01 * 0.7)); // < 1 cycle
+      s.tau.push_back(s.gamma.back());
+    }
+  auto message = [](const coupling::LoopSeries &x) {
+    try
+      {
+        coupling::analyse_loops(x);
+      }
+    catch (const InputError &e)
+      {
+        return std::string(e.what());
+      }
+    return std::string();
+  };
+  EXPECT_NE(message(s).find("fewer than one full cycle"), std::string::npos)
+    << message(s);
+  auto flat = s;
+  std::fill(flat.gamma.begin(), flat.gamma.end(), 1.0);
+  EXPECT_NE(message(flat).find("no reversal"), std::string::npos);
+  auto bad = s;
+  bad.tau[17] = std::nan("");
+  EXPECT_NE(message(bad).find("sample 18"), std::string::npos);
+}
+
+TEST(HysteresisLoops, CsvReaderNamesFileAndLine)
+{
+  const std::string file =
+    (std::filesystem::temp_directory_path() / "torshear_loops_bad.csv").string();
+  {
+    std::ofstream f(file);
+    f << "time,gamma,tau\n0,0,0\n0.1,abc,0\n";
+  }
+  try
+    {
+      coupling::read_loop_csv(file);
+      ADD_FAILURE();
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+    }
+  std::filesystem::remove(file);
+}
