@@ -1,1 +1,6 @@
-# fem: deal.II continuum reference (see docs/architecture.md)
+add_library(torshear_fem
+  fem_parameters.cc
+  shear_stress_law.cc
+  torsion_solver.cc
+)
+torshear_setup_target(torshear_fem)

@@ -6,3 +6,20 @@ torshear_add_gtest(coupling_verification_tests verification
   loop_noise_test.cc
 )
 target_link_libraries(coupling_verification_tests torshear_coupling)
+
+# Continuum reference: deal.II + PETSc, run on 1 and 2 MPI ranks.
+add_executable(continuum_verification_tests
+  continuum_torsion_test.cc ../common/mpi_gtest_main.cc)
+torshear_setup_target(continuum_verification_tests)
+target_link_libraries(continuum_verification_tests torshear_fem
+  torshear_coupling torshear_dem GTest::gtest)
+find_program(TORSHEAR_MPIEXEC NAMES mpirun mpiexec)
+foreach(ranks 1 2)
+  add_test(NAME continuum_torsion_np${ranks}
+    COMMAND ${TORSHEAR_MPIEXEC} --oversubscribe -np ${ranks}
+      $<TARGET_FILE:continuum_verification_tests>)
+  set_tests_properties(continuum_torsion_np${ranks} PROPERTIES
+    LABELS "verification;mpi"
+    PROCESSORS ${ranks}
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endforeach()
