@@ -6,8 +6,9 @@ add_executable(torshear
   load_parameters.cc
   loops_command.cc
   curves_command.cc
+  continuum_command.cc
 )
 torshear_setup_target(torshear)
-target_link_libraries(torshear torshear_coupling torshear_dem)
+target_link_libraries(torshear torshear_coupling torshear_fem torshear_dem)
 target_compile_definitions(torshear PRIVATE
   TORSHEAR_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")

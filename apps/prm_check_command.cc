@@ -5,6 +5,7 @@
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
 #include "dem/errors.h"
+#include "fem/fem_parameters.h"
 
 #include <fstream>
 #include <iostream>
@@ -55,9 +56,17 @@ namespace torshear::apps
         summary += std::string(summary.empty() ? "" : "; ") + "curves: " +
                    std::to_string(p.tests.size()) + " tests";
       }
+    if (uses(text.str(), "continuum"))
+      {
+        fem::FemParameters p;
+        p.parse(prm);
+        p.validate();
+        summary += std::string(summary.empty() ? "" : "; ") + "continuum: " +
+                   std::to_string(p.amplitudes.size()) + " amplitudes";
+      }
     if (summary.empty())
-      throw InputError(args[0] + " uses no known module (subsection dem or "
-                                 "curves).");
+      throw InputError(args[0] + " uses no known module (subsection dem, "
+                                 "curves or continuum).");
     std::cout << args[0] << ": ok (" << summary << ")\n";
     return 0;
   }

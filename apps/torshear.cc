@@ -1,6 +1,7 @@
 // torshear: one front door with subcommands.
 #include "apps/commands.h"
 #include "dem/errors.h"
+#include "fem/fem_errors.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -20,7 +21,9 @@ namespace
            "  loops SERIES.csv        G and D per cycle of a time,gamma,tau "
            "record\n"
            "  curves CASE.prm         lab curves, model fits, noise floor, "
-           "tables and plots\n";
+           "tables and plots\n"
+           "  continuum CASE.prm      deal.II torsion reference of the "
+           "specimen\n";
   }
 } // namespace
 
@@ -46,6 +49,8 @@ int main(int argc, char **argv)
         return torshear::apps::loops_command(args);
       if (command == "curves")
         return torshear::apps::curves_command(args);
+      if (command == "continuum")
+        return torshear::apps::continuum_command(args);
       if (command == "-h" || command == "--help" || command == "help")
         {
           usage(std::cout);
@@ -56,6 +61,11 @@ int main(int argc, char **argv)
       return 2;
     }
   catch (const torshear::InputError &e)
+    {
+      std::cerr << e.what() << std::endl;
+      return 2;
+    }
+  catch (const torshear::fem::FemInputError &e)
     {
       std::cerr << e.what() << std::endl;
       return 2;

@@ -6,6 +6,7 @@ add_library(torshear_coupling
   curve_comparison.cc
   curves_parameters.cc
   curves_report.cc
+  continuum_report.cc
 )
 torshear_setup_target(torshear_coupling)
-target_link_libraries(torshear_coupling torshear_dem)
+target_link_libraries(torshear_coupling torshear_fem torshear_dem)

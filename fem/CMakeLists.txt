@@ -2,5 +2,6 @@ add_library(torshear_fem
   fem_parameters.cc
   shear_stress_law.cc
   torsion_solver.cc
+  elastic_torsion_3d.cc
 )
 torshear_setup_target(torshear_fem)

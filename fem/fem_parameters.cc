@@ -90,8 +90,9 @@ namespace torshear::fem
                       "Amplitudes, twist [rad] or torque [N m], applied in "
                       "order.");
     prm.declare_entry("cycles", "2", Integer(0, 1000),
-                      "Sinusoidal cycles per amplitude; 0: one monotonic ramp "
-                      "[-]. Range [0, 1000].");
+                      "Analysed sinusoidal cycles per amplitude, after one "
+                      "lead-in cycle; 0: one monotonic ramp [-]. Range "
+                      "[0, 1000].");
     prm.declare_entry("steps per cycle", "80", Integer(8, 100000),
                       "Quasi-static load steps per cycle (or per ramp) [-]. "
                       "Range [8, 1e5].");

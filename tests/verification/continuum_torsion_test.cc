@@ -2,6 +2,7 @@
 // (docs/verification/continuum_torsion.md).
 #include "coupling/degradation_models.h"
 #include "coupling/hysteresis_loops.h"
+#include "fem/elastic_torsion_3d.h"
 #include "fem/fem_errors.h"
 #include "fem/torsion_solver.h"
 
@@ -179,7 +180,7 @@ TEST(ContinuumTorsion, HyperbolicTorqueMatchesClosedForm)
 // (science notes 3.5): criterion 1e-3 relative.
 TEST(ContinuumTorsion, ThinTubeLoopDampingMatchesMasingClosedForm)
 {
-  auto p = elastic(2, 0);
+  auto p = elastic(1, 0); // psi linear in z: degree 1 is exact along z
   p.law = "hardin_drnevich";
   p.inner_radius = 0.999 * p.radius;
   fem::TorsionSolver s(p, MPI_COMM_WORLD);
@@ -268,4 +269,22 @@ TEST(ContinuumTorsion, BadInputAndNewtonFailureAreReported)
       EXPECT_NE(std::string(e.what()).find("load step 7"), std::string::npos)
         << e.what();
     }
+}
+
+// Full 3D linear elasticity (vector Q2, cylinder mesh, 2 refinements)
+// against the axisymmetric torque: criterion 0.5 % (the issue's). The 3D
+// discrete cross-section differs slightly from the circle; its J is printed.
+TEST(ContinuumTorsion, FullThreeDimensionalModelAgreesWithAxisymmetric)
+{
+  auto p = elastic(2, 3);
+  p.height = 0.1;
+  fem::TorsionSolver axisymmetric(p, MPI_COMM_WORLD);
+  const double theta = 1e-3;
+  axisymmetric.solve_twist(theta);
+  const auto r3 = fem::elastic_torsion_3d(p.radius, p.height, p.shear_modulus,
+                                          0.25, theta, 2, 2, MPI_COMM_WORLD);
+  std::cout << "3D: " << r3.n_dofs << " dofs, T = " << r3.torque
+            << " N m; axisymmetric T = " << axisymmetric.torque()
+            << " N m; J_3D / J = " << r3.polar_moment / p.polar_moment() << "\n";
+  EXPECT_LT(rel(r3.torque, axisymmetric.torque()), 5e-3);
 }
