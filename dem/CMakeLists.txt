@@ -12,6 +12,8 @@ add_library(torshear_dem
   dem_parameters.cc
   particle_io.cc
   particle_insertion.cc
+  particle_grading.cc
+  specimen_measurement.cc
   dem_solver.cc
   dem_output.cc
 )

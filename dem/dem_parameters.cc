@@ -1,10 +1,12 @@
 #include "dem/dem_parameters.h"
 
 #include "dem/errors.h"
+#include "dem/particle_grading.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -193,6 +195,18 @@ namespace torshear::dem
       prm.declare_entry("seed", "1", Integer(0),
                         "Random seed [-]; the same seed gives the same "
                         "particles.");
+      prm.declare_entry("grading", "", dealii::Patterns::Anything(),
+                        "Grading by mass: 'd_min d_max mass_fraction; ...' "
+                        "(m, m, -), diameters uniform in each range; "
+                        "fractions must sum to 1. Empty: radii uniform in "
+                        "[radius min, radius max].");
+      prm.declare_entry("target void ratio", "0", Double(0.0, 3.0),
+                        "If > 0, the number of particles is the one that "
+                        "fills the cylinder region up to 'target height' at "
+                        "this void ratio [-]. Range {0} or [0.35, 3].");
+      prm.declare_entry("target height", "0.1", Double(1e-6, 100.0),
+                        "Height of the settled specimen for 'target void "
+                        "ratio' [m]. Range [1e-6, 100].");
       prm.leave_subsection();
       prm.leave_subsection();
 
@@ -349,6 +363,9 @@ namespace torshear::dem
       insertion.cylinder_z_max = prm.get_double("cylinder z max");
       insertion.velocity = internal::vector3(prm.get("velocity"));
       insertion.seed = static_cast<std::uint64_t>(prm.get_integer("seed"));
+      insertion.grading = prm.get("grading");
+      insertion.target_void_ratio = prm.get_double("target void ratio");
+      insertion.target_height = prm.get_double("target height");
       prm.leave_subsection();
       prm.leave_subsection();
 
@@ -448,6 +465,22 @@ namespace torshear::dem
       {
         check_material(insertion.material,
                        "dem/particles/insertion/material");
+        if (!insertion.grading.empty())
+          {
+            const auto g = parse_grading(insertion.grading,
+                                         "dem/particles/insertion/grading");
+            double d_max = 0.0;
+            for (const auto &r : g)
+              d_max = std::max(d_max, r.diameter_max);
+            if (insertion.target_void_ratio > 0.0)
+              count_for_void_ratio(g, insertion.target_void_ratio, 1.0,
+                                   "dem/particles/insertion/target void ratio");
+            if (insertion.region == "cylinder" &&
+                insertion.cylinder_radius < 0.5 * d_max)
+              throw InputError("'dem/particles/insertion/cylinder radius' is "
+                               "smaller than the largest particle radius of "
+                               "the grading.");
+          }
         if (insertion.radius_max < insertion.radius_min)
           throw InputError(out_of_range_message(
             "dem/particles/insertion/radius max",

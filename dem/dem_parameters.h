@@ -74,6 +74,11 @@ namespace torshear::dem
       double cylinder_z_min = 0.0, cylinder_z_max = 0.1; ///< [m]
       std::array<double, 3> velocity{{0.0, 0.0, 0.0}}; ///< [m/s]
       std::uint64_t seed = 1;
+      /// "d_min d_max mass_fraction; ..." [m, m, -]; empty: radii uniform
+      /// in [radius min, radius max]
+      std::string grading;
+      double target_void_ratio = 0.0; ///< > 0: count from e and height [-]
+      double target_height = 0.1;     ///< height of the settled specimen [m]
     } insertion;
 
     // subsection motion

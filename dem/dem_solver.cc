@@ -317,6 +317,19 @@ namespace torshear::dem
       step();
   }
 
+  std::vector<ContactRecord> DemSolver::contact_forces() const
+  {
+    std::vector<ContactRecord> out;
+    std::visit(
+      [&](const auto &tables) {
+        using Law = typename std::decay_t<decltype(tables)>::LawType;
+        collect_pair_forces<Law>(tables.pairs, materials_.n_types(),
+                                 particles_, neighbors_, time_step(), out);
+      },
+      tables_);
+    return out;
+  }
+
   EnergyState DemSolver::energies() const
   {
     EnergyState e;

@@ -3,6 +3,7 @@
 
 #include "dem/cell_grid.h"
 #include "dem/contact_law_registry.h"
+#include "dem/contact_record.h"
 #include "dem/contact_tally.h"
 #include "dem/dem_parameters.h"
 #include "dem/force_accumulator.h"
@@ -104,6 +105,12 @@ namespace torshear::dem
 
     /** @brief Run header: law and policy references, time step, warnings. */
     std::string header() const;
+
+    /**
+     * @brief Forces of every touching particle pair at the current state,
+     * evaluated with copies of the contact history (nothing is modified).
+     */
+    std::vector<ContactRecord> contact_forces() const;
 
     /** @brief Forces a neighbour list rebuild (and re-sort) now. */
     void rebuild_neighbors();

@@ -1,6 +1,7 @@
 #ifndef TORSHEAR_DEM_PAIR_FORCES_H
 #define TORSHEAR_DEM_PAIR_FORCES_H
 
+#include "dem/contact_record.h"
 #include "dem/contact_tally.h"
 #include "dem/force_accumulator.h"
 #include "dem/neighbor_list.h"
@@ -147,3 +148,76 @@ namespace torshear::dem
 } // namespace torshear::dem
 
 #endif
+
+namespace torshear::dem
+{
+  /**
+   * @brief Observer: the force of every touching pair, evaluated by the same
+   * law on copies of the history (serial, outside the time loop).
+   */
+  template <class Law>
+  void collect_pair_forces(const std::vector<typename Law::Params> &table,
+                           const unsigned int n_types, const ParticleArrays &p,
+                           const NeighborList &nl, const double dt,
+                           std::vector<ContactRecord> &out)
+  {
+    for (unsigned int i = 0; i < p.size(); ++i)
+      for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k)
+        {
+          const std::uint32_t j = nl.partner[k];
+          const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j],
+                       dz = p.z[i] - p.z[j];
+          const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+          const double rsum = p.radius[i] + p.radius[j];
+          if (d >= rsum)
+            continue;
+          Kinematics kin;
+          kin.nx = dx / d;
+          kin.ny = dy / d;
+          kin.nz = dz / d;
+          kin.overlap = rsum - d;
+          kin.r_star = p.radius[i] * p.radius[j] / rsum;
+          kin.m_star = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+          kin.lever_i = p.radius[i] - 0.5 * kin.overlap;
+          kin.lever_j = p.radius[j] - 0.5 * kin.overlap;
+          const double ax = kin.lever_i * p.wx[i] + kin.lever_j * p.wx[j];
+          const double ay = kin.lever_i * p.wy[i] + kin.lever_j * p.wy[j];
+          const double az = kin.lever_i * p.wz[i] + kin.lever_j * p.wz[j];
+          const double rvx = p.vx[i] - p.vx[j] - (ay * kin.nz - az * kin.ny);
+          const double rvy = p.vy[i] - p.vy[j] - (az * kin.nx - ax * kin.nz);
+          const double rvz = p.vz[i] - p.vz[j] - (ax * kin.ny - ay * kin.nx);
+          const double vn = rvx * kin.nx + rvy * kin.ny + rvz * kin.nz;
+          kin.normal_velocity = vn;
+          kin.vtx = rvx - vn * kin.nx;
+          kin.vty = rvy - vn * kin.ny;
+          kin.vtz = rvz - vn * kin.nz;
+          kin.wrx = p.wx[i] - p.wx[j];
+          kin.wry = p.wy[i] - p.wy[j];
+          kin.wrz = p.wz[i] - p.wz[j];
+          // the stored history is the one after the last step: evaluate
+          // with a zero-length increment so that it is reproduced, not moved
+          typename Law::History h{{nl.spring_x[k], nl.spring_y[k], nl.spring_z[k]},
+                                  {nl.roll_x[k], nl.roll_y[k], nl.roll_z[k]}};
+          const PairForce f =
+            Law::evaluate(table[p.type[i] * n_types + p.type[j]], kin, h, 0.0 * dt);
+          ContactRecord r;
+          r.id_i = p.id[i];
+          r.id_j = p.id[j];
+          r.fx = f.fx;
+          r.fy = f.fy;
+          r.fz = f.fz;
+          r.cx = p.x[i] - kin.lever_i * kin.nx;
+          r.cy = p.y[i] - kin.lever_i * kin.ny;
+          r.cz = p.z[i] - kin.lever_i * kin.nz;
+          r.xi = p.x[i];
+          r.yi = p.y[i];
+          r.zi = p.z[i];
+          r.xj = p.x[j];
+          r.yj = p.y[j];
+          r.zj = p.z[j];
+          r.tiz = f.tiz;
+          r.tjz = f.tjz;
+          out.push_back(r);
+        }
+  }
+} // namespace torshear::dem

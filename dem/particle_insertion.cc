@@ -1,8 +1,10 @@
 #include "dem/particle_insertion.h"
 
 #include "dem/errors.h"
+#include "dem/particle_grading.h"
 #include "dem/particle_arrays.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
@@ -24,20 +26,50 @@ namespace torshear::dem
                         ParticleArrays &p)
   {
     std::uint64_t state = spec.seed;
-    const double cell = 2.0 * spec.radius_max;
+    // radii: from the grading (largest first, which packs best for random
+    // sequential addition) or uniform in [radius min, radius max]
+    std::vector<double> radii;
+    unsigned int n_wanted = spec.n_particles;
+    double r_max = spec.radius_max;
+    if (!spec.grading.empty())
+      {
+        const auto g =
+          parse_grading(spec.grading, "dem/particles/insertion/grading");
+        if (spec.target_void_ratio > 0.0)
+          {
+            const double r_region = spec.region == "cylinder" ?
+                                      spec.cylinder_radius :
+                                      0.5 * std::min(spec.box_max[0] - spec.box_min[0],
+                                                     spec.box_max[1] - spec.box_min[1]);
+            const double area = spec.region == "cylinder" ?
+                                  M_PI * r_region * r_region :
+                                  (spec.box_max[0] - spec.box_min[0]) *
+                                    (spec.box_max[1] - spec.box_min[1]);
+            n_wanted = count_for_void_ratio(
+              g, spec.target_void_ratio, area * spec.target_height,
+              "dem/particles/insertion/target void ratio");
+          }
+        for (const double d : draw_diameters(g, n_wanted, spec.seed))
+          radii.push_back(0.5 * d);
+        std::sort(radii.rbegin(), radii.rend());
+        r_max = radii.front();
+      }
+    const double cell = 2.0 * r_max;
     std::unordered_map<long long, std::vector<unsigned int>> bins;
     auto key = [&](long long ix, long long iy, long long iz) {
       return (ix * 1000003LL + iy) * 1000033LL + iz;
     };
     std::vector<double> xs, ys, zs, rs;
-    const unsigned long long max_attempts =
-      200ULL * spec.n_particles + 100000ULL;
+    const unsigned long long max_attempts = 200ULL * n_wanted + 100000ULL;
     unsigned long long attempts = 0;
-    while (xs.size() < spec.n_particles && attempts < max_attempts)
+    while (xs.size() < n_wanted && attempts < max_attempts)
       {
         ++attempts;
-        const double r = spec.radius_min +
-                         (spec.radius_max - spec.radius_min) * uniform01(state);
+        const double r =
+          radii.empty() ?
+            spec.radius_min +
+              (spec.radius_max - spec.radius_min) * uniform01(state) :
+            radii[xs.size()];
         double x, y, z;
         if (spec.region == "box")
           {
@@ -90,10 +122,10 @@ namespace torshear::dem
         zs.push_back(z);
         rs.push_back(r);
       }
-    if (xs.size() < spec.n_particles)
+    if (xs.size() < n_wanted)
       throw InputError(
         "'dem/particles/insertion/number of particles' = " +
-        std::to_string(spec.n_particles) +
+        std::to_string(n_wanted) +
         " [-] does not fit in the insertion region: only " +
         std::to_string(xs.size()) + " non-overlapping spheres were placed in " +
         std::to_string(attempts) +

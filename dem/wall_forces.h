@@ -35,7 +35,7 @@ namespace torshear::dem
     for (unsigned int i = 0; i < n; ++i)
       {
         const double ri = p.radius[i];
-        Kinematics kin;
+        Kinematics kin{};
         const bool near =
           wall.may_touch(p.x[i], p.y[i], p.z[i], ri);
         const double dist =

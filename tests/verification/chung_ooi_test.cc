@@ -313,8 +313,10 @@ TEST(ChungOoi, Test6ImpactWithInitialSpin)
           beta[k] = -vct / vct0;
           x[k] = 3.5 * mu * (1.0 + e) * vn / vct0;
           if (x[k] < 0.9)
-            EXPECT_TRUE(close(beta[k], -1.0 + x[k], 0.0, 0.02))
-              << m << " x " << x[k] << " beta " << beta[k];
+            {
+              EXPECT_TRUE(close(beta[k], -1.0 + x[k], 0.0, 0.02))
+                << m << " x " << x[k] << " beta " << beta[k];
+            }
         }
       const double limit = std::string(m) == "nylon" ? -0.115 : -0.34;
       std::cout << "test 6 " << m << ": beta(x=" << x[0] << ") = " << beta[0]

@@ -29,7 +29,9 @@ TEST(LabData, LoadsEveryRowAndSelects)
   ASSERT_EQ(ts.size(), 16u);
   EXPECT_DOUBLE_EQ(ts.front().gamma_percent, 0.00015);
   EXPECT_DOUBLE_EQ(ts.back().modulus_mpa, 53.92);
-  EXPECT_EQ(coupling::split_curves(coupling::select(all, {"TS1-100-01"})).size(), 5u);
+  coupling::LabSelection test_only;
+  test_only.test_id = "TS1-100-01";
+  EXPECT_EQ(coupling::split_curves(coupling::select(all, test_only)).size(), 5u);
 }
 
 TEST(LabData, KnownInconsistenciesAreFlaggedNotFixed)
@@ -66,8 +68,12 @@ TEST(CurveComparison, LogStrainInterpolationAndZeroResidualForSameCurve)
   EXPECT_EQ(bands.band_of(5e-2), 2u);
   const auto res = coupling::compare_curves(c, c, bands, {});
   for (const auto &b : res)
-    if (b.n_points > 0)
-      EXPECT_EQ(b.rms_modulus_ratio, 0.0);
+    {
+      if (b.n_points > 0)
+        {
+          EXPECT_EQ(b.rms_modulus_ratio, 0.0);
+        }
+    }
 }
 
 TEST(NoiseFloor, FrequencyAndReplicateSpreadArePositive)

@@ -3,4 +3,6 @@ torshear_add_gtest(dem_unit_tests unit
   time_step_test.cc
   neighbor_list_test.cc
   parameters_test.cc
+  particle_grading_test.cc
+  specimen_measurement_test.cc
 )

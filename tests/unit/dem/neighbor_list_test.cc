@@ -69,7 +69,9 @@ TEST(NeighborList, RowsAreSortedAndHalf)
       {
         EXPECT_GT(nl.partner[k], i);
         if (k + 1 < nl.first[i + 1])
-          EXPECT_LT(nl.partner[k], nl.partner[k + 1]);
+          {
+            EXPECT_LT(nl.partner[k], nl.partner[k + 1]);
+          }
       }
 }
 

@@ -1,0 +1,98 @@
+#ifndef TORSHEAR_DEM_SPECIMEN_MEASUREMENT_H
+#define TORSHEAR_DEM_SPECIMEN_MEASUREMENT_H
+
+#include "dem/contact_record.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace torshear::dem
+{
+  struct ParticleArrays;
+
+  /** @brief An axis-aligned measurement box [m]. */
+  struct MeasurementBox
+  {
+    std::array<double, 3> lo, hi;
+    bool contains(double x, double y, double z) const
+    {
+      return x >= lo[0] && x < hi[0] && y >= lo[1] && y < hi[1] &&
+             z >= lo[2] && z < hi[2];
+    }
+    double volume() const
+    {
+      return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    }
+  };
+
+  /** @brief The study's volumes: a vertical slice |y| < t/2 in n strips. */
+  std::vector<MeasurementBox> slice_strips(double radius, double thickness,
+                                           double z_min, double z_max,
+                                           unsigned int n_strips);
+
+  /**
+   * @brief Local stress by Love-Weber particle stresses with the porosity
+   * correction of the study (docs/theory/specimen.md, eqs. 4-5):
+   * sigma = (1/V) sum_{p in box} sum_{c of p} (x_c - x_p) (x) f_c,
+   * V = sum V_p / (1 - n), n the porosity of the box (centres inside).
+   * Tension positive. Row-major 3 x 3 [Pa].
+   */
+  std::array<double, 9> local_stress(const ParticleArrays &p,
+                                     const std::vector<ContactRecord> &contacts,
+                                     const MeasurementBox &box);
+
+  /** @brief Mean stress p = -tr(sigma)/3 (compression positive) [Pa]. */
+  double mean_stress(const std::array<double, 9> &sigma);
+
+  /** @brief Void ratio of the box from the particle centres inside [-]. */
+  double void_ratio(const ParticleArrays &p, const MeasurementBox &box);
+
+  /** @brief Coordination number 2 N_c / N over the particles [-]. */
+  double coordination_number(const std::vector<ContactRecord> &contacts,
+                             unsigned int n_particles);
+
+  /** @brief Mean twist of the particles of each horizontal strip. */
+  struct StripTwist
+  {
+    std::vector<double> z;      ///< mean height of the strip's particles [m]
+    std::vector<double> twist;  ///< mean rotation about the z axis [rad]
+    std::vector<unsigned int> n_particles;
+  };
+
+  /**
+   * @brief Twist of every particle from its reference position (by id),
+   * atan2 of the cross and dot products of the horizontal radius vectors,
+   * averaged per strip of [z_min, z_max]; particles closer than r_min to
+   * the axis are skipped (their angle is ill-defined).
+   */
+  StripTwist strip_twist(const ParticleArrays &p,
+                         const std::vector<double> &x_ref,
+                         const std::vector<double> &y_ref, double z_min,
+                         double z_max, unsigned int n_strips, double r_min);
+
+  /** @brief gamma(z) = r d theta / dz between strips (central) [-]. */
+  std::vector<double> shear_strain_profile(const StripTwist &t, double r);
+
+  /**
+   * @brief Torque about the z axis transmitted from a set of particles
+   * (the glued band) to the rest: sum over band/other contacts of the
+   * moment at the contact point of the force on the band particle, plus its
+   * axial contact torque [N m].
+   */
+  double band_torque(const std::vector<ContactRecord> &contacts,
+                     const std::function<bool(std::uint64_t)> &in_band);
+
+  /**
+   * @brief Cumulative torque through the horizontal plane z = z0: for each
+   * radius r_k, the moment about the axis of the forces of the contacts
+   * that cross the plane with contact point inside r_k (force on the upper
+   * particle from the lower) [N m].
+   */
+  std::vector<double> cumulative_torque(const std::vector<ContactRecord> &contacts,
+                                        double z0,
+                                        const std::vector<double> &radii);
+} // namespace torshear::dem
+
+#endif

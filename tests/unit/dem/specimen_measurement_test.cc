@@ -1,0 +1,95 @@
+// Specimen measurements on configurations with a known answer.
+#include "../../common/scenario.h"
+#include "dem/dem_solver.h"
+#include "dem/particle_insertion.h"
+#include "dem/specimen_measurement.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace torshear;
+
+// Simple cubic lattice, every neighbour overlapping by delta: each interior
+// particle carries 6 contacts of force F, so sigma = -F / d^2 I (tension
+// positive), with d the spacing; the box of the central 3 x 3 x 3 cells has
+// void ratio d^3 / (4/3 pi r^3) - 1.
+TEST(SpecimenMeasurement, HydrostaticLatticeStressVoidRatioCoordination)
+{
+  auto m = test_support::glass(0.2, 0.2);
+  auto prm = test_support::scenario(m);
+  const double r = 1.5e-3, delta = 2e-6, d = 2 * r - delta;
+  dem::ParticleArrays p;
+  unsigned int id = 0;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j)
+      for (int k = 0; k < 7; ++k)
+        p.add(id++, i * d, j * d, k * d, r, m.density, 0);
+  const dem::DemSolver s(prm, &p);
+  const auto contacts = s.contact_forces();
+  EXPECT_EQ(contacts.size(), 3u * 7 * 7 * 6);
+  EXPECT_NEAR(dem::coordination_number(contacts, 343), 2.0 * 882 / 343, 1e-12);
+  const double e_star = m.young_modulus / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
+  const double f = 4.0 / 3.0 * e_star * std::sqrt(r / 2) * std::pow(delta, 1.5);
+  const dem::MeasurementBox box{{{1.5 * d, 1.5 * d, 1.5 * d}},
+                                {{4.5 * d, 4.5 * d, 4.5 * d}}};
+  const auto sigma = dem::local_stress(s.particles(), contacts, box);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      EXPECT_NEAR(sigma[3 * a + b], a == b ? -f / (d * d) : 0.0,
+                  1e-9 * f / (d * d));
+  EXPECT_NEAR(dem::mean_stress(sigma), f / (d * d), 1e-9 * f / (d * d));
+  EXPECT_NEAR(dem::void_ratio(s.particles(), box),
+              d * d * d / (4.0 / 3.0 * M_PI * r * r * r) - 1.0, 1e-12);
+}
+
+// A packing rotated rigidly by theta(z) = k z: the mean twist of each strip
+// is k times the mean height of its particles, and gamma = r k.
+TEST(SpecimenMeasurement, RigidlyRotatedPackingGivesLinearTwist)
+{
+  dem::DemParameters::Insertion spec;
+  spec.n_particles = 600;
+  spec.radius_min = spec.radius_max = 1.5e-3;
+  spec.region = "cylinder";
+  spec.cylinder_radius = 0.025;
+  spec.cylinder_z_min = 0.0;
+  spec.cylinder_z_max = 0.1;
+  dem::ParticleArrays p;
+  dem::insert_particles(spec, 0, 2500.0, p);
+  std::vector<double> xr(p.x), yr(p.y);
+  const double k = 0.02; // [rad/m]
+  for (unsigned int i = 0; i < p.size(); ++i)
+    {
+      const double t = k * p.z[i], c = std::cos(t), s = std::sin(t);
+      const double x = p.x[i], y = p.y[i];
+      p.x[i] = c * x - s * y;
+      p.y[i] = s * x + c * y;
+    }
+  const auto tw = dem::strip_twist(p, xr, yr, 0.0, 0.1, 10, 1e-3);
+  for (unsigned int s = 0; s < 10; ++s)
+    {
+      ASSERT_GT(tw.n_particles[s], 10u);
+      EXPECT_NEAR(tw.twist[s], k * tw.z[s], 1e-14);
+    }
+  for (const double g : dem::shear_strain_profile(tw, 0.02))
+    EXPECT_NEAR(g, 0.02 * k, 1e-12);
+}
+
+// Band torque and cumulative torque through a plane, on contacts with a
+// known moment: (c x f)_z = 1 N m at r = 5 mm and 2 N m at r = 15 mm.
+TEST(SpecimenMeasurement, BandAndCumulativeTorqueSumMomentsAtContactPoints)
+{
+  std::vector<dem::ContactRecord> c(3);
+  // band particle 1 above (z = 0.09), soil particle 2 below: force on 1
+  c[0] = {1, 2, 0.0, 200.0, 0.0, 0.005, 0.0, 0.085, 0.005, 0.0, 0.09, 0.005, 0.0, 0.08, 0, 0};
+  // soil 3 below, band 4 above, recorded as (3, 4): force on 4 is -f
+  c[1] = {3, 4, 0.0, -2.0 / 0.015, 0.0, 0.015, 0.0, 0.085, 0.015, 0.0, 0.08, 0.015, 0.0, 0.09, 0, 0};
+  // two band particles: internal, does not count
+  c[2] = {1, 4, 5.0, 5.0, 0.0, 0.01, 0.0, 0.09, 0.005, 0.0, 0.09, 0.015, 0.0, 0.09, 0, 0};
+  const auto band = [](std::uint64_t id) { return id == 1 || id == 4; };
+  EXPECT_NEAR(dem::band_torque(c, band), 1.0 + 2.0, 1e-12);
+  const auto t = dem::cumulative_torque(c, 0.085, {0.01, 0.02, 0.025});
+  EXPECT_NEAR(t[0], 1.0, 1e-12);
+  EXPECT_NEAR(t[1], 3.0, 1e-12);
+  EXPECT_NEAR(t[2], 3.0, 1e-12);
+}
