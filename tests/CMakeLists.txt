@@ -1,6 +1,7 @@
 # Unit tests (label unit) and verification cases (label verification);
 # long runs carry the label slow and are not part of the default suite.
 include(GoogleTest)
+find_program(TORSHEAR_MPIEXEC NAMES mpirun mpiexec REQUIRED)
 
 function(torshear_add_gtest name label)
   add_executable(${name} ${ARGN})
@@ -63,3 +64,23 @@ add_test(NAME cli_curves_lab_example
     grep -q darendeli curves_out/fits.csv"
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/examples/lab_curves.prm)
 set_tests_properties(cli_curves_lab_example PROPERTIES LABELS verification)
+
+# torshear continuum end to end on 2 ranks, and a bad input (exit status 2,
+# message naming the entry, nothing written).
+add_test(NAME cli_continuum_small_np2
+  COMMAND bash -c "rm -rf continuum_small_output && \
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+    ${TORSHEAR_MPIEXEC} --oversubscribe -np 2 \"$0\" continuum \"$1\" && \
+    test -s continuum_small_output/summary.csv && \
+    test -s continuum_small_output/continuum.pvd && \
+    test -s continuum_small_output/height_profile_2.csv && \
+    test $(grep -c '^[12],' continuum_small_output/summary.csv) -eq 2"
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/continuum_small.prm)
+add_test(NAME cli_continuum_bad_input_exits_2
+  COMMAND bash -c "rm -rf continuum_bad_output_must_not_exist; \
+    \"$0\" continuum \"$1\" 2> err.txt; status=$?; cat err.txt; \
+    test $status -eq 2 && grep -q 'rigid band height' err.txt && \
+    test ! -e continuum_bad_output_must_not_exist"
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/continuum_bad_band.prm)
+set_tests_properties(cli_continuum_small_np2 PROPERTIES LABELS "verification;mpi" PROCESSORS 2)
+set_tests_properties(cli_continuum_bad_input_exits_2 PROPERTIES LABELS unit)

@@ -13,7 +13,6 @@ add_executable(continuum_verification_tests
 torshear_setup_target(continuum_verification_tests)
 target_link_libraries(continuum_verification_tests torshear_fem
   torshear_coupling torshear_dem GTest::gtest)
-find_program(TORSHEAR_MPIEXEC NAMES mpirun mpiexec)
 foreach(ranks 1 2)
   add_test(NAME continuum_torsion_np${ranks}
     COMMAND ${TORSHEAR_MPIEXEC} --oversubscribe -np ${ranks}
