@@ -14,22 +14,39 @@ namespace torshear::apps
 {
   int dem_command(const std::vector<std::string> &args)
   {
-    if (args.size() != 1)
-      throw InputError("usage: torshear dem CASE.prm");
+    const std::string usage =
+      "usage: torshear dem CASE.prm [--restart CHECKPOINT.h5]";
+    if (args.size() != 1 && !(args.size() == 3 && args[1] == "--restart"))
+      throw InputError(usage);
     dealii::ParameterHandler prm;
     const dem::DemParameters parameters = load_dem_parameters(args[0], prm);
 
     dem::DemSolver solver(parameters); // validates everything, writes nothing
+    const bool restart = args.size() == 3;
+    if (restart)
+      solver.load_checkpoint(args[2]);
     std::cout << solver.header();
+    if (restart)
+      std::cout << "restarted from " << args[2] << " at t = " << solver.time()
+                << " s (step " << solver.n_steps() << ")\n";
 
-    dem::DemOutput output(solver, parameters.output_directory);
+    dem::DemOutput output(solver, parameters.output_directory, restart);
     {
       std::ofstream used(output.directory() + "/parameters_used.prm");
       prm.print_parameters(used, dealii::ParameterHandler::PRM);
     }
-    output.write_row(solver);
+    if (!restart)
+      output.write_row(solver);
     const double end = parameters.end_time;
-    double next_output = parameters.output_interval;
+    // next output and checkpoint times: the first multiple after now
+    auto next_after = [&](const double interval) {
+      return interval > 0.0 ?
+               (std::floor(solver.time() / interval * (1.0 + 1e-12)) + 1.0) *
+                 interval :
+               1e300;
+    };
+    double next_output = next_after(parameters.output_interval);
+    double next_checkpoint = next_after(parameters.checkpoint_interval);
     const auto loop_start = std::chrono::steady_clock::now();
     while (solver.time() < end * (1.0 - 1.0e-12))
       {
@@ -38,6 +55,12 @@ namespace torshear::apps
           {
             output.write_row(solver);
             next_output += parameters.output_interval;
+          }
+        if (solver.time() >= next_checkpoint * (1.0 - 1.0e-12))
+          {
+            output.flush(); // rows up to the checkpoint survive a kill
+            solver.save_checkpoint(output.directory() + "/checkpoint.h5");
+            next_checkpoint += parameters.checkpoint_interval;
           }
         output.progress(solver, "dem", end, parameters.progress_interval,
                         std::cout);

@@ -15,6 +15,7 @@ add_library(torshear_dem
   particle_grading.cc
   specimen_measurement.cc
   dem_solver.cc
+  dem_checkpoint.cc
   dem_output.cc
 )
 torshear_setup_target(torshear_dem)

@@ -4,13 +4,69 @@
 #include "dem/errors.h"
 #include "dem/particle_io.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
 #include <filesystem>
 #include <iomanip>
 
 namespace torshear::dem
 {
-  DemOutput::DemOutput(const DemSolver &solver, const std::string &directory)
+  namespace internal
+  {
+    /** Keeps comment/header lines and data rows with time <= t_end. */
+    void truncate_series(const std::string &file, const double t_end)
+    {
+      std::ifstream in(file);
+      std::vector<std::string> keep;
+      std::string line;
+      bool header = false;
+      long n_commas = 0;
+      while (std::getline(in, line))
+        {
+          if (line.empty() || line[0] == '#' || !header)
+            {
+              if (!line.empty() && line[0] != '#')
+                {
+                  header = true;
+                  n_commas = std::count(line.begin(), line.end(), ',');
+                }
+              keep.push_back(line);
+              continue;
+            }
+          // a row cut by a kill has fewer fields: drop it with the rows
+          // written after the checkpoint
+          if (std::count(line.begin(), line.end(), ',') == n_commas &&
+              std::strtod(line.c_str(), nullptr) <= t_end * (1.0 + 1e-12))
+            keep.push_back(line);
+        }
+      in.close();
+      std::ofstream out(file, std::ios::trunc);
+      for (const auto &l : keep)
+        out << l << '\n';
+    }
+
+    void open_series(std::ofstream &f, const std::string &file,
+                     const std::string &header, const bool restart,
+                     const double t)
+    {
+      if (restart && std::filesystem::exists(file))
+        {
+          truncate_series(file, t);
+          f.open(file, std::ios::app);
+        }
+      else
+        {
+          f.open(file);
+          f << header;
+        }
+      f.precision(12);
+    }
+  } // namespace internal
+
+  DemOutput::DemOutput(const DemSolver &solver, const std::string &directory,
+                       const bool restart)
     : directory_(directory)
   {
     std::error_code ec;
@@ -18,23 +74,23 @@ namespace torshear::dem
     if (ec)
       throw InputError("cannot create the output directory '" + directory_ +
                        "': " + ec.message());
-    energies_.open(directory_ + "/energies.csv");
-    energies_ << "# time [s], kinetic_translational [J], kinetic_rotational "
-                 "[J], elastic [J], gravitational [J], dissipated [J], total "
-                 "[J], contacts [-]\n"
-              << "time,kinetic_translational,kinetic_rotational,elastic,"
-                 "gravitational,dissipated,total,contacts\n";
-    energies_.precision(12);
+    internal::open_series(
+      energies_, directory_ + "/energies.csv",
+      "# time [s], kinetic_translational [J], kinetic_rotational [J], elastic "
+      "[J], gravitational [J], dissipated [J], total [J], contacts [-]\n"
+      "time,kinetic_translational,kinetic_rotational,elastic,gravitational,"
+      "dissipated,total,contacts\n",
+      restart, solver.time());
     for (const auto id : solver.parameters().tracked_ids)
       {
-        tracked_.push_back(std::make_unique<std::ofstream>(
-          directory_ + "/particle_" + std::to_string(id) + ".csv"));
-        auto &f = *tracked_.back();
-        f << "# particle " << id
-          << "; time [s], x,y,z [m], vx,vy,vz [m/s], wx,wy,wz [rad/s], "
-             "fx,fy,fz [N]\n"
-          << "time,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n";
-        f.precision(12);
+        tracked_.push_back(std::make_unique<std::ofstream>());
+        internal::open_series(
+          *tracked_.back(),
+          directory_ + "/particle_" + std::to_string(id) + ".csv",
+          "# particle " + std::to_string(id) +
+            "; time [s], x,y,z [m], vx,vy,vz [m/s], wx,wy,wz [rad/s], "
+            "fx,fy,fz [N]\ntime,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz\n",
+          restart, solver.time());
       }
     start_ = last_print_ = std::chrono::steady_clock::now();
     start_step_ = solver.n_steps();
@@ -58,6 +114,13 @@ namespace torshear::dem
                      << ',' << p.wz[i] << ',' << p.fx[i] << ',' << p.fy[i]
                      << ',' << p.fz[i] << '\n';
       }
+  }
+
+  void DemOutput::flush()
+  {
+    energies_.flush();
+    for (auto &f : tracked_)
+      f->flush();
   }
 
   void DemOutput::write_final(const DemSolver &solver) const

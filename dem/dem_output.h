@@ -19,11 +19,19 @@ namespace torshear::dem
   class DemOutput
   {
   public:
-    /** @brief Creates the directory and opens the time series files. */
-    DemOutput(const DemSolver &solver, const std::string &directory);
+    /**
+     * @brief Creates the directory and opens the time series files. On a
+     * restart the existing series are kept up to the solver's time (rows
+     * written after the checkpoint are dropped) and appended to.
+     */
+    DemOutput(const DemSolver &solver, const std::string &directory,
+              bool restart = false);
 
     /** @brief Appends one row to every time series. */
     void write_row(const DemSolver &solver);
+
+    /** @brief Flushes the time series (before every checkpoint). */
+    void flush();
 
     /** @brief Writes the final state CSV (temporary name, renamed). */
     void write_final(const DemSolver &solver) const;

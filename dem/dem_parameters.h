@@ -95,6 +95,7 @@ namespace torshear::dem
     double output_interval = 1.0e-3;    ///< [s]
     std::vector<std::uint64_t> tracked_ids;
     double progress_interval = 2.0;     ///< wall-clock seconds [s]
+    double checkpoint_interval = 0.0;   ///< simulated time, 0: none [s]
 
     /** Directory of the .prm file; relative paths are resolved from it. */
     std::string input_directory = ".";

@@ -112,6 +112,22 @@ namespace torshear::dem
      */
     std::vector<ContactRecord> contact_forces() const;
 
+    /**
+     * @brief Writes the complete state (particles, forces, contact list and
+     * history, wall histories and positions, motion references, time) to an
+     * HDF5 file, via a temporary name renamed at the end, so that a crash
+     * never leaves a corrupt checkpoint (docs/theory/checkpoint.md).
+     */
+    void save_checkpoint(const std::string &file_name) const;
+
+    /**
+     * @brief Restores a state written by save_checkpoint() into a solver
+     * built from the same .prm; the continuation is bitwise identical to an
+     * uninterrupted run. InputError if the file is missing or does not
+     * match the run (materials, walls, groups, time step).
+     */
+    void load_checkpoint(const std::string &file_name);
+
     /** @brief Forces a neighbour list rebuild (and re-sort) now. */
     void rebuild_neighbors();
 

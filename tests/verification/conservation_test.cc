@@ -3,11 +3,13 @@
 #include "../common/case_loader.h"
 #include "../common/scenario.h"
 #include "dem/dem_solver.h"
+#include "dem/errors.h"
 #include "dem/particle_insertion.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace torshear;
 using test_support::close;
@@ -208,4 +210,48 @@ TEST(Determinism, SameInputGivesBitwiseIdenticalResults)
   };
   EXPECT_EQ(run(1), run(1));
   EXPECT_EQ(run(2), run(2));
+}
+
+// Checkpoint after 1500 of 3000 steps of a frictional, damped settling run
+// (with neighbour-list rebuilds and wall contacts), restore into a fresh
+// solver and continue: bitwise identical to the uninterrupted run.
+TEST(Checkpoint, RestartIsBitwiseIdentical)
+{
+  auto prm = test_support::load_case("examples/settling_column_g1.prm");
+  prm.insertion.n_particles = 300;
+  prm.insertion.cylinder_z_max = 0.04;
+  prm.n_threads = 1;
+  prm.law.tangential = "mindlin";
+  prm.materials[0].friction = 0.3;
+  prm.insertion.velocity = {{0.0, 0.0, -1.0}}; // rebuilds and impacts
+  const std::string file =
+    (std::filesystem::temp_directory_path() / "torshear_checkpoint_test.h5")
+      .string();
+  dem::DemSolver a(prm);
+  a.run_steps(1500);
+  a.save_checkpoint(file);
+  a.run_steps(1500);
+  dem::DemSolver b(prm);
+  b.load_checkpoint(file);
+  EXPECT_EQ(b.n_steps(), 1500u);
+  b.run_steps(1500);
+  EXPECT_GT(a.neighbors().n_builds, 1u);
+  EXPECT_EQ(a.time(), b.time());
+  for (std::uint64_t id = 0; id < a.particles().size(); ++id)
+    {
+      const unsigned int i = a.index_of(id), j = b.index_of(id);
+      ASSERT_EQ(a.particles().x[i], b.particles().x[j]) << "particle " << id;
+      ASSERT_EQ(a.particles().z[i], b.particles().z[j]);
+      ASSERT_EQ(a.particles().wy[i], b.particles().wy[j]);
+    }
+  EXPECT_EQ(a.energies().dissipated, b.energies().dissipated);
+  std::filesystem::remove(file);
+  // a checkpoint that does not match the run is refused
+  auto other = prm;
+  other.time_step = 0.5 * a.time_step();
+  dem::DemSolver c(other);
+  a.save_checkpoint(file);
+  EXPECT_THROW(c.load_checkpoint(file), InputError);
+  std::filesystem::remove(file);
+  EXPECT_THROW(c.load_checkpoint(file), InputError); // missing file
 }

@@ -1,0 +1,232 @@
+// Checkpoint and restart of DemSolver in HDF5 (docs/theory/checkpoint.md).
+#include "dem/dem_solver.h"
+#include "dem/errors.h"
+
+#include <deal.II/base/hdf5.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace torshear::dem
+{
+  namespace internal
+  {
+    template <class T>
+    std::vector<unsigned int> to_unsigned(const std::vector<T> &v)
+    {
+      return std::vector<unsigned int>(v.begin(), v.end());
+    }
+    template <class T>
+    void from_unsigned(const std::vector<unsigned int> &u, std::vector<T> &v)
+    {
+      v.assign(u.begin(), u.end());
+    }
+    const char *const double_fields[] = {
+      "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz",
+      "tx", "ty", "tz", "radius", "mass", "inertia", "inv_mass", "inv_inertia"};
+    const char *const double_units[] = {
+      "m", "m", "m", "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "N",
+      "N", "N", "N m", "N m", "N m", "m", "kg", "kg m^2", "1/kg", "1/(kg m^2)"};
+    std::vector<std::vector<double> *> double_arrays(ParticleArrays &p)
+    {
+      return {&p.x,  &p.y,  &p.z,  &p.vx, &p.vy,     &p.vz,      &p.wx,
+              &p.wy, &p.wz, &p.fx, &p.fy, &p.fz,     &p.tx,      &p.ty,
+              &p.tz, &p.radius, &p.mass, &p.inertia, &p.inv_mass, &p.inv_inertia};
+    }
+  } // namespace internal
+
+  void DemSolver::save_checkpoint(const std::string &file_name) const
+  {
+    using dealii::HDF5::File;
+    const std::string temporary = file_name + ".tmp";
+    {
+      File f(temporary, File::FileAccessMode::create);
+      f.set_attribute("format", std::string("torshear dem checkpoint 1"));
+      f.set_attribute("time", time_);
+      f.set_attribute("time_step", dt_);
+      f.set_attribute("n_steps", static_cast<unsigned int>(n_steps_));
+      f.set_attribute("dissipated", dissipated_);
+      f.set_attribute("elastic_energy", tally_.elastic_energy);
+      f.set_attribute("n_types", materials_.n_types());
+      f.set_attribute("n_walls", static_cast<unsigned int>(wall_histories_.size()));
+      f.set_attribute("n_groups", static_cast<unsigned int>(motion_groups_.size()));
+      f.set_attribute("n_builds", neighbors_.n_builds);
+
+      auto g = f.create_group("particles");
+      auto &p = const_cast<ParticleArrays &>(particles_);
+      const auto arrays = internal::double_arrays(p);
+      for (std::size_t k = 0; k < arrays.size(); ++k)
+        {
+          auto ds = g.create_dataset<double>(internal::double_fields[k],
+                                             {arrays[k]->size()});
+          ds.write(*arrays[k]);
+          ds.set_attribute("units", std::string(internal::double_units[k]));
+        }
+      g.write_dataset("id", internal::to_unsigned(p.id));
+      g.write_dataset("type", internal::to_unsigned(p.type));
+      g.write_dataset("group", internal::to_unsigned(p.group));
+
+      auto n = f.create_group("neighbors");
+      n.write_dataset("first", internal::to_unsigned(neighbors_.first));
+      if (!neighbors_.partner.empty())
+        {
+          n.write_dataset("partner", internal::to_unsigned(neighbors_.partner));
+          n.write_dataset("touching", internal::to_unsigned(neighbors_.touching));
+          n.write_dataset("spring_x", neighbors_.spring_x);
+          n.write_dataset("spring_y", neighbors_.spring_y);
+          n.write_dataset("spring_z", neighbors_.spring_z);
+          n.write_dataset("roll_x", neighbors_.roll_x);
+          n.write_dataset("roll_y", neighbors_.roll_y);
+          n.write_dataset("roll_z", neighbors_.roll_z);
+        }
+      n.write_dataset("x0", neighbors_.x0);
+      n.write_dataset("y0", neighbors_.y0);
+      n.write_dataset("z0", neighbors_.z0);
+
+      auto w = f.create_group("walls");
+      for (std::size_t k = 0; k < wall_histories_.size(); ++k)
+        {
+          const auto &h = wall_histories_[k];
+          auto wk = w.create_group("wall " + std::to_string(k));
+          wk.write_dataset("spring_x", h.spring_x);
+          wk.write_dataset("spring_y", h.spring_y);
+          wk.write_dataset("spring_z", h.spring_z);
+          wk.write_dataset("roll_x", h.roll_x);
+          wk.write_dataset("roll_y", h.roll_y);
+          wk.write_dataset("roll_z", h.roll_z);
+          wk.write_dataset("touching", internal::to_unsigned(h.touching));
+          if (k < planes_.size())
+            wk.write_dataset("point", std::vector<double>{planes_[k].px,
+                                                          planes_[k].py,
+                                                          planes_[k].pz});
+        }
+      auto m = f.create_group("motion");
+      for (std::size_t k = 0; k < motion_groups_.size(); ++k)
+        {
+          const auto &mg = motion_groups_[k];
+          auto gk = m.create_group("group " + std::to_string(k));
+          gk.write_dataset("member_ids", internal::to_unsigned(mg.member_ids));
+          gk.write_dataset("x_ref", mg.x_ref);
+          gk.write_dataset("y_ref", mg.y_ref);
+          gk.write_dataset("z_ref", mg.z_ref);
+        }
+    }
+    std::rename(temporary.c_str(), file_name.c_str());
+  }
+
+  void DemSolver::load_checkpoint(const std::string &file_name)
+  {
+    using dealii::HDF5::File;
+    if (!std::filesystem::exists(file_name))
+      throw InputError("checkpoint '" + file_name + "' does not exist.");
+    std::string mismatch;
+    {
+      File probe(file_name, File::FileAccessMode::open);
+      if (probe.get_attribute<std::string>("format") !=
+          "torshear dem checkpoint 1")
+        mismatch = "format";
+      else if (probe.get_attribute<unsigned int>("n_types") !=
+               materials_.n_types())
+        mismatch = "number of materials";
+      else if (probe.get_attribute<unsigned int>("n_walls") !=
+               wall_histories_.size())
+        mismatch = "number of walls";
+      else if (probe.get_attribute<unsigned int>("n_groups") !=
+               motion_groups_.size())
+        mismatch = "number of motion groups";
+      else if (probe.get_attribute<double>("time_step") != dt_)
+        mismatch = "time step";
+    } // closed before any exception leaves this function
+    if (!mismatch.empty())
+      throw InputError("checkpoint '" + file_name + "' does not match this " +
+                       ".prm (" + mismatch + ").");
+    File f(file_name, File::FileAccessMode::open);
+    time_ = f.get_attribute<double>("time");
+    n_steps_ = f.get_attribute<unsigned int>("n_steps");
+    dissipated_ = f.get_attribute<double>("dissipated");
+    tally_ = ContactTally();
+    tally_.elastic_energy = f.get_attribute<double>("elastic_energy");
+    neighbors_.n_builds = f.get_attribute<unsigned int>("n_builds");
+
+    auto g = f.open_group("particles");
+    const auto arrays = internal::double_arrays(particles_);
+    for (std::size_t k = 0; k < arrays.size(); ++k)
+      *arrays[k] =
+        g.open_dataset(internal::double_fields[k]).read<std::vector<double>>();
+    internal::from_unsigned(
+      g.open_dataset("id").read<std::vector<unsigned int>>(), particles_.id);
+    internal::from_unsigned(
+      g.open_dataset("type").read<std::vector<unsigned int>>(), particles_.type);
+    internal::from_unsigned(
+      g.open_dataset("group").read<std::vector<unsigned int>>(), particles_.group);
+    particles_.n_local = particles_.size();
+
+    auto n = f.open_group("neighbors");
+    internal::from_unsigned(
+      n.open_dataset("first").read<std::vector<unsigned int>>(), neighbors_.first);
+    if (neighbors_.first.back() > 0)
+      {
+        internal::from_unsigned(
+          n.open_dataset("partner").read<std::vector<unsigned int>>(),
+          neighbors_.partner);
+        internal::from_unsigned(
+          n.open_dataset("touching").read<std::vector<unsigned int>>(),
+          neighbors_.touching);
+        neighbors_.spring_x = n.open_dataset("spring_x").read<std::vector<double>>();
+        neighbors_.spring_y = n.open_dataset("spring_y").read<std::vector<double>>();
+        neighbors_.spring_z = n.open_dataset("spring_z").read<std::vector<double>>();
+        neighbors_.roll_x = n.open_dataset("roll_x").read<std::vector<double>>();
+        neighbors_.roll_y = n.open_dataset("roll_y").read<std::vector<double>>();
+        neighbors_.roll_z = n.open_dataset("roll_z").read<std::vector<double>>();
+      }
+    else
+      neighbors_.partner.clear();
+    neighbors_.x0 = n.open_dataset("x0").read<std::vector<double>>();
+    neighbors_.y0 = n.open_dataset("y0").read<std::vector<double>>();
+    neighbors_.z0 = n.open_dataset("z0").read<std::vector<double>>();
+
+    auto w = f.open_group("walls");
+    for (std::size_t k = 0; k < wall_histories_.size(); ++k)
+      {
+        auto &h = wall_histories_[k];
+        auto wk = w.open_group("wall " + std::to_string(k));
+        h.spring_x = wk.open_dataset("spring_x").read<std::vector<double>>();
+        h.spring_y = wk.open_dataset("spring_y").read<std::vector<double>>();
+        h.spring_z = wk.open_dataset("spring_z").read<std::vector<double>>();
+        h.roll_x = wk.open_dataset("roll_x").read<std::vector<double>>();
+        h.roll_y = wk.open_dataset("roll_y").read<std::vector<double>>();
+        h.roll_z = wk.open_dataset("roll_z").read<std::vector<double>>();
+        internal::from_unsigned(
+          wk.open_dataset("touching").read<std::vector<unsigned int>>(), h.touching);
+        if (k < planes_.size())
+          {
+            const auto pt = wk.open_dataset("point").read<std::vector<double>>();
+            planes_[k].px = pt[0];
+            planes_[k].py = pt[1];
+            planes_[k].pz = pt[2];
+          }
+      }
+    auto m = f.open_group("motion");
+    for (std::size_t k = 0; k < motion_groups_.size(); ++k)
+      {
+        auto &mg = motion_groups_[k];
+        auto gk = m.open_group("group " + std::to_string(k));
+        internal::from_unsigned(
+          gk.open_dataset("member_ids").read<std::vector<unsigned int>>(),
+          mg.member_ids);
+        mg.x_ref = gk.open_dataset("x_ref").read<std::vector<double>>();
+        mg.y_ref = gk.open_dataset("y_ref").read<std::vector<double>>();
+        mg.z_ref = gk.open_dataset("z_ref").read<std::vector<double>>();
+      }
+    std::uint64_t max_id = 0;
+    for (const auto id : particles_.id)
+      max_id = std::max(max_id, id);
+    index_of_id_.assign(max_id + 1, 0);
+    for (unsigned int i = 0; i < particles_.size(); ++i)
+      index_of_id_[particles_.id[i]] = i;
+    max_radius_ = *std::max_element(particles_.radius.begin(),
+                                    particles_.radius.end());
+  }
+} // namespace torshear::dem
