@@ -2,6 +2,7 @@
 #include "apps/commands.h"
 #include "dem/dem_output.h"
 #include "dem/dem_parameters.h"
+#include "dem/dem_snapshot.h"
 #include "dem/dem_solver.h"
 #include "dem/errors.h"
 
@@ -47,6 +48,10 @@ namespace torshear::apps
     };
     double next_output = next_after(parameters.output_interval);
     double next_checkpoint = next_after(parameters.checkpoint_interval);
+    double next_snapshot = next_after(parameters.snapshot_interval);
+    dem::DemSnapshot snapshots(output.directory());
+    if (parameters.snapshot_interval > 0.0 && !restart)
+      snapshots.write(solver);
     const auto loop_start = std::chrono::steady_clock::now();
     while (solver.time() < end * (1.0 - 1.0e-12))
       {
@@ -55,6 +60,11 @@ namespace torshear::apps
           {
             output.write_row(solver);
             next_output += parameters.output_interval;
+          }
+        if (solver.time() >= next_snapshot * (1.0 - 1.0e-12))
+          {
+            snapshots.write(solver);
+            next_snapshot += parameters.snapshot_interval;
           }
         if (solver.time() >= next_checkpoint * (1.0 - 1.0e-12))
           {

@@ -17,5 +17,6 @@ add_library(torshear_dem
   dem_solver.cc
   dem_checkpoint.cc
   dem_output.cc
+  dem_snapshot.cc
 )
 torshear_setup_target(torshear_dem)

@@ -256,6 +256,10 @@ namespace torshear::dem
                         "series are written [-].");
       prm.declare_entry("progress interval", "2", Double(0.0, 1.0e6),
                         "Wall-clock time between progress lines [s].");
+      prm.declare_entry("snapshot interval", "0", Double(0.0, 1.0e6),
+                        "Simulated time between HDF5 snapshots of particles "
+                        "and contact network, indexed by snapshots.xmf "
+                        "(ParaView); 0: none [s]. Range [0, 1e6].");
       prm.declare_entry("checkpoint interval", "0", Double(0.0, 1.0e6),
                         "Simulated time between checkpoints written to "
                         "checkpoint.h5 in the output directory (temporary "
@@ -415,6 +419,7 @@ namespace torshear::dem
           static_cast<std::uint64_t>(dealii::Utilities::string_to_int(s)));
       progress_interval = prm.get_double("progress interval");
       checkpoint_interval = prm.get_double("checkpoint interval");
+      snapshot_interval = prm.get_double("snapshot interval");
       prm.leave_subsection();
     }
     prm.leave_subsection();

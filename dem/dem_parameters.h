@@ -96,6 +96,7 @@ namespace torshear::dem
     std::vector<std::uint64_t> tracked_ids;
     double progress_interval = 2.0;     ///< wall-clock seconds [s]
     double checkpoint_interval = 0.0;   ///< simulated time, 0: none [s]
+    double snapshot_interval = 0.0;     ///< HDF5 + XDMF, 0: none [s]
 
     /** Directory of the .prm file; relative paths are resolved from it. */
     std::string input_directory = ".";

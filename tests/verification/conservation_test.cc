@@ -2,14 +2,18 @@
 // (docs/verification/dem_core.md).
 #include "../common/case_loader.h"
 #include "../common/scenario.h"
+#include "dem/dem_snapshot.h"
 #include "dem/dem_solver.h"
 #include "dem/errors.h"
 #include "dem/particle_insertion.h"
+
+#include <deal.II/base/hdf5.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 using namespace torshear;
 using test_support::close;
@@ -254,4 +258,35 @@ TEST(Checkpoint, RestartIsBitwiseIdentical)
   EXPECT_THROW(c.load_checkpoint(file), InputError);
   std::filesystem::remove(file);
   EXPECT_THROW(c.load_checkpoint(file), InputError); // missing file
+}
+
+// Snapshots: the HDF5 file holds the particle fields (sorted by id) with
+// units, the contact network, and the XDMF index names every snapshot.
+TEST(Snapshot, HdfFieldsAndXdmfIndexAreWritten)
+{
+  auto prm = test_support::load_case("examples/settling_column_g1.prm");
+  prm.insertion.n_particles = 200;
+  prm.insertion.cylinder_z_max = 0.03;
+  dem::DemSolver s(prm);
+  s.run_steps(3000);
+  const auto dir = std::filesystem::temp_directory_path() / "torshear_snapshot_test";
+  std::filesystem::create_directories(dir);
+  dem::DemSnapshot snap(dir.string());
+  snap.write(s);
+  snap.write(s);
+  dealii::HDF5::File f((dir / "snapshot_00001.h5").string(),
+                       dealii::HDF5::File::FileAccessMode::open);
+  auto g = f.open_group("particles");
+  const auto pos = g.open_dataset("position").read<std::vector<double>>();
+  ASSERT_EQ(pos.size(), 3u * 200);
+  EXPECT_EQ(pos[3 * 7 + 2], s.particles().z[s.index_of(7)]);
+  EXPECT_EQ(g.open_dataset("position").get_attribute<std::string>("units"), "m");
+  EXPECT_EQ(f.get_attribute<double>("time"), s.time());
+  std::ifstream xmf(dir / "snapshots.xmf");
+  const std::string text((std::istreambuf_iterator<char>(xmf)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("snapshot_00000.h5:/particles/position"), std::string::npos);
+  EXPECT_NE(text.find("snapshot_00001.h5:/particles/position"), std::string::npos);
+  EXPECT_EQ(std::filesystem::exists(dir / "snapshot_00001.h5.tmp"), false);
+  std::filesystem::remove_all(dir);
 }
