@@ -111,6 +111,7 @@ namespace torshear::dem
           gk.write_dataset("x_ref", mg.x_ref);
           gk.write_dataset("y_ref", mg.y_ref);
           gk.write_dataset("z_ref", mg.z_ref);
+          gk.write_dataset("body_state", mg.body_state());
         }
     }
     std::rename(temporary.c_str(), file_name.c_str());
@@ -219,6 +220,8 @@ namespace torshear::dem
         mg.x_ref = gk.open_dataset("x_ref").read<std::vector<double>>();
         mg.y_ref = gk.open_dataset("y_ref").read<std::vector<double>>();
         mg.z_ref = gk.open_dataset("z_ref").read<std::vector<double>>();
+        mg.set_body_state(
+          gk.open_dataset("body_state").read<std::vector<double>>());
       }
     std::uint64_t max_id = 0;
     for (const auto id : particles_.id)

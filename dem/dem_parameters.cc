@@ -218,10 +218,36 @@ namespace torshear::dem
         {
           prm.enter_subsection("group " + std::to_string(k));
           prm.declare_entry("kind", "fixed",
-                            Selection("fixed|velocity|rotation"),
-                            "Prescribed motion [-]: fixed, velocity "
-                            "(constant), rotation (about a vertical axis, "
-                            "theta = amplitude sin(2 pi f t) + rate t).");
+                            Selection("fixed|velocity|rotation|rigid_body|"
+                                      "tethered"),
+                            "Group motion [-]: fixed, velocity (constant), "
+                            "rotation (about a vertical axis, theta = "
+                            "amplitude sin(2 pi f t) + rate t), rigid_body "
+                            "(one body: vertical translation and rotation "
+                            "about the axis, free or prescribed, under an "
+                            "axial load), tethered (integrated, spring to the "
+                            "initial position plus an inward radial force).");
+          prm.declare_entry("translation free", "true", Bool(),
+                            "rigid_body: vertical translation free [-].");
+          prm.declare_entry("rotation free", "false", Bool(),
+                            "rigid_body: rotation about the axis free under "
+                            "'applied torque'; else theta(t) as for "
+                            "rotation [-].");
+          prm.declare_entry("applied force", "0", Double(-1e9, 1e9),
+                            "rigid_body: axial force on the body, negative "
+                            "downwards [N].");
+          prm.declare_entry("applied torque", "0", Double(-1e9, 1e9),
+                            "rigid_body: torque about the axis [N m].");
+          prm.declare_entry("body mass", "0", Double(0.0, 1e9),
+                            "rigid_body: mass [kg]; 0: sum of the members.");
+          prm.declare_entry("body inertia", "0", Double(0.0, 1e9),
+                            "rigid_body: moment of inertia about the axis "
+                            "[kg m^2]; 0: from the members.");
+          prm.declare_entry("tether stiffness", "100", Double(0.0, 1e12),
+                            "tethered: spring k of F = -k (x - x0) [N/m].");
+          prm.declare_entry("radial force", "0", Double(0.0, 1e9),
+                            "tethered: inward force on each member, e.g. "
+                            "confining pressure x tributary area [N].");
           prm.declare_entry("id min", "0", Integer(0),
                             "Members: global ids in [id min, id max] [-].");
           prm.declare_entry("id max", "0", Integer(0),
@@ -385,9 +411,19 @@ namespace torshear::dem
           prm.enter_subsection("group " + std::to_string(k));
           MotionSpec s;
           const std::string kind = prm.get("kind");
-          s.motion.kind = kind == "fixed"    ? MotionGroup::Kind::fixed :
-                          kind == "velocity" ? MotionGroup::Kind::velocity :
-                                               MotionGroup::Kind::rotation;
+          s.motion.kind = kind == "fixed"      ? MotionGroup::Kind::fixed :
+                          kind == "velocity"   ? MotionGroup::Kind::velocity :
+                          kind == "rotation"   ? MotionGroup::Kind::rotation :
+                          kind == "rigid_body" ? MotionGroup::Kind::rigid_body :
+                                                 MotionGroup::Kind::tethered;
+          s.motion.translation_free = prm.get_bool("translation free");
+          s.motion.rotation_free = prm.get_bool("rotation free");
+          s.motion.applied_force = prm.get_double("applied force");
+          s.motion.applied_torque = prm.get_double("applied torque");
+          s.motion.body_mass = prm.get_double("body mass");
+          s.motion.body_inertia = prm.get_double("body inertia");
+          s.motion.tether_stiffness = prm.get_double("tether stiffness");
+          s.motion.radial_force = prm.get_double("radial force");
           s.id_min = static_cast<std::uint64_t>(prm.get_integer("id min"));
           s.id_max = static_cast<std::uint64_t>(prm.get_integer("id max"));
           s.z_min = prm.get_double("z min");

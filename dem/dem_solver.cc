@@ -161,10 +161,15 @@ namespace torshear::dem
     for (auto &h : wall_histories_)
       h.resize(particles_.size());
     neighbors_.skin = parameters_.skin;
-    for (const auto &g : motion_groups_)
+    prescribed_.assign(motion_groups_.size() + 1, 0);
+    for (std::size_t k = 0; k < motion_groups_.size(); ++k)
+      prescribed_[k + 1] = motion_groups_[k].integrated() ? 0 : 1;
+    for (auto &g : motion_groups_)
       g.impose(particles_, index_of_id_, 0.0, 0.0);
     rebuild_neighbors();
     compute_forces();
+    for (auto &g : motion_groups_)
+      g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_, false);
   }
 
   void DemSolver::setup_time_step()
@@ -281,6 +286,8 @@ namespace torshear::dem
         finite = finite && std::isfinite(particles_.fx[i] + particles_.fy[i] +
                                          particles_.fz[i]);
       }
+    for (const auto &g : motion_groups_)
+      g.add_forces(particles_, index_of_id_);
     if (!finite)
       throw PhysicsError("non-finite force at step " +
                          std::to_string(n_steps_) + " (t = " +
@@ -297,17 +304,19 @@ namespace torshear::dem
 
   void DemSolver::step()
   {
-    VelocityVerlet::first_half(particles_, dt_, n_threads_);
+    VelocityVerlet::first_half(particles_, dt_, n_threads_, prescribed_);
     for (auto &w : planes_)
       w.move(dt_);
     time_ += dt_;
     ++n_steps_;
-    for (const auto &g : motion_groups_)
+    for (auto &g : motion_groups_)
       g.impose(particles_, index_of_id_, time_, dt_);
     if (neighbors_.needs_rebuild(particles_))
       rebuild_neighbors();
     compute_forces();
-    VelocityVerlet::second_half(particles_, dt_, n_threads_);
+    for (auto &g : motion_groups_)
+      g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_);
+    VelocityVerlet::second_half(particles_, dt_, n_threads_, prescribed_);
     dissipated_ += tally_.dissipated_energy;
   }
 

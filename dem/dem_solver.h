@@ -84,6 +84,10 @@ namespace torshear::dem
     const NeighborList &neighbors() const { return neighbors_; }
     const DemParameters &parameters() const { return parameters_; }
     const std::vector<WallPlane> &planes() const { return planes_; }
+    const std::vector<MotionGroup> &motion_groups() const
+    {
+      return motion_groups_;
+    }
 
     /** @brief Local index of a global id. */
     unsigned int index_of(const std::uint64_t id) const
@@ -148,6 +152,7 @@ namespace torshear::dem
     std::vector<WallHistory> wall_histories_; ///< planes, then cylinders
     std::vector<std::array<double, 3>> plane_forces_;
     std::vector<MotionGroup> motion_groups_;
+    std::vector<std::uint8_t> prescribed_; ///< per group index: not integrated
     std::vector<unsigned int> index_of_id_;
     ContactTally tally_;
     std::vector<std::string> warnings_;

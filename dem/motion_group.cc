@@ -36,10 +36,106 @@ namespace torshear::dem
         }
   }
 
+  void MotionGroup::finish_step(const ParticleArrays &p,
+                                const std::vector<unsigned int> &index_of_id,
+                                const double gravity_z, const double dt,
+                                const bool kick)
+  {
+    if (kind != Kind::rigid_body)
+      return;
+    double mass = body_mass, inertia = body_inertia, fz = 0.0, tz = 0.0;
+    const bool sum_mass = body_mass <= 0.0, sum_inertia = body_inertia <= 0.0;
+    for (std::size_t m = 0; m < member_ids.size(); ++m)
+      {
+        const unsigned int i = index_of_id[member_ids[m]];
+        const double rx = p.x[i] - axis_x, ry = p.y[i] - axis_y;
+        if (sum_mass)
+          mass += p.mass[i];
+        if (sum_inertia)
+          inertia += p.mass[i] * (rx * rx + ry * ry) + p.inertia[i];
+        fz += p.fz[i]; // contact forces and the members' weight
+        tz += rx * p.fy[i] - ry * p.fx[i] + p.tz[i];
+      }
+    if (!sum_mass)
+      fz += (body_mass - [&]() {
+               double s = 0.0;
+               for (const auto id : member_ids)
+                 s += p.mass[index_of_id[id]];
+               return s;
+             }()) * gravity_z;
+    // eq. (7): resultants including the applied load and torque
+    body_force = fz + applied_force;
+    body_torque = tz + applied_torque;
+    if (kick && translation_free)
+      z_velocity += 0.5 * dt * body_force / mass;
+    if (kick && rotation_free)
+      body_rate += 0.5 * dt * body_torque / inertia;
+    last_body_mass_ = mass;
+    last_body_inertia_ = inertia;
+  }
+
+  void MotionGroup::add_forces(ParticleArrays &p,
+                               const std::vector<unsigned int> &index_of_id) const
+  {
+    if (kind != Kind::tethered)
+      return;
+    for (std::size_t m = 0; m < member_ids.size(); ++m)
+      {
+        const unsigned int i = index_of_id[member_ids[m]];
+        const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
+        const double h = std::hypot(hx, hy);
+        // eq. (9): tether spring and inward radial force
+        p.fx[i] += -tether_stiffness * (p.x[i] - x_ref[m]) -
+                   (h > 0.0 ? radial_force * hx / h : 0.0);
+        p.fy[i] += -tether_stiffness * (p.y[i] - y_ref[m]) -
+                   (h > 0.0 ? radial_force * hy / h : 0.0);
+        p.fz[i] += -tether_stiffness * (p.z[i] - z_ref[m]);
+      }
+  }
+
   void MotionGroup::impose(ParticleArrays &p,
                            const std::vector<unsigned int> &index_of_id,
-                           const double time, const double dt) const
+                           const double time, const double dt)
   {
+    if (kind == Kind::tethered)
+      return;
+    if (kind == Kind::rigid_body)
+      {
+        // eq. (6): first half kick (from finish_step of the last step) done;
+        // drift of the body, then the members follow rigidly
+        if (translation_free)
+          {
+            if (last_body_mass_ > 0.0)
+              z_velocity += 0.5 * dt * body_force / last_body_mass_;
+            z_offset += dt * z_velocity;
+          }
+        if (rotation_free)
+          {
+            if (last_body_inertia_ > 0.0)
+              body_rate += 0.5 * dt * body_torque / last_body_inertia_;
+            body_angle += dt * body_rate;
+          }
+        else
+          {
+            body_angle = angle(time);
+            body_rate = angle_rate(time);
+          }
+        const double c = std::cos(body_angle), s = std::sin(body_angle);
+        for (std::size_t m = 0; m < member_ids.size(); ++m)
+          {
+            const unsigned int i = index_of_id[member_ids[m]];
+            const double dx = x_ref[m] - axis_x, dy = y_ref[m] - axis_y;
+            p.x[i] = axis_x + c * dx - s * dy;
+            p.y[i] = axis_y + s * dx + c * dy;
+            p.z[i] = z_ref[m] + z_offset;
+            p.vx[i] = -body_rate * (p.y[i] - axis_y);
+            p.vy[i] = body_rate * (p.x[i] - axis_x);
+            p.vz[i] = z_velocity;
+            p.wx[i] = p.wy[i] = 0.0;
+            p.wz[i] = body_rate;
+          }
+        return;
+      }
     const double theta = angle(time);
     const double rate = angle_rate(time);
     const double c = std::cos(theta), s = std::sin(theta);

@@ -16,11 +16,14 @@ namespace torshear::dem
    */
   struct MotionGroup
   {
+  public:
     enum class Kind
     {
       fixed,
       velocity,
-      rotation
+      rotation,
+      rigid_body, ///< one body: vertical translation, rotation about the axis
+      tethered    ///< integrated; spring to x_ref plus a constant force
     };
     Kind kind = Kind::fixed;
     double vx = 0.0, vy = 0.0, vz = 0.0;   ///< velocity [m/s]
@@ -28,6 +31,55 @@ namespace torshear::dem
     double amplitude = 0.0;                ///< theta_0 [rad]
     double frequency = 0.0;                ///< f [Hz]
     double angular_rate = 0.0;             ///< omega_0 [rad/s]
+
+    // rigid_body: body state and loads (eqs. 6-8 of the theory page)
+    bool translation_free = true;          ///< vertical translation free
+    bool rotation_free = false;            ///< else theta(t) as 'rotation'
+    double applied_force = 0.0;            ///< axial load F_z on the body [N]
+    double applied_torque = 0.0;           ///< T_z about the axis [N m]
+    double body_mass = 0.0;                ///< 0: sum of member masses [kg]
+    double body_inertia = 0.0;             ///< 0: sum m r^2 + I_p [kg m^2]
+    double z_offset = 0.0, z_velocity = 0.0;   ///< [m], [m/s]
+    double body_angle = 0.0, body_rate = 0.0;  ///< [rad], [rad/s]
+    double body_force = 0.0, body_torque = 0.0; ///< last resultant [N], [N m]
+
+    // tethered: F = -k (x - x_ref) + f_radial (x_ref,h - axis)/|...|
+    double tether_stiffness = 100.0;       ///< k [N/m]
+    double radial_force = 0.0;             ///< inward (> 0) force [N]
+
+    /** @brief rigid_body state for checkpoints (8 values). */
+    std::vector<double> body_state() const
+    {
+      return {z_offset,    z_velocity,      body_angle,       body_rate,
+              body_force,  body_torque,     last_body_mass_,  last_body_inertia_};
+    }
+    void set_body_state(const std::vector<double> &s)
+    {
+      z_offset = s[0];
+      z_velocity = s[1];
+      body_angle = s[2];
+      body_rate = s[3];
+      body_force = s[4];
+      body_torque = s[5];
+      last_body_mass_ = s[6];
+      last_body_inertia_ = s[7];
+    }
+
+    /** @brief True if the members are integrated by velocity Verlet. */
+    bool integrated() const { return kind == Kind::tethered; }
+
+    /**
+     * @brief rigid_body: resultant axial force and torque on the members
+     * from the last force evaluation (plus loads and gravity), then the
+     * second half kick of the body. Call after the forces.
+     */
+    void finish_step(const ParticleArrays &p,
+                     const std::vector<unsigned int> &index_of_id,
+                     double gravity_z, double dt, bool kick = true);
+
+    /** @brief tethered: adds the tether and radial forces to the members. */
+    void add_forces(ParticleArrays &p,
+                    const std::vector<unsigned int> &index_of_id) const;
 
     /// reference positions of the members at t = 0, by global id [m]
     std::vector<std::uint64_t> member_ids;
@@ -50,7 +102,10 @@ namespace torshear::dem
      * @param[in] index_of_id current local index of every global id
      */
     void impose(ParticleArrays &p, const std::vector<unsigned int> &index_of_id,
-                double time, double dt) const;
+                double time, double dt);
+
+  private:
+    double last_body_mass_ = 0.0, last_body_inertia_ = 0.0;
   };
 } // namespace torshear::dem
 

@@ -8,14 +8,14 @@ namespace torshear::dem
   {
     /** eqs. (1), (2), (4): half kick of the free particles; eq. (3) if drift. */
     void kick(ParticleArrays &p, const double dt, const unsigned int n_threads,
-              const bool drift)
+              const std::vector<std::uint8_t> &prescribed, const bool drift)
     {
       const unsigned int n = p.n_local;
       const double h = 0.5 * dt;
 #pragma omp parallel for num_threads(n_threads) schedule(static)
       for (unsigned int i = 0; i < n; ++i)
         {
-          if (p.group[i] != 0)
+          if (prescribed[p.group[i]])
             continue;
           const double inv_m = p.inv_mass[i];
           const double inv_i = p.inv_inertia[i];
@@ -36,14 +36,16 @@ namespace torshear::dem
   } // namespace internal
 
   void VelocityVerlet::first_half(ParticleArrays &p, const double dt,
-                                  const unsigned int n_threads)
+                                  const unsigned int n_threads,
+                                  const std::vector<std::uint8_t> &prescribed)
   {
-    internal::kick(p, dt, n_threads, true);
+    internal::kick(p, dt, n_threads, prescribed, true);
   }
 
   void VelocityVerlet::second_half(ParticleArrays &p, const double dt,
-                                   const unsigned int n_threads)
+                                   const unsigned int n_threads,
+                                   const std::vector<std::uint8_t> &prescribed)
   {
-    internal::kick(p, dt, n_threads, false);
+    internal::kick(p, dt, n_threads, prescribed, false);
   }
 } // namespace torshear::dem

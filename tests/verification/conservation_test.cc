@@ -290,3 +290,73 @@ TEST(Snapshot, HdfFieldsAndXdmfIndexAreWritten)
   EXPECT_EQ(std::filesystem::exists(dir / "snapshot_00001.h5.tmp"), false);
   std::filesystem::remove_all(dir);
 }
+
+namespace
+{
+  /** Four spheres far apart forming one group of the given kind. */
+  dem::DemSolver group_of_four(dem::MotionGroup motion, const bool gravity)
+  {
+    auto prm = test_support::scenario(test_support::glass(0.2, 0.2));
+    if (gravity)
+      prm.gravity = {{0.0, 0.0, -9.81}};
+    dem::DemParameters::MotionSpec spec;
+    spec.motion = motion;
+    spec.id_min = 0;
+    spec.id_max = 3;
+    prm.motion_groups = {spec};
+    dem::ParticleArrays p;
+    const double xy[4][2] = {{0.02, 0.0}, {0.0, 0.02}, {-0.02, 0.0}, {0.0, -0.01}};
+    for (unsigned int k = 0; k < 4; ++k)
+      p.add(k, xy[k][0], xy[k][1], 0.1, 1.5e-3, 2500.0, 0);
+    return dem::DemSolver(prm, &p);
+  }
+} // namespace
+
+// A rigid body under gravity and an axial load: z(t) = (g + F/M) t^2 / 2,
+// exact for velocity Verlet (constant force) up to round-off; with a free
+// rotation under a torque: theta = T t^2 / (2 I), I = sum m r^2 + I_p.
+TEST(RigidBody, TranslatesAndRotatesUnderConstantLoads)
+{
+  dem::MotionGroup m;
+  m.kind = dem::MotionGroup::Kind::rigid_body;
+  m.translation_free = true;
+  m.rotation_free = true;
+  m.applied_force = -0.01;
+  m.applied_torque = 2e-5;
+  dem::DemSolver s = group_of_four(m, true);
+  s.run_steps(20000);
+  const auto &p = s.particles();
+  double mass = 0, inertia = 0;
+  for (unsigned int i = 0; i < 4; ++i)
+    {
+      mass += p.mass[i];
+      inertia += p.mass[i] * (p.x[i] * p.x[i] + p.y[i] * p.y[i]) + p.inertia[i];
+    }
+  const double t = s.time();
+  const double dz = 0.5 * (-9.81 + m.applied_force / mass) * t * t;
+  const auto state = s.motion_groups()[0].body_state();
+  EXPECT_NEAR(state[0], dz, 1e-9 * std::abs(dz));
+  EXPECT_NEAR(state[2], 0.5 * m.applied_torque / inertia * t * t,
+              1e-9 * 0.5 * m.applied_torque / inertia * t * t);
+  // the members follow the body
+  EXPECT_NEAR(p.z[s.index_of(0)], 0.1 + dz, 1e-12);
+  EXPECT_NEAR(std::atan2(p.y[s.index_of(0)], p.x[s.index_of(0)]), state[2], 1e-12);
+}
+
+// A tethered particle released from rest under an inward force f oscillates
+// about x0 - f/k: the largest inward displacement is 2 f/k at t = pi/omega.
+TEST(Tethers, SpringAndRadialForceGiveTheHarmonicResponse)
+{
+  dem::MotionGroup m;
+  m.kind = dem::MotionGroup::Kind::tethered;
+  m.tether_stiffness = 100.0;
+  m.radial_force = 1e-3;
+  dem::DemSolver s = group_of_four(m, false);
+  const unsigned int i0 = s.index_of(0);
+  const double mass = s.particles().mass[i0];
+  const double half_period = M_PI * std::sqrt(mass / m.tether_stiffness);
+  s.run_steps(static_cast<unsigned long>(std::round(half_period / s.time_step())));
+  const double x = s.particles().x[s.index_of(0)];
+  EXPECT_NEAR(0.02 - x, 2.0 * m.radial_force / m.tether_stiffness,
+              1e-3 * 2.0 * m.radial_force / m.tether_stiffness);
+}
