@@ -29,6 +29,15 @@ namespace torshear::dem
     const char *const double_units[] = {
       "m", "m", "m", "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "N",
       "N", "N", "N m", "N m", "N m", "m", "kg", "kg m^2", "1/kg", "1/(kg m^2)"};
+    /** History arrays of a contact list or wall, by dataset name. */
+    template <class H>
+    std::vector<std::pair<const char *, std::vector<double> *>> history(H &h)
+    {
+      return {{"spring_x", &h.spring_x}, {"spring_y", &h.spring_y},
+              {"spring_z", &h.spring_z}, {"roll_x", &h.roll_x},
+              {"roll_y", &h.roll_y},     {"roll_z", &h.roll_z}};
+    }
+
     std::vector<std::vector<double> *> double_arrays(ParticleArrays &p)
     {
       return {&p.x,  &p.y,  &p.z,  &p.vx, &p.vy,     &p.vz,      &p.wx,
@@ -74,12 +83,9 @@ namespace torshear::dem
         {
           n.write_dataset("partner", internal::to_unsigned(neighbors_.partner));
           n.write_dataset("touching", internal::to_unsigned(neighbors_.touching));
-          n.write_dataset("spring_x", neighbors_.spring_x);
-          n.write_dataset("spring_y", neighbors_.spring_y);
-          n.write_dataset("spring_z", neighbors_.spring_z);
-          n.write_dataset("roll_x", neighbors_.roll_x);
-          n.write_dataset("roll_y", neighbors_.roll_y);
-          n.write_dataset("roll_z", neighbors_.roll_z);
+          for (const auto &[name, v] :
+               internal::history(const_cast<NeighborList &>(neighbors_)))
+            n.write_dataset(name, *v);
         }
       n.write_dataset("x0", neighbors_.x0);
       n.write_dataset("y0", neighbors_.y0);
@@ -88,14 +94,10 @@ namespace torshear::dem
       auto w = f.create_group("walls");
       for (std::size_t k = 0; k < wall_histories_.size(); ++k)
         {
-          const auto &h = wall_histories_[k];
+          auto &h = const_cast<WallHistory &>(wall_histories_[k]);
           auto wk = w.create_group("wall " + std::to_string(k));
-          wk.write_dataset("spring_x", h.spring_x);
-          wk.write_dataset("spring_y", h.spring_y);
-          wk.write_dataset("spring_z", h.spring_z);
-          wk.write_dataset("roll_x", h.roll_x);
-          wk.write_dataset("roll_y", h.roll_y);
-          wk.write_dataset("roll_z", h.roll_z);
+          for (const auto &[name, v] : internal::history(h))
+            wk.write_dataset(name, *v);
           wk.write_dataset("touching", internal::to_unsigned(h.touching));
           if (k < planes_.size())
             wk.write_dataset("point", std::vector<double>{planes_[k].px,
@@ -175,12 +177,8 @@ namespace torshear::dem
         internal::from_unsigned(
           n.open_dataset("touching").read<std::vector<unsigned int>>(),
           neighbors_.touching);
-        neighbors_.spring_x = n.open_dataset("spring_x").read<std::vector<double>>();
-        neighbors_.spring_y = n.open_dataset("spring_y").read<std::vector<double>>();
-        neighbors_.spring_z = n.open_dataset("spring_z").read<std::vector<double>>();
-        neighbors_.roll_x = n.open_dataset("roll_x").read<std::vector<double>>();
-        neighbors_.roll_y = n.open_dataset("roll_y").read<std::vector<double>>();
-        neighbors_.roll_z = n.open_dataset("roll_z").read<std::vector<double>>();
+        for (const auto &[name, v] : internal::history(neighbors_))
+          *v = n.open_dataset(name).read<std::vector<double>>();
       }
     else
       neighbors_.partner.clear();
@@ -193,12 +191,8 @@ namespace torshear::dem
       {
         auto &h = wall_histories_[k];
         auto wk = w.open_group("wall " + std::to_string(k));
-        h.spring_x = wk.open_dataset("spring_x").read<std::vector<double>>();
-        h.spring_y = wk.open_dataset("spring_y").read<std::vector<double>>();
-        h.spring_z = wk.open_dataset("spring_z").read<std::vector<double>>();
-        h.roll_x = wk.open_dataset("roll_x").read<std::vector<double>>();
-        h.roll_y = wk.open_dataset("roll_y").read<std::vector<double>>();
-        h.roll_z = wk.open_dataset("roll_z").read<std::vector<double>>();
+        for (const auto &[name, v] : internal::history(h))
+          *v = wk.open_dataset(name).read<std::vector<double>>();
         internal::from_unsigned(
           wk.open_dataset("touching").read<std::vector<unsigned int>>(), h.touching);
         if (k < planes_.size())
@@ -223,13 +217,6 @@ namespace torshear::dem
         mg.set_body_state(
           gk.open_dataset("body_state").read<std::vector<double>>());
       }
-    std::uint64_t max_id = 0;
-    for (const auto id : particles_.id)
-      max_id = std::max(max_id, id);
-    index_of_id_.assign(max_id + 1, 0);
-    for (unsigned int i = 0; i < particles_.size(); ++i)
-      index_of_id_[particles_.id[i]] = i;
-    max_radius_ = *std::max_element(particles_.radius.begin(),
-                                    particles_.radius.end());
+    index_particles();
   }
 } // namespace torshear::dem

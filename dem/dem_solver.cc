@@ -119,14 +119,7 @@ namespace torshear::dem
           "dem/output/tracked particles", std::to_string(id), "-",
           "[0, " + std::to_string(particles_.size() - 1) + "]"));
 
-    max_radius_ = *std::max_element(particles_.radius.begin(),
-                                    particles_.radius.end());
-    std::uint64_t max_id = 0;
-    for (const auto id : particles_.id)
-      max_id = std::max(max_id, id);
-    index_of_id_.assign(max_id + 1, 0);
-    for (unsigned int i = 0; i < particles_.size(); ++i)
-      index_of_id_[particles_.id[i]] = i;
+    index_particles();
 
     for (unsigned int k = 0; k < parameters_.motion_groups.size(); ++k)
       {
@@ -170,6 +163,18 @@ namespace torshear::dem
     compute_forces();
     for (auto &g : motion_groups_)
       g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_, false);
+  }
+
+  void DemSolver::index_particles()
+  {
+    max_radius_ = *std::max_element(particles_.radius.begin(),
+                                    particles_.radius.end());
+    std::uint64_t max_id = 0;
+    for (const auto id : particles_.id)
+      max_id = std::max(max_id, id);
+    index_of_id_.assign(max_id + 1, 0);
+    for (unsigned int i = 0; i < particles_.size(); ++i)
+      index_of_id_[particles_.id[i]] = i;
   }
 
   void DemSolver::setup_time_step()

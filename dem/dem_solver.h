@@ -138,6 +138,8 @@ namespace torshear::dem
   private:
     void compute_forces();
     void setup_time_step();
+    /** Rebuilds index_of_id_ and max_radius_ from the particle arrays. */
+    void index_particles();
 
     DemParameters parameters_;
     MaterialTable materials_;
