@@ -30,8 +30,8 @@ endforeach()
 # and no output written.
 add_test(NAME cli_bad_input_exits_2_and_writes_nothing
   COMMAND bash -c "cd \"$0\" && rm -rf bad_friction_output_must_not_exist; \
-    \"$1\" dem \"$2\" 2> err.txt; status=$?; cat err.txt; \
-    test $status -eq 2 && grep -q friction err.txt && \
+    \"$1\" dem \"$2\" 2> err_cli_bad_input_exits_2_and_writes_nothing.txt; status=$?; cat err_cli_bad_input_exits_2_and_writes_nothing.txt; \
+    test $status -eq 2 && grep -q friction err_cli_bad_input_exits_2_and_writes_nothing.txt && \
     test ! -e bad_friction_output_must_not_exist"
     ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:torshear>
     ${PROJECT_SOURCE_DIR}/tests/data/bad_friction.prm)
@@ -46,9 +46,9 @@ add_test(NAME cli_loops_masing_record
     $<TARGET_FILE:torshear>
     ${PROJECT_SOURCE_DIR}/examples/curves_data/masing_loops_1e-2pc.csv)
 add_test(NAME cli_loops_bad_record_exits_2
-  COMMAND bash -c "printf 'time,gamma,tau\\n0,0,0\\n1,1,1\\n2,nan,0\\n' > short.csv; \
-    out=$(\"$0\" loops short.csv 2> err.txt); status=$?; cat err.txt; \
-    test $status -eq 2 && test -z \"$out\" && grep -q 'short.csv:4' err.txt"
+  COMMAND bash -c "printf 'time,gamma,tau\\n0,0,0\\n1,1,1\\n2,nan,0\\n' > short_cli_loops_bad_record_exits_2.csv; \
+    out=$(\"$0\" loops short_cli_loops_bad_record_exits_2.csv 2> err_cli_loops_bad_record_exits_2.txt); status=$?; cat err_cli_loops_bad_record_exits_2.txt; \
+    test $status -eq 2 && test -z \"$out\" && grep -q 'short_cli_loops_bad_record_exits_2.csv:4' err_cli_loops_bad_record_exits_2.txt"
     $<TARGET_FILE:torshear>)
 set_tests_properties(cli_loops_masing_record cli_loops_bad_record_exits_2
   PROPERTIES LABELS unit)
@@ -78,8 +78,8 @@ add_test(NAME cli_continuum_small_np2
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/continuum_small.prm)
 add_test(NAME cli_continuum_bad_input_exits_2
   COMMAND bash -c "rm -rf continuum_bad_output_must_not_exist; \
-    \"$0\" continuum \"$1\" 2> err.txt; status=$?; cat err.txt; \
-    test $status -eq 2 && grep -q 'rigid band height' err.txt && \
+    \"$0\" continuum \"$1\" 2> err_cli_continuum_bad_input_exits_2.txt; status=$?; cat err_cli_continuum_bad_input_exits_2.txt; \
+    test $status -eq 2 && grep -q 'rigid band height' err_cli_continuum_bad_input_exits_2.txt && \
     test ! -e continuum_bad_output_must_not_exist"
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/continuum_bad_band.prm)
 set_tests_properties(cli_continuum_small_np2 PROPERTIES LABELS "verification;mpi" PROCESSORS 2)
