@@ -171,6 +171,9 @@ namespace torshear::dem
                 p.wz[i] = rate;
                 break;
               }
+            case Kind::rigid_body:
+            case Kind::tethered:
+              break; // handled above
           }
       }
   }
