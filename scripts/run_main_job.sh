@@ -3,7 +3,8 @@
 # runs the DEM showcase: G1-size glass beads settling in the 50 mm cylinder
 # of the reference study (examples/settling_column_g1.prm), then plots it.
 # Output: output/settling_column_g1/ (energies.csv, final_state.csv,
-# particle_*.csv, parameters_used.prm, energies.png, final_state.png).
+# particle_*.csv, parameters_used.prm, snapshot_*.h5 + snapshots.xmf,
+# energies.png, final_state.png).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
