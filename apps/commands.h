@@ -13,6 +13,7 @@ namespace torshear::apps
   int loops_command(const std::vector<std::string> &args);
   int curves_command(const std::vector<std::string> &args);
   int continuum_command(const std::vector<std::string> &args);
+  int measure_command(const std::vector<std::string> &args);
 
   /** @brief Directory part of a path ("." if none). */
   std::string directory_of(const std::string &path);

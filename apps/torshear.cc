@@ -23,7 +23,9 @@ namespace
            "  curves CASE.prm         lab curves, model fits, noise floor, "
            "tables and plots\n"
            "  continuum CASE.prm      deal.II torsion reference of the "
-           "specimen\n";
+           "specimen\n"
+           "  measure CASE.prm [N]   stress and void ratio profile of the "
+           "case's particles\n";
   }
 } // namespace
 
@@ -51,6 +53,8 @@ int main(int argc, char **argv)
         return torshear::apps::curves_command(args);
       if (command == "continuum")
         return torshear::apps::continuum_command(args);
+      if (command == "measure")
+        return torshear::apps::measure_command(args);
       if (command == "-h" || command == "--help" || command == "help")
         {
           usage(std::cout);

@@ -25,11 +25,32 @@ namespace torshear::dem
                                      const std::vector<ContactRecord> &c,
                                      const MeasurementBox &box)
   {
+    return local_stress(
+      p, c,
+      [&](double x, double y, double z) { return box.contains(x, y, z); },
+      box.volume());
+  }
+
+  double overburden(const ParticleArrays &p, const double z, const double area,
+                    const double gravity)
+  {
+    double m = 0.0;
+    for (unsigned int i = 0; i < p.n_local; ++i)
+      if (p.z[i] > z)
+        m += p.mass[i];
+    return gravity * m / area;
+  }
+
+  std::array<double, 9>
+  local_stress(const ParticleArrays &p, const std::vector<ContactRecord> &c,
+               const std::function<bool(double, double, double)> &contains,
+               const double region_volume)
+  {
     std::unordered_map<std::uint64_t, bool> inside;
     double solid = 0.0;
     for (unsigned int i = 0; i < p.n_local; ++i)
       {
-        const bool in = box.contains(p.x[i], p.y[i], p.z[i]);
+        const bool in = contains(p.x[i], p.y[i], p.z[i]);
         inside[p.id[i]] = in;
         if (in)
           solid += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
@@ -52,7 +73,7 @@ namespace torshear::dem
           add(k.cx - k.xj, k.cy - k.yj, k.cz - k.zj, -k.fx, -k.fy, -k.fz);
       }
     // eq. (5): V = sum V_p / (1 - n), n = 1 - sum V_p / V_box
-    const double porosity = 1.0 - solid / box.volume();
+    const double porosity = 1.0 - solid / region_volume;
     const double volume = solid / (1.0 - porosity);
     // eq. (4): compressive contact forces give negative (tension-positive)
     // stress: the force on p points towards its centre, opposite to the arm

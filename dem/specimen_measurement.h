@@ -43,6 +43,23 @@ namespace torshear::dem
                                      const std::vector<ContactRecord> &contacts,
                                      const MeasurementBox &box);
 
+  /**
+   * @brief The same for any region: `contains` selects particles by their
+   * centre, `region_volume` is the region's volume [m^3].
+   */
+  std::array<double, 9>
+  local_stress(const ParticleArrays &p, const std::vector<ContactRecord> &contacts,
+               const std::function<bool(double, double, double)> &contains,
+               double region_volume);
+
+  /**
+   * @brief Overburden of the particles centred above z over the area A:
+   * sigma_v(z) = g / A sum_{z_p > z} m_p [Pa] (the geostatic line of a
+   * column with frictionless walls).
+   */
+  double overburden(const ParticleArrays &p, double z, double area,
+                    double gravity);
+
   /** @brief Mean stress p = -tr(sigma)/3 (compression positive) [Pa]. */
   double mean_stress(const std::array<double, 9> &sigma);
 
