@@ -18,49 +18,17 @@
 using namespace torshear;
 using test_support::close;
 
-namespace
-{
-  /** 10 x 10 x 10 lattice of 1.5 mm spheres, 10 um overlaps, six walls. */
-  dem::DemSolver dense_elastic_box(const unsigned int n_threads)
-  {
-    auto m = test_support::glass(1.0, 0.0);
-    auto prm = test_support::scenario(m);
-    prm.law.tangential = "none";
-    prm.n_threads = n_threads;
-    // The pre-compressed lattice breathes coherently against the walls;
-    // Verlet's O(dt^2) energy error peaks (measured, no secular drift) at
-    // 3.7e-4 (0.1 x Rayleigh), 2.3e-4 (0.05), 5.8e-5 (0.025).
-    prm.time_step_fraction = 0.025;
-    const double r = 1.5e-3, spacing = 2.0 * r - 1.0e-5;
-    const double lo = -1.0e-5, hi = 9.0 * spacing + 2.0 * r + 1.0e-5;
-    test_support::add_plane(prm, lo, 0, 0, 1, 0, 0);
-    test_support::add_plane(prm, hi, 0, 0, -1, 0, 0);
-    test_support::add_plane(prm, 0, lo, 0, 0, 1, 0);
-    test_support::add_plane(prm, 0, hi, 0, 0, -1, 0);
-    test_support::add_plane(prm, 0, 0, lo, 0, 0, 1);
-    test_support::add_plane(prm, 0, 0, hi, 0, 0, -1);
-    dem::ParticleArrays p;
-    std::uint64_t state = 7;
-    for (unsigned int k = 0; k < 1000; ++k)
-      {
-        const unsigned int ix = k % 10, iy = (k / 10) % 10, iz = k / 100;
-        p.add(k, r + ix * spacing, r + iy * spacing, r + iz * spacing, r,
-              m.density, 0);
-        p.vx[k] = 0.05 * (2.0 * dem::uniform01(state) - 1.0);
-        p.vy[k] = 0.05 * (2.0 * dem::uniform01(state) - 1.0);
-        p.vz[k] = 0.05 * (2.0 * dem::uniform01(state) - 1.0);
-      }
-    return dem::DemSolver(prm, &p);
-  }
-} // namespace
-
 // Restitution 1, no friction: Hertz forces are conservative and velocity
 // Verlet is symplectic, so the total energy only oscillates at O(dt^2).
 // Criterion of the issue: relative drift < 1e-4 over 1e5 steps; checked as
 // the largest deviation from the initial energy, sampled every 1000 steps.
+// Case: examples/verification/energy_box.prm. The pre-compressed lattice
+// breathes coherently against the walls; Verlet's O(dt^2) energy error peaks
+// (measured, no secular drift) at 3.7e-4 (0.1 x Rayleigh), 2.3e-4 (0.05),
+// 5.8e-5 (0.025, the case's time step).
 TEST(Conservation, EnergyOfDenseElasticBoxDriftsLessThan1e4)
 {
-  dem::DemSolver s = dense_elastic_box(0);
+  dem::DemSolver s(test_support::load_case("examples/verification/energy_box.prm"));
   const double e0 = s.energies().total();
   ASSERT_GT(s.energies().elastic, 0.1 * e0); // dense: many loaded contacts
   double worst = 0.0;
@@ -79,25 +47,9 @@ TEST(Conservation, EnergyOfDenseElasticBoxDriftsLessThan1e4)
 // round-off (criterion 1e-10 relative to sum |L_i|).
 TEST(Conservation, AngularMomentumInFreeCollisions)
 {
-  auto m = test_support::glass(0.5, 0.5);
-  auto prm = test_support::scenario(m);
-  prm.insertion.n_particles = 60;
-  prm.insertion.radius_min = 1.0e-3;
-  prm.insertion.radius_max = 2.0e-3;
-  prm.insertion.box_min = {{-0.01, -0.01, -0.01}};
-  prm.insertion.box_max = {{0.01, 0.01, 0.01}};
-  dem::ParticleArrays p;
-  dem::insert_particles(prm.insertion, 0, m.density, p);
-  std::uint64_t state = 3;
-  for (unsigned int i = 0; i < p.size(); ++i)
-    {
-      p.vx[i] = -20.0 * p.x[i] + 0.1 * dem::uniform01(state);
-      p.vy[i] = -20.0 * p.y[i] + 0.1 * dem::uniform01(state);
-      p.vz[i] = -20.0 * p.z[i];
-      p.wx[i] = 50.0 * (dem::uniform01(state) - 0.5);
-      p.wz[i] = 50.0 * (dem::uniform01(state) - 0.5);
-    }
-  dem::DemSolver s(prm, &p);
+  // Case: examples/verification/angular_momentum.prm
+  dem::DemSolver s(
+    test_support::load_case("examples/verification/angular_momentum.prm"));
   auto momentum = [&](double &scale) {
     const auto &q = s.particles();
     double l[3] = {0, 0, 0};
@@ -267,6 +219,7 @@ TEST(Snapshot, HdfFieldsAndXdmfIndexAreWritten)
   auto prm = test_support::load_case("examples/settling_column_g1.prm");
   prm.insertion.n_particles = 200;
   prm.insertion.cylinder_z_max = 0.03;
+  prm.n_threads = 1; // ctest runs tests side by side
   dem::DemSolver s(prm);
   s.run_steps(3000);
   const auto dir = std::filesystem::temp_directory_path() / "torshear_snapshot_test";
