@@ -14,6 +14,7 @@ add_library(torshear_dem
   particle_insertion.cc
   particle_grading.cc
   specimen_measurement.cc
+  specimen_geometry.cc
   dem_solver.cc
   dem_checkpoint.cc
   dem_output.cc
