@@ -5,6 +5,7 @@
 #include "dem/particle_arrays.h"
 #include "dem/walls/wall_history.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -28,10 +29,10 @@ namespace torshear::dem
     const unsigned int n = p.n_local;
     double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0, wfz = 0.0;
     double worst = 0.0;
-    unsigned int worst_i = 0;
     unsigned long long n_contacts = 0;
 #pragma omp parallel for num_threads(n_threads) schedule(static) \
-  reduction(+ : elastic, dissipated, wfx, wfy, wfz, n_contacts)
+  reduction(+ : elastic, dissipated, wfx, wfy, wfz, n_contacts) \
+  reduction(max : worst)
     for (unsigned int i = 0; i < n; ++i)
       {
         const double ri = p.radius[i];
@@ -98,17 +99,21 @@ namespace torshear::dem
         elastic += f.elastic_energy;
         dissipated += f.dissipated_energy;
         ++n_contacts;
-        const double ratio = kin.overlap / ri;
-        if (ratio > worst)
-          {
-#pragma omp critical(torshear_wall_worst)
-            if (ratio > worst)
-              {
-                worst = ratio;
-                worst_i = i;
-              }
-          }
+        worst = std::max(worst, kin.overlap / ri);
       }
+    // the offending particle is only needed when the guard trips (rare)
+    unsigned int worst_i = 0;
+    if (worst > 1.0)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          double ux, uy, uz;
+          const double dist = wall.distance(p.x[i], p.y[i], p.z[i], ux, uy, uz);
+          if ((p.radius[i] - dist) / p.radius[i] >= worst)
+            {
+              worst_i = i;
+              break;
+            }
+        }
     ContactTally t;
     t.elastic_energy = elastic;
     t.dissipated_energy = dissipated;
