@@ -8,6 +8,7 @@ add_executable(torshear
   curves_command.cc
   continuum_command.cc
   measure_command.cc
+  specimen_command.cc
 )
 torshear_setup_target(torshear)
 target_link_libraries(torshear torshear_coupling torshear_fem torshear_dem)

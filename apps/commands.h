@@ -14,6 +14,7 @@ namespace torshear::apps
   int curves_command(const std::vector<std::string> &args);
   int continuum_command(const std::vector<std::string> &args);
   int measure_command(const std::vector<std::string> &args);
+  int specimen_command(const std::vector<std::string> &args);
 
   /** @brief Directory part of a path ("." if none). */
   std::string directory_of(const std::string &path);

@@ -1,6 +1,7 @@
 // Shared by the subcommands: .prm file -> validated DEM parameters.
 #include "apps/commands.h"
 #include "coupling/curves_parameters.h"
+#include "dem/specimen_parameters.h"
 #include "fem/fem_parameters.h"
 
 namespace torshear::apps
@@ -14,6 +15,7 @@ namespace torshear::apps
   void declare_all_parameters(dealii::ParameterHandler &prm)
   {
     dem::DemParameters::declare(prm);
+    dem::SpecimenParameters::declare(prm);
     coupling::CurvesParameters::declare(prm);
     fem::FemParameters::declare(prm);
   }

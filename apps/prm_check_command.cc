@@ -4,6 +4,7 @@
 #include "coupling/curves_parameters.h"
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
+#include "dem/specimen_builder.h"
 #include "dem/errors.h"
 #include "fem/fem_parameters.h"
 
@@ -47,6 +48,17 @@ namespace torshear::apps
         s << "dem: " << solver.particles().n_local << " particles, time step "
           << solver.time_step() << " s";
         summary += s.str();
+      }
+    if (uses(text.str(), "specimen"))
+      {
+        dem::DemParameters p;
+        p.parse(prm);
+        p.input_directory = directory_of(args[0]);
+        p.validate();
+        dem::SpecimenParameters sp;
+        sp.parse(prm);
+        const dem::SpecimenBuilder builder(p, sp);
+        summary += std::string(summary.empty() ? "" : "; ") + "specimen: ok";
       }
     if (uses(text.str(), "curves"))
       {

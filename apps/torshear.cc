@@ -25,7 +25,10 @@ namespace
            "  continuum CASE.prm      deal.II torsion reference of the "
            "specimen\n"
            "  measure CASE.prm [N]   stress and void ratio profile of the "
-           "case's particles\n";
+           "case's particles\n"
+           "  specimen CASE.prm [--from-phase N | --resume]\n"
+           "                          build the torsional shear specimen "
+           "(phases 1-3)\n";
   }
 } // namespace
 
@@ -55,6 +58,8 @@ int main(int argc, char **argv)
         return torshear::apps::continuum_command(args);
       if (command == "measure")
         return torshear::apps::measure_command(args);
+      if (command == "specimen")
+        return torshear::apps::specimen_command(args);
       if (command == "-h" || command == "--help" || command == "help")
         {
           usage(std::cout);

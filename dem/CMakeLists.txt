@@ -15,9 +15,14 @@ add_library(torshear_dem
   particle_grading.cc
   specimen_measurement.cc
   specimen_geometry.cc
+  specimen_parameters.cc
+  specimen_builder.cc
+  specimen_state.cc
   dem_solver.cc
   dem_checkpoint.cc
   dem_output.cc
   dem_snapshot.cc
+  stepping_loop.cc
+  specimen_driver.cc
 )
 torshear_setup_target(torshear_dem)

@@ -44,7 +44,36 @@ namespace torshear::dem
               &p.wy, &p.wz, &p.fx, &p.fy, &p.fz,     &p.tx,      &p.ty,
               &p.tz, &p.radius, &p.mass, &p.inertia, &p.inv_mass, &p.inv_inertia};
     }
+
+    void read_particles(dealii::HDF5::File &f, ParticleArrays &p)
+    {
+      auto g = f.open_group("particles");
+      const auto arrays = double_arrays(p);
+      for (std::size_t k = 0; k < arrays.size(); ++k)
+        *arrays[k] =
+          g.open_dataset(double_fields[k]).read<std::vector<double>>();
+      from_unsigned(g.open_dataset("id").read<std::vector<unsigned int>>(),
+                    p.id);
+      from_unsigned(g.open_dataset("type").read<std::vector<unsigned int>>(),
+                    p.type);
+      from_unsigned(g.open_dataset("group").read<std::vector<unsigned int>>(),
+                    p.group);
+      p.n_local = p.size();
+    }
   } // namespace internal
+
+  void read_checkpoint_particles(const std::string &file_name,
+                                 ParticleArrays &p, double &time)
+  {
+    using dealii::HDF5::File;
+    if (!std::filesystem::exists(file_name))
+      throw InputError("checkpoint '" + file_name + "' does not exist.");
+    File f(file_name, File::FileAccessMode::open);
+    if (f.get_attribute<std::string>("format") != "torshear dem checkpoint 1")
+      throw InputError("'" + file_name + "' is not a torshear checkpoint.");
+    time = f.get_attribute<double>("time");
+    internal::read_particles(f, p);
+  }
 
   void DemSolver::save_checkpoint(const std::string &file_name) const
   {
@@ -153,18 +182,7 @@ namespace torshear::dem
     tally_.elastic_energy = f.get_attribute<double>("elastic_energy");
     neighbors_.n_builds = f.get_attribute<unsigned int>("n_builds");
 
-    auto g = f.open_group("particles");
-    const auto arrays = internal::double_arrays(particles_);
-    for (std::size_t k = 0; k < arrays.size(); ++k)
-      *arrays[k] =
-        g.open_dataset(internal::double_fields[k]).read<std::vector<double>>();
-    internal::from_unsigned(
-      g.open_dataset("id").read<std::vector<unsigned int>>(), particles_.id);
-    internal::from_unsigned(
-      g.open_dataset("type").read<std::vector<unsigned int>>(), particles_.type);
-    internal::from_unsigned(
-      g.open_dataset("group").read<std::vector<unsigned int>>(), particles_.group);
-    particles_.n_local = particles_.size();
+    internal::read_particles(f, particles_);
 
     auto n = f.open_group("neighbors");
     internal::from_unsigned(

@@ -248,6 +248,13 @@ namespace torshear::dem
           prm.declare_entry("radial force", "0", Double(0.0, 1e9),
                             "tethered: inward force on each member, e.g. "
                             "confining pressure x tributary area [N].");
+          prm.declare_entry("tether damping", "0", Double(0.0, 1e9),
+                            "tethered: drag c of F = -c v [N s/m]. Range "
+                            "[0, 1e9].");
+          prm.declare_entry("tether reference radius", "0", Double(0.0, 1e3),
+                            "tethered: > 0 moves each member's reference "
+                            "radially to this distance from the axis; 0: "
+                            "the initial position [m]. Range [0, 1e3].");
           prm.declare_entry("id min", "0", Integer(0),
                             "Members: global ids in [id min, id max] [-].");
           prm.declare_entry("id max", "0", Integer(0),
@@ -423,6 +430,9 @@ namespace torshear::dem
           s.motion.body_mass = prm.get_double("body mass");
           s.motion.body_inertia = prm.get_double("body inertia");
           s.motion.tether_stiffness = prm.get_double("tether stiffness");
+          s.motion.tether_damping = prm.get_double("tether damping");
+          s.motion.tether_reference_radius =
+            prm.get_double("tether reference radius");
           s.motion.radial_force = prm.get_double("radial force");
           s.id_min = static_cast<std::uint64_t>(prm.get_integer("id min"));
           s.id_max = static_cast<std::uint64_t>(prm.get_integer("id max"));

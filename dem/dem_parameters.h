@@ -87,6 +87,9 @@ namespace torshear::dem
       MotionGroup motion;
       std::uint64_t id_min = 0, id_max = 0;
       double z_min = -1.0e9, z_max = 1.0e9;
+      /// explicit members by global id (set by drivers, not by the .prm);
+      /// if not empty the id and z ranges are ignored
+      std::vector<std::uint64_t> member_ids;
     };
     std::vector<MotionSpec> motion_groups;
 

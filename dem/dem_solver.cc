@@ -121,27 +121,43 @@ namespace torshear::dem
 
     index_particles();
 
+    // groups: every particle free, then the selections in order (a later
+    // group takes a particle from an earlier one), then the members captured
+    std::fill(particles_.group.begin(), particles_.group.end(), 0);
     for (unsigned int k = 0; k < parameters_.motion_groups.size(); ++k)
       {
         const auto &spec = parameters_.motion_groups[k];
-        unsigned int n_members = 0;
+        const auto tag = static_cast<std::uint16_t>(k + 1);
+        if (!spec.member_ids.empty())
+          {
+            for (const auto id : spec.member_ids)
+              if (id < index_of_id_.size() &&
+                  particles_.id[index_of_id_[id]] == id)
+                particles_.group[index_of_id_[id]] = tag;
+              else
+                throw InputError("motion group " + std::to_string(k) +
+                                 " names particle " + std::to_string(id) +
+                                 ", which the run does not have.");
+            continue;
+          }
         for (unsigned int i = 0; i < particles_.size(); ++i)
           if (particles_.id[i] >= spec.id_min &&
               particles_.id[i] <= spec.id_max && particles_.z[i] >= spec.z_min &&
               particles_.z[i] <= spec.z_max)
-            {
-              particles_.group[i] = static_cast<std::uint16_t>(k + 1);
-              ++n_members;
-            }
-        if (n_members == 0)
+            particles_.group[i] = tag;
+      }
+    for (unsigned int k = 0; k < parameters_.motion_groups.size(); ++k)
+      {
+        const auto &spec = parameters_.motion_groups[k];
+        MotionGroup g = spec.motion;
+        g.capture(particles_, static_cast<std::uint16_t>(k + 1));
+        if (g.member_ids.empty())
           throw InputError("'dem/motion/group " + std::to_string(k) +
                            "' selects no particle (ids [" +
                            std::to_string(spec.id_min) + ", " +
                            std::to_string(spec.id_max) + "], z in [" +
                            std::to_string(spec.z_min) + ", " +
                            std::to_string(spec.z_max) + "] m).");
-        MotionGroup g = spec.motion;
-        g.capture(particles_, static_cast<std::uint16_t>(k + 1));
         motion_groups_.push_back(g);
       }
 
@@ -162,7 +178,8 @@ namespace torshear::dem
     rebuild_neighbors();
     compute_forces();
     for (auto &g : motion_groups_)
-      g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_, false);
+      g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_,
+                    time_, false);
   }
 
   void DemSolver::index_particles()
@@ -320,7 +337,8 @@ namespace torshear::dem
       rebuild_neighbors();
     compute_forces();
     for (auto &g : motion_groups_)
-      g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_);
+      g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_,
+                    time_);
     VelocityVerlet::second_half(particles_, dt_, n_threads_, prescribed_);
     dissipated_ += tally_.dissipated_energy;
   }

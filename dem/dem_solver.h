@@ -168,6 +168,14 @@ namespace torshear::dem
     double max_radius_ = 0.0;
     unsigned long n_steps_ = 0;
   };
+
+  /**
+   * @brief Reads only the particles (and the time [s]) of a checkpoint,
+   * e.g. the end state of the previous preparation phase. InputError if
+   * the file is missing or not a checkpoint.
+   */
+  void read_checkpoint_particles(const std::string &file_name,
+                                 ParticleArrays &p, double &time);
 } // namespace torshear::dem
 
 #endif

@@ -2,6 +2,7 @@
 
 #include "dem/particle_arrays.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace torshear::dem
@@ -30,8 +31,14 @@ namespace torshear::dem
       if (p.group[i] == group_index)
         {
           member_ids.push_back(p.id[i]);
-          x_ref.push_back(p.x[i]);
-          y_ref.push_back(p.y[i]);
+          double scale = 1.0;
+          if (kind == Kind::tethered && tether_reference_radius > 0.0)
+            {
+              const double h = std::hypot(p.x[i] - axis_x, p.y[i] - axis_y);
+              scale = h > 0.0 ? tether_reference_radius / h : 1.0;
+            }
+          x_ref.push_back(axis_x + scale * (p.x[i] - axis_x));
+          y_ref.push_back(axis_y + scale * (p.y[i] - axis_y));
           z_ref.push_back(p.z[i]);
         }
   }
@@ -39,7 +46,7 @@ namespace torshear::dem
   void MotionGroup::finish_step(const ParticleArrays &p,
                                 const std::vector<unsigned int> &index_of_id,
                                 const double gravity_z, const double dt,
-                                const bool kick)
+                                const double time, const bool kick)
   {
     if (kind != Kind::rigid_body)
       return;
@@ -64,7 +71,9 @@ namespace torshear::dem
                return s;
              }()) * gravity_z;
     // eq. (7): resultants including the applied load and torque
-    body_force = fz + applied_force;
+    const double ramp =
+      force_ramp_time > 0.0 ? std::min(1.0, time / force_ramp_time) : 1.0;
+    body_force = fz + ramp * applied_force;
     body_torque = tz + applied_torque;
     if (kick && translation_free)
       z_velocity += 0.5 * dt * body_force / mass;
@@ -79,6 +88,7 @@ namespace torshear::dem
   {
     if (kind != Kind::tethered)
       return;
+    const double f_radial = radial_force;
     for (std::size_t m = 0; m < member_ids.size(); ++m)
       {
         const unsigned int i = index_of_id[member_ids[m]];
@@ -86,10 +96,13 @@ namespace torshear::dem
         const double h = std::hypot(hx, hy);
         // eq. (9): tether spring and inward radial force
         p.fx[i] += -tether_stiffness * (p.x[i] - x_ref[m]) -
-                   (h > 0.0 ? radial_force * hx / h : 0.0);
+                   tether_damping * p.vx[i] -
+                   (h > 0.0 ? f_radial * hx / h : 0.0);
         p.fy[i] += -tether_stiffness * (p.y[i] - y_ref[m]) -
-                   (h > 0.0 ? radial_force * hy / h : 0.0);
-        p.fz[i] += -tether_stiffness * (p.z[i] - z_ref[m]);
+                   tether_damping * p.vy[i] -
+                   (h > 0.0 ? f_radial * hy / h : 0.0);
+        p.fz[i] += -tether_stiffness * (p.z[i] - z_ref[m]) -
+                   tether_damping * p.vz[i];
       }
   }
 

@@ -36,6 +36,7 @@ namespace torshear::dem
     bool translation_free = true;          ///< vertical translation free
     bool rotation_free = false;            ///< else theta(t) as 'rotation'
     double applied_force = 0.0;            ///< axial load F_z on the body [N]
+    double force_ramp_time = 0.0;          ///< F_z rises linearly over it [s]
     double applied_torque = 0.0;           ///< T_z about the axis [N m]
     double body_mass = 0.0;                ///< 0: sum of member masses [kg]
     double body_inertia = 0.0;             ///< 0: sum m r^2 + I_p [kg m^2]
@@ -43,9 +44,14 @@ namespace torshear::dem
     double body_angle = 0.0, body_rate = 0.0;  ///< [rad], [rad/s]
     double body_force = 0.0, body_torque = 0.0; ///< last resultant [N], [N m]
 
-    // tethered: F = -k (x - x_ref) + f_radial (x_ref,h - axis)/|...|
+    // tethered: F = -k (x - x_ref) - c v - f_radial (x_ref,h - axis)/|...|
     double tether_stiffness = 100.0;       ///< k [N/m]
+    double tether_damping = 0.0;           ///< c [N s/m]
     double radial_force = 0.0;             ///< inward (> 0) force [N]
+    /// > 0: the reference of every member is its initial position moved
+    /// radially to this distance from the axis (the study's membrane is
+    /// tethered to the cylinder it was generated on) [m]
+    double tether_reference_radius = 0.0;
 
     /** @brief rigid_body state for checkpoints (8 values). */
     std::vector<double> body_state() const
@@ -71,13 +77,15 @@ namespace torshear::dem
     /**
      * @brief rigid_body: resultant axial force and torque on the members
      * from the last force evaluation (plus loads and gravity), then the
-     * second half kick of the body. Call after the forces.
+     * second half kick of the body. Call after the forces; `time` [s] is
+     * the time of the forces (for the load ramp).
      */
     void finish_step(const ParticleArrays &p,
                      const std::vector<unsigned int> &index_of_id,
-                     double gravity_z, double dt, bool kick = true);
+                     double gravity_z, double dt, double time,
+                     bool kick = true);
 
-    /** @brief tethered: adds the tether and radial forces to the members. */
+    /** @brief tethered: adds tether, drag and radial forces to the members. */
     void add_forces(ParticleArrays &p,
                     const std::vector<unsigned int> &index_of_id) const;
 

@@ -38,6 +38,18 @@ namespace torshear::dem
   MembraneLayout membrane(double radius, double height, unsigned int n_rings,
                           unsigned int n_per_ring, double diameter,
                           const std::string &path);
+
+  /**
+   * @brief Moves every membrane sphere (radius r) radially towards the axis
+   * until it touches the first sphere of `centres_other`/`radii_other`, or
+   * by at most max_inward (eq. 8): the membrane placed on the specimen
+   * surface, so that it takes over from the rigid wall without impacts.
+   * @return the inward displacement of each sphere [m]
+   */
+  std::vector<double> wrap_membrane(Centres &membrane_centres, double r,
+                                    const Centres &centres_other,
+                                    const std::vector<double> &radii_other,
+                                    double max_inward);
 } // namespace torshear::dem
 
 #endif

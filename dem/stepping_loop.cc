@@ -1,0 +1,82 @@
+#include "dem/stepping_loop.h"
+
+#include "dem/dem_output.h"
+#include "dem/dem_parameters.h"
+#include "dem/dem_snapshot.h"
+#include "dem/dem_solver.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace torshear::dem
+{
+  double run_stepping_loop(DemSolver &solver,
+                           const DemParameters &parameters,
+                           DemOutput &output, const SteppingLoop &loop,
+                           std::ostream &log)
+  {
+    if (!loop.restart)
+      output.write_row(solver);
+    // next output and checkpoint times: the first multiple after now
+    auto next_after = [&](const double interval) {
+      return interval > 0.0 ?
+               (std::floor(solver.time() / interval * (1.0 + 1e-12)) + 1.0) *
+                 interval :
+               1e300;
+    };
+    double next_output = next_after(parameters.output_interval);
+    double next_checkpoint = next_after(parameters.checkpoint_interval);
+    double next_snapshot = next_after(parameters.snapshot_interval);
+    DemSnapshot snapshots(output.directory());
+    double last_snapshot = -1.0;
+    if (parameters.snapshot_interval > 0.0 && !loop.restart)
+      {
+        snapshots.write(solver);
+        last_snapshot = solver.time();
+      }
+    const unsigned long first_step = solver.n_steps();
+    const auto start = std::chrono::steady_clock::now();
+    const double end = loop.end_time;
+    while (solver.time() < end * (1.0 - 1.0e-12))
+      {
+        solver.step();
+        const bool stop = loop.stop && loop.stop(solver);
+        if (solver.time() >= next_output * (1.0 - 1.0e-12) || stop)
+          {
+            output.write_row(solver);
+            next_output += parameters.output_interval;
+          }
+        if (solver.time() >= next_snapshot * (1.0 - 1.0e-12))
+          {
+            snapshots.write(solver);
+            last_snapshot = solver.time();
+            next_snapshot += parameters.snapshot_interval;
+          }
+        if (solver.time() >= next_checkpoint * (1.0 - 1.0e-12))
+          {
+            output.flush(); // rows up to the checkpoint survive a kill
+            solver.save_checkpoint(loop.checkpoint_file);
+            next_checkpoint += parameters.checkpoint_interval;
+          }
+        output.progress(solver, loop.phase, end, parameters.progress_interval,
+                        log);
+        if (stop)
+          break;
+      }
+    if (parameters.snapshot_interval > 0.0 && last_snapshot != solver.time())
+      snapshots.write(solver); // the end state is always in the series
+    output.flush();
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+        .count();
+    const unsigned long steps = solver.n_steps() - first_step;
+    log << "[" << loop.phase << "] stepping loop: " << steps
+              << " steps, " << seconds << " s, "
+              << (seconds > 0 ? steps * double(solver.particles().n_local) /
+                                  seconds :
+                                0.0)
+              << " particle-steps/s, " << solver.neighbors().n_builds
+              << " neighbour list builds" << std::endl;
+    return seconds;
+  }
+} // namespace torshear::dem
