@@ -251,6 +251,9 @@ namespace torshear::dem
           prm.declare_entry("tether damping", "0", Double(0.0, 1e9),
                             "tethered: drag c of F = -c v [N s/m]. Range "
                             "[0, 1e9].");
+          prm.declare_entry("tether radial", "true", dealii::Patterns::Bool(),
+                            "tethered: false keeps only the tangential and "
+                            "vertical part of the spring [-].");
           prm.declare_entry("tether reference radius", "0", Double(0.0, 1e3),
                             "tethered: > 0 moves each member's reference "
                             "radially to this distance from the axis; 0: "
@@ -433,6 +436,7 @@ namespace torshear::dem
           s.motion.tether_damping = prm.get_double("tether damping");
           s.motion.tether_reference_radius =
             prm.get_double("tether reference radius");
+          s.motion.tether_radial = prm.get_bool("tether radial");
           s.motion.radial_force = prm.get_double("radial force");
           s.id_min = static_cast<std::uint64_t>(prm.get_integer("id min"));
           s.id_max = static_cast<std::uint64_t>(prm.get_integer("id max"));

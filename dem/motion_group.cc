@@ -94,13 +94,18 @@ namespace torshear::dem
         const unsigned int i = index_of_id[member_ids[m]];
         const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
         const double h = std::hypot(hx, hy);
-        // eq. (9): tether spring and inward radial force
-        p.fx[i] += -tether_stiffness * (p.x[i] - x_ref[m]) -
-                   tether_damping * p.vx[i] -
-                   (h > 0.0 ? f_radial * hx / h : 0.0);
-        p.fy[i] += -tether_stiffness * (p.y[i] - y_ref[m]) -
-                   tether_damping * p.vy[i] -
-                   (h > 0.0 ? f_radial * hy / h : 0.0);
+        // eq. (9): tether spring, drag and inward radial force
+        const double ex = h > 0.0 ? hx / h : 0.0, ey = h > 0.0 ? hy / h : 0.0;
+        double sx = -tether_stiffness * (p.x[i] - x_ref[m]);
+        double sy = -tether_stiffness * (p.y[i] - y_ref[m]);
+        if (!tether_radial)
+          {
+            const double sr = sx * ex + sy * ey;
+            sx -= sr * ex;
+            sy -= sr * ey;
+          }
+        p.fx[i] += sx - tether_damping * p.vx[i] - f_radial * ex;
+        p.fy[i] += sy - tether_damping * p.vy[i] - f_radial * ey;
         p.fz[i] += -tether_stiffness * (p.z[i] - z_ref[m]) -
                    tether_damping * p.vz[i];
       }

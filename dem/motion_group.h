@@ -52,6 +52,10 @@ namespace torshear::dem
     /// radially to this distance from the axis (the study's membrane is
     /// tethered to the cylinder it was generated on) [m]
     double tether_reference_radius = 0.0;
+    /// false: the spring acts only tangentially and vertically (the
+    /// pressure alone acts radially: the membrane holds its place on the
+    /// surface but does not pull out of the pores)
+    bool tether_radial = true;
 
     /** @brief rigid_body state for checkpoints (8 values). */
     std::vector<double> body_state() const

@@ -169,11 +169,10 @@ namespace torshear::dem
     const double d = s_.cap_sphere_diameter;
     const double n_cap = static_cast<double>(cap_centres(s_, 0.0).size());
     cap.density = s_.cap_mass / (n_cap * M_PI / 6.0 * d * d * d);
-    if (stage >= 2)
-      {
-        p.materials[soil_type_].friction = s_.test_friction;
-        cap.friction = s_.test_friction;
-      }
+    // from the seating on: with frictionless soil the loaded cap keeps
+    // sinking into a creeping packing and never comes to rest
+    p.materials[soil_type_].friction = s_.test_friction;
+    cap.friction = s_.test_friction;
     p.materials.push_back(cap);
     if (stage >= 3)
       {
@@ -330,6 +329,7 @@ namespace torshear::dem
         const double m_sphere = s_.membrane_density * M_PI / 6.0 * d * d * d;
         membrane.motion.tether_damping = s_.membrane_damping_ratio * 2.0 *
                                          std::sqrt(s_.tether_stiffness * m_sphere);
+        membrane.motion.tether_radial = s_.tether_directions == "all";
         if (s_.tether_reference == "cylinder")
           membrane.motion.tether_reference_radius = radius_ + 0.5 * d;
         p.motion_groups.push_back(body);

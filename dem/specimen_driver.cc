@@ -30,7 +30,8 @@ namespace torshear::dem
         << seconds << ',' << (at_rest ? 1 : 0) << ',' << s.rms_speed << ','
         << solver.particles().n_local << ',' << s.n_soil << ',' << s.height
         << ',' << s.void_ratio << ',' << s.void_ratio_core << ','
-        << s.coordination << ',' << s.strip_mean_stress;
+        << s.coordination << ',' << s.strip_mean_stress << ','
+        << s.cap_force_soil << ',' << s.cap_force_membrane;
       return o.str();
     }
 
@@ -38,9 +39,11 @@ namespace torshear::dem
       "# stage,simulated time [s],steps [-],wall-clock of the stepping [s],"
       "at rest [-],rms speed [m/s],particles [-],soil particles [-],height "
       "H [m],void ratio pi R^2 H / V_s - 1 [-],core void ratio 0.2-0.8 H "
-      "[-],soil coordination [-],strip-averaged mean stress [Pa]\n"
+      "[-],soil coordination [-],strip-averaged mean stress [Pa],upward "
+      "force on cap and band from the soil [N],from the membrane [N]\n"
       "stage,time,steps,wall_seconds,at_rest,rms_speed,particles,soil,height,"
-      "void_ratio,void_ratio_core,coordination,strip_mean_stress\n";
+      "void_ratio,void_ratio_core,coordination,strip_mean_stress,"
+      "cap_force_soil,cap_force_membrane\n";
 
     void write_text(const std::string &file, const std::string &text)
     {
@@ -209,7 +212,8 @@ namespace torshear::dem
           if (s.time() < next_check * (1.0 - 1e-12))
             return false;
           next_check += dt_check;
-          at_rest = rms_speed(s) < sp.rest_speed;
+          at_rest = rms_speed(s) < sp.rest_speed &&
+                    rigid_body_imbalance(s) < 0.02;
           return at_rest;
         };
         const double seconds =

@@ -34,6 +34,18 @@ namespace torshear::dem
     return n > 0 ? std::sqrt(sum / n) : 0.0;
   }
 
+  double rigid_body_imbalance(const DemSolver &solver)
+  {
+    double worst = 0.0;
+    for (const auto &g : solver.motion_groups())
+      if (g.kind == MotionGroup::Kind::rigid_body && g.translation_free)
+        {
+          const double scale = std::max(std::abs(g.applied_force), 1e-30);
+          worst = std::max(worst, std::abs(g.body_force) / scale);
+        }
+    return worst;
+  }
+
   SpecimenSummary summarize_specimen(const DemSolver &solver,
                                      const SpecimenBuilder &builder,
                                      const double slice,

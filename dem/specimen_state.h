@@ -43,6 +43,13 @@ namespace torshear::dem
   double rms_speed(const DemSolver &solver);
 
   /**
+   * @brief Largest resultant force on a rigid body free to translate,
+   * relative to its applied load (or weight if larger) [-]: the body is in
+   * equilibrium when this is small.
+   */
+  double rigid_body_imbalance(const DemSolver &solver);
+
+  /**
    * @brief Measures the specimen in the study's volumes (slice of
    * thickness `slice` through the axis, n_strips strips over [0, H]); soil
    * particles only, their contacts with every partner particle

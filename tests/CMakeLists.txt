@@ -103,3 +103,27 @@ add_test(NAME cli_sigkill_restart_is_bitwise_identical
     cmp full/particle_0.csv killed/particle_0.csv"
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/restart_case.prm)
 set_tests_properties(cli_sigkill_restart_is_bitwise_identical PROPERTIES LABELS verification)
+# The reduced specimen through the three phases (physics of the end state,
+# byte-identical resume of phase 3 after SIGKILL), and its bad inputs.
+add_test(NAME cli_specimen_small_three_phases
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/specimen_small_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_specimen_small_three_phases PROPERTIES
+  LABELS verification PROCESSORS 2 TIMEOUT 300)
+add_test(NAME cli_specimen_missing_checkpoint_exits_2
+  COMMAND bash -c "rm -rf specimen_missing_out; \
+    sed 's|set directory .*|set directory = specimen_missing_out|' \"$1\" > missing.prm; \
+    \"$0\" specimen missing.prm --from-phase 3 2> err_specimen_missing.txt; status=$?; cat err_specimen_missing.txt; \
+    test $status -eq 2 && grep -q 'phase2.h5' err_specimen_missing.txt && \
+    test ! -e specimen_missing_out"
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+add_test(NAME cli_specimen_membrane_overlap_exits_2
+  COMMAND bash -c "rm -rf specimen_overlap_out; \
+    sed -e 's|set directory .*|set directory = specimen_overlap_out|' \
+      -e 's|set membrane spheres per ring = 60|set membrane spheres per ring = 70|' \"$1\" > overlap.prm; \
+    \"$0\" specimen overlap.prm 2> err_specimen_overlap.txt; status=$?; cat err_specimen_overlap.txt; \
+    test $status -eq 2 && grep -q 'membrane spheres per ring' err_specimen_overlap.txt && \
+    test ! -e specimen_overlap_out"
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_specimen_missing_checkpoint_exits_2
+  cli_specimen_membrane_overlap_exits_2 PROPERTIES LABELS unit)

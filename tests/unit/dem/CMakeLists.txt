@@ -6,4 +6,5 @@ torshear_add_gtest(dem_unit_tests unit
   particle_grading_test.cc
   specimen_measurement_test.cc
   specimen_geometry_test.cc
+  specimen_builder_test.cc
 )
