@@ -129,6 +129,11 @@ namespace torshear::dem
         "specimen/phase 2/band fraction", number(s.band_fraction), "-",
         "[0, 0.9 - base band fraction] = [0, " +
           number(0.9 - s.base_band_fraction) + "]"));
+    if (s.base_band_fraction <= 0.0)
+      throw InputError(out_of_range_message(
+        "specimen/phase 2/base band fraction", number(s.base_band_fraction),
+        "-", "(0, 0.5]",
+        "the base must carry the torque and the membrane is sealed to it."));
     membrane_layout(s, radius_); // refuses overlapping membrane spheres
     check_timing(s.deposition, "specimen/phase 1");
     check_timing(s.seating, "specimen/phase 2/seating");
@@ -329,7 +334,6 @@ namespace torshear::dem
         const double m_sphere = s_.membrane_density * M_PI / 6.0 * d * d * d;
         membrane.motion.tether_damping = s_.membrane_damping_ratio * 2.0 *
                                          std::sqrt(s_.tether_stiffness * m_sphere);
-        membrane.motion.tether_radial = s_.tether_directions == "all";
         if (s_.tether_reference == "cylinder")
           membrane.motion.tether_reference_radius = radius_ + 0.5 * d;
         p.motion_groups.push_back(body);

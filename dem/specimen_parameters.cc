@@ -118,14 +118,6 @@ namespace torshear::dem
                       "Drag on the membrane spheres, c = ratio x 2 sqrt(k m) "
                       "(the surrounding cell fluid; damps the tether "
                       "oscillation) [-]. Range [0, 100].");
-    prm.declare_entry("tether directions", "tangential",
-                      Selection("tangential|all"),
-                      "tangential: the spring holds each sphere's place on "
-                      "the surface (tangential and vertical) and only the "
-                      "pressure acts radially, so the full p reaches the "
-                      "soil; all: the study's spring in every direction "
-                      "(the spring takes k x the radial intrusion off the "
-                      "pressure) [-].");
     prm.declare_entry("tether reference", "wrapped",
                       Selection("wrapped|cylinder"),
                       "Where each sphere is tethered: wrapped = where it was "
@@ -180,7 +172,6 @@ namespace torshear::dem
     tether_stiffness = prm.get_double("tether stiffness");
     membrane_damping_ratio = prm.get_double("membrane damping ratio");
     tether_reference = prm.get("tether reference");
-    tether_directions = prm.get("tether directions");
     prm.enter_subsection("confinement");
     confinement = parse_timing(prm);
     prm.leave_subsection();

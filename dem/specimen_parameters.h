@@ -56,7 +56,6 @@ namespace torshear::dem
     double tether_stiffness = 100.0;      ///< k [N/m]
     double membrane_damping_ratio = 1.0;  ///< drag / critical of tether [-]
     std::string tether_reference = "wrapped"; ///< wrapped | cylinder
-    std::string tether_directions = "tangential"; ///< tangential | all
     StageTiming confinement{0.01, 0.05};
 
     static void declare(dealii::ParameterHandler &prm);

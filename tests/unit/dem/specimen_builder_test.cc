@@ -55,6 +55,11 @@ TEST(SpecimenBuilder, TetherReferenceRadiusAndDrag)
   // spring pulls out by k 1.5 mm = 0.15 N, drag -0.002 N, radial -0.1 N
   EXPECT_NEAR(p.fx[0], 0.15 - 0.002 - 0.1, 1e-12);
   EXPECT_NEAR(p.fy[0], 0.0, 1e-15);
+  // without the radial part of the spring only drag and pressure act
+  g.tether_radial = false;
+  p.clear_forces();
+  g.add_forces(p, {0});
+  EXPECT_NEAR(p.fx[0], -0.002 - 0.1, 1e-12);
 }
 
 // The axial load of a rigid body rises linearly over the ramp time.
