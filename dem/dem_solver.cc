@@ -308,8 +308,8 @@ namespace torshear::dem
         finite = finite && std::isfinite(particles_.fx[i] + particles_.fy[i] +
                                          particles_.fz[i]);
       }
-    for (const auto &g : motion_groups_)
-      g.add_forces(particles_, index_of_id_);
+    for (auto &g : motion_groups_)
+      g.add_forces(particles_, index_of_id_, dt_);
     if (!finite)
       throw PhysicsError("non-finite force at step " +
                          std::to_string(n_steps_) + " (t = " +

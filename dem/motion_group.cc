@@ -7,14 +7,43 @@
 
 namespace torshear::dem
 {
+  namespace
+  {
+    /** Segment of the schedule active at t, or -1 before the first. */
+    long active_segment(const std::vector<std::array<double, 3>> &s,
+                        const double t)
+    {
+      long k = -1;
+      for (std::size_t j = 0; j < s.size() && s[j][0] <= t; ++j)
+        k = static_cast<long>(j);
+      return k;
+    }
+  } // namespace
+
   double MotionGroup::angle(const double time) const
   {
+    if (!schedule.empty())
+      {
+        const long k = active_segment(schedule, time);
+        return k < 0 ? 0.0 :
+                       schedule[k][1] *
+                         std::sin(2.0 * M_PI * schedule[k][2] *
+                                  (time - schedule[k][0]));
+      }
     return amplitude * std::sin(2.0 * M_PI * frequency * time) +
            angular_rate * time;
   }
 
   double MotionGroup::angle_rate(const double time) const
   {
+    if (!schedule.empty())
+      {
+        const long k = active_segment(schedule, time);
+        const double w = k < 0 ? 0.0 : 2.0 * M_PI * schedule[k][2];
+        return k < 0 ? 0.0 :
+                       schedule[k][1] * w *
+                         std::cos(w * (time - schedule[k][0]));
+      }
     return amplitude * 2.0 * M_PI * frequency *
              std::cos(2.0 * M_PI * frequency * time) +
            angular_rate;
@@ -84,11 +113,32 @@ namespace torshear::dem
   }
 
   void MotionGroup::add_forces(ParticleArrays &p,
-                               const std::vector<unsigned int> &index_of_id) const
+                               const std::vector<unsigned int> &index_of_id,
+                               const double dt)
   {
     if (kind != Kind::tethered)
       return;
-    const double f_radial = radial_force;
+    if (target_contact_force > 0.0)
+      {
+        // eq. (10): outward contact force on the members, relaxed towards
+        // the target over servo_time
+        double c = 0.0;
+        for (std::size_t m = 0; m < member_ids.size(); ++m)
+          {
+            const unsigned int i = index_of_id[member_ids[m]];
+            const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
+            const double h = std::hypot(hx, hy);
+            if (h > 0.0)
+              c += std::max(0.0, (p.fx[i] * hx + p.fy[i] * hy) / h);
+          }
+        last_contact_force = c;
+        const double ratio =
+          target_contact_force / std::max(c, 1.0e-3 * target_contact_force);
+        const double rate = servo_time > 0.0 ? std::min(1.0, dt / servo_time) : 1.0;
+        servo_scale = std::clamp(servo_scale * (1.0 + rate * (ratio - 1.0)),
+                                 0.2, 5.0);
+      }
+    const double f_radial = radial_force * servo_scale;
     for (std::size_t m = 0; m < member_ids.size(); ++m)
       {
         const unsigned int i = index_of_id[member_ids[m]];

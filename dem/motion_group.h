@@ -1,6 +1,7 @@
 #ifndef TORSHEAR_DEM_MOTION_GROUP_H
 #define TORSHEAR_DEM_MOTION_GROUP_H
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -31,6 +32,10 @@ namespace torshear::dem
     double amplitude = 0.0;                ///< theta_0 [rad]
     double frequency = 0.0;                ///< f [Hz]
     double angular_rate = 0.0;             ///< omega_0 [rad/s]
+    /// if not empty, theta(t) is a sequence of sinusoids instead: segment k
+    /// {t_k, theta_k, f_k} gives theta_k sin(2 pi f_k (t - t_k)) from t_k to
+    /// t_{k+1} (0 before the first), t_k increasing [s, rad, Hz]
+    std::vector<std::array<double, 3>> schedule;
 
     // rigid_body: body state and loads (eqs. 6-8 of the theory page)
     bool translation_free = true;          ///< vertical translation free
@@ -56,12 +61,19 @@ namespace torshear::dem
     /// pressure alone acts radially: the membrane holds its place on the
     /// surface but does not pull out of the pores)
     bool tether_radial = true;
+    /// > 0: servo on the radial force (the same for every member) holding
+    /// the members' total outward contact force at this value [N]
+    double target_contact_force = 0.0;
+    double servo_time = 2.0e-3;            ///< relaxation time of the servo [s]
+    double servo_scale = 1.0;              ///< radial force / radial_force [-]
+    double last_contact_force = 0.0;       ///< measured at the last step [N]
 
-    /** @brief rigid_body state for checkpoints (8 values). */
+    /** @brief rigid_body and servo state for checkpoints (10 values). */
     std::vector<double> body_state() const
     {
       return {z_offset,    z_velocity,      body_angle,       body_rate,
-              body_force,  body_torque,     last_body_mass_,  last_body_inertia_};
+              body_force,  body_torque,     last_body_mass_,  last_body_inertia_,
+              servo_scale, last_contact_force};
     }
     void set_body_state(const std::vector<double> &s)
     {
@@ -73,6 +85,11 @@ namespace torshear::dem
       body_torque = s[5];
       last_body_mass_ = s[6];
       last_body_inertia_ = s[7];
+      if (s.size() >= 10)
+        {
+          servo_scale = s[8];
+          last_contact_force = s[9];
+        }
     }
 
     /** @brief True if the members are integrated by velocity Verlet. */
@@ -89,9 +106,13 @@ namespace torshear::dem
                      double gravity_z, double dt, double time,
                      bool kick = true);
 
-    /** @brief tethered: adds tether, drag and radial forces to the members. */
+    /**
+     * @brief tethered: adds tether, drag and radial forces to the members;
+     * call with the contact forces (and gravity) accumulated. With a
+     * target contact force, first updates the servo over the step dt [s].
+     */
     void add_forces(ParticleArrays &p,
-                    const std::vector<unsigned int> &index_of_id) const;
+                    const std::vector<unsigned int> &index_of_id, double dt);
 
     /// reference positions of the members at t = 0, by global id [m]
     std::vector<std::uint64_t> member_ids;

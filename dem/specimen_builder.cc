@@ -304,11 +304,11 @@ namespace torshear::dem
                          layout.centres[m][2], 0.5 * s_.membrane_diameter,
                          s_.membrane_density,
                          static_cast<std::uint16_t>(membrane_type_));
-        // the membrane is sealed to cap and base (the O-rings of the lab):
-        // spheres beside the glued band move with the cap, those beside the
-        // base band are fixed; the rest is tethered
-        // (by the reach of the largest soil sphere past the band limits, so
-        // that band spheres never push tethered membrane spheres)
+        // the membrane is sealed to the cap (the O-ring of the lab): spheres
+        // beside the glued band move with the cap (from the reach of the
+        // largest soil sphere below the band limit, so that band spheres
+        // never drag tethered membrane spheres down); the rest is tethered,
+        // also beside the fixed base band, which cannot drag them
         const double h = cap_bottom(previous);
         double reach = 0.0;
         for (unsigned int i = 0; i < previous.size(); ++i)
@@ -320,12 +320,16 @@ namespace torshear::dem
             const double z = layout.centres[m][2];
             if (z > (1.0 - s_.band_fraction) * h - reach)
               body.member_ids.push_back(first + m);
-            else if (z < s_.base_band_fraction * h + reach)
-              base.member_ids.push_back(first + m);
             else
               tethered_ids.push_back(first + m);
           }
         membrane.member_ids = tethered_ids;
+        if (s_.membrane_servo_time > 0.0)
+          {
+            membrane.motion.target_contact_force =
+              s_.confining_pressure * layout.tributary_area * tethered_ids.size();
+            membrane.motion.servo_time = s_.membrane_servo_time;
+          }
         membrane.motion.kind = Kind::tethered;
         membrane.motion.tether_stiffness = s_.tether_stiffness;
         membrane.motion.radial_force =

@@ -213,7 +213,8 @@ namespace torshear::dem
             return false;
           next_check += dt_check;
           at_rest = rms_speed(s) < sp.rest_speed &&
-                    rigid_body_imbalance(s) < 0.02;
+                    rigid_body_imbalance(s) < 0.02 &&
+                    membrane_servo_error(s) < 0.05;
           return at_rest;
         };
         const double seconds =

@@ -118,6 +118,14 @@ namespace torshear::dem
                       "Drag on the membrane spheres, c = ratio x 2 sqrt(k m) "
                       "(the surrounding cell fluid; damps the tether "
                       "oscillation) [-]. Range [0, 100].");
+    prm.declare_entry("membrane servo time", "5e-3", Double(0.0, 10.0),
+                      "> 0: the inward force (the same on every tethered "
+                      "sphere) is servo-controlled so that the soil's "
+                      "outward contact force on the membrane equals p x the "
+                      "tethered area, relaxing over this time; 0: the "
+                      "study's constant p x tributary area, of which the "
+                      "spheres that hang between surface grains and the "
+                      "tethers keep about a third [s]. Range [0, 10].");
     prm.declare_entry("tether reference", "wrapped",
                       Selection("wrapped|cylinder"),
                       "Where each sphere is tethered: wrapped = where it was "
@@ -172,6 +180,7 @@ namespace torshear::dem
     tether_stiffness = prm.get_double("tether stiffness");
     membrane_damping_ratio = prm.get_double("membrane damping ratio");
     tether_reference = prm.get("tether reference");
+    membrane_servo_time = prm.get_double("membrane servo time");
     prm.enter_subsection("confinement");
     confinement = parse_timing(prm);
     prm.leave_subsection();

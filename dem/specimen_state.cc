@@ -18,8 +18,7 @@ namespace torshear::dem
     unsigned int n = 0;
     for (unsigned int i = 0; i < p.n_local; ++i)
       {
-        const unsigned int g = p.group[i];
-        if (g == 0 || groups[g - 1].integrated())
+        if (p.group[i] == 0)
           {
             sum += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
             ++n;
@@ -43,6 +42,17 @@ namespace torshear::dem
           const double scale = std::max(std::abs(g.applied_force), 1e-30);
           worst = std::max(worst, std::abs(g.body_force) / scale);
         }
+    return worst;
+  }
+
+  double membrane_servo_error(const DemSolver &solver)
+  {
+    double worst = 0.0;
+    for (const auto &g : solver.motion_groups())
+      if (g.kind == MotionGroup::Kind::tethered && g.target_contact_force > 0.0)
+        worst = std::max(worst, std::abs(g.last_contact_force /
+                                              g.target_contact_force -
+                                            1.0));
     return worst;
   }
 

@@ -37,8 +37,9 @@ namespace torshear::dem
   };
 
   /**
-   * @brief rms speed of the integrated particles (free and tethered) and of
-   * the vertical motion of rigid bodies [m/s]: the rest test.
+   * @brief rms speed of the free particles and of the vertical motion of
+   * rigid bodies [m/s]: the rest test (tethered membrane spheres, light
+   * and driven by the pressure, are left out).
    */
   double rms_speed(const DemSolver &solver);
 
@@ -48,6 +49,12 @@ namespace torshear::dem
    * equilibrium when this is small.
    */
   double rigid_body_imbalance(const DemSolver &solver);
+
+  /**
+   * @brief Largest relative miss of a membrane servo: |C / C_target - 1|
+   * over the tethered groups with a target (0 if none) [-].
+   */
+  double membrane_servo_error(const DemSolver &solver);
 
   /**
    * @brief Measures the specimen in the study's volumes (slice of

@@ -51,15 +51,43 @@ TEST(SpecimenBuilder, TetherReferenceRadiusAndDrag)
   g.capture(p, 1);
   EXPECT_NEAR(g.x_ref[0], 0.0255, 1e-15);
   p.clear_forces();
-  g.add_forces(p, {0});
+  g.add_forces(p, {0}, 1e-7);
   // spring pulls out by k 1.5 mm = 0.15 N, drag -0.002 N, radial -0.1 N
   EXPECT_NEAR(p.fx[0], 0.15 - 0.002 - 0.1, 1e-12);
   EXPECT_NEAR(p.fy[0], 0.0, 1e-15);
   // without the radial part of the spring only drag and pressure act
   g.tether_radial = false;
   p.clear_forces();
-  g.add_forces(p, {0});
+  g.add_forces(p, {0}, 1e-7);
   EXPECT_NEAR(p.fx[0], -0.002 - 0.1, 1e-12);
+}
+
+// The servo on the membrane force: with the outward contact force at half
+// the target, one servo time doubles the radial force.
+TEST(SpecimenBuilder, MembraneServo)
+{
+  dem::ParticleArrays p;
+  p.add(0, 0.025, 0.0, 0.01, 5e-4, 1000.0, 0);
+  p.group[0] = 1;
+  dem::MotionGroup g;
+  g.kind = dem::MotionGroup::Kind::tethered;
+  g.tether_stiffness = 0.0;
+  g.radial_force = 0.1;
+  g.target_contact_force = 0.2;
+  g.servo_time = 1e-3;
+  g.capture(p, 1);
+  p.clear_forces();
+  p.fx[0] = 0.1; // the soil pushes the sphere outwards
+  g.add_forces(p, {0}, 1e-3);
+  EXPECT_NEAR(g.last_contact_force, 0.1, 1e-15);
+  EXPECT_NEAR(g.servo_scale, 2.0, 1e-12);
+  EXPECT_NEAR(p.fx[0], 0.1 - 0.2, 1e-12);
+  // a tenth of the servo time moves a tenth of the way
+  g.servo_scale = 1.0;
+  p.clear_forces();
+  p.fx[0] = 0.1;
+  g.add_forces(p, {0}, 1e-4);
+  EXPECT_NEAR(g.servo_scale, 1.1, 1e-12);
 }
 
 // The axial load of a rigid body rises linearly over the ramp time.

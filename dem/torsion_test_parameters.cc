@@ -1,0 +1,85 @@
+#include "dem/torsion_test_parameters.h"
+
+#include "dem/errors.h"
+
+#include <deal.II/base/utilities.h>
+
+namespace torshear::dem
+{
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+  using dealii::Patterns::Selection;
+
+  void TorsionTestParameters::declare(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("torsional test");
+    prm.declare_entry("amplitudes", "1e-4, 4e-4, 1e-3, 4e-3, 1e-2, 4e-2",
+                      List(Double(1e-7, 10.0), 1, 100),
+                      "Single shear strain amplitudes at r = 0.8 R, in "
+                      "increasing order [%]. Each in [1e-7, 10].");
+    prm.declare_entry("cycles", "2", Integer(1, 100),
+                      "Cycles per amplitude; the study analysed the first "
+                      "two [-]. Range [1, 100].");
+    prm.declare_entry("loading", "quasi-static",
+                      Selection("quasi-static|study rate"),
+                      "quasi-static: period = period factor x the shear-wave "
+                      "transit time H / sqrt(G/rho) with G from the "
+                      "hyperbolic guess; study rate: theta0 sin(0.5 pi t / "
+                      "t0), t0 = theta0 / (2 pi f) (period 4 t0) [-].");
+    prm.declare_entry("period factor", "20", Double(1.0, 1e4),
+                      "Loading period over the transit time [-]. Range "
+                      "[1, 1e4].");
+    prm.declare_entry("G0 estimate", "150e6", Double(1e5, 1e11),
+                      "Small-strain G for the transit time [Pa]. Range "
+                      "[1e5, 1e11].");
+    prm.declare_entry("reference strain", "0.05", Double(1e-6, 10.0),
+                      "gamma_r of the guess G = G0 / (1 + gamma / gamma_r) "
+                      "used only for the period [%]. Range [1e-6, 10].");
+    prm.declare_entry("study frequency", "0.1", Double(1e-4, 100.0),
+                      "f of the study's rate law [Hz]. Range [1e-4, 100].");
+    prm.declare_entry("representative radius", "0.8", Double(0.1, 1.0),
+                      "r / R at which gamma = theta r / H [-]. Range "
+                      "[0.1, 1].");
+    prm.declare_entry("record interval", "2e-5", Double(1e-8, 1.0),
+                      "Time between torque samples [s]. Range [1e-8, 1].");
+    prm.declare_entry("profile strips", "10", Integer(2, 100),
+                      "Strips of the twist profile along the height [-]. "
+                      "Range [2, 100].");
+    prm.declare_entry("lab data", "../data/lab/lab_tests.csv",
+                      dealii::Patterns::Anything(),
+                      "Lab tests CSV, relative to the .prm file [-].");
+    prm.declare_entry("lab test", "TS1-100-01", dealii::Patterns::Anything(),
+                      "Lab test to compare with [-].");
+    prm.declare_entry("lab frequency", "0.1", Double(0.0, 100.0),
+                      "Frequency of the lab curve [Hz]. Range [0, 100].");
+    prm.leave_subsection();
+  }
+
+  void TorsionTestParameters::parse(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("torsional test");
+    amplitudes_percent.clear();
+    for (const auto &a :
+         dealii::Utilities::split_string_list(prm.get("amplitudes"), ','))
+      amplitudes_percent.push_back(dealii::Utilities::string_to_double(a));
+    for (std::size_t k = 1; k < amplitudes_percent.size(); ++k)
+      if (amplitudes_percent[k] <= amplitudes_percent[k - 1])
+        throw InputError("'torsional test/amplitudes' = " +
+                         prm.get("amplitudes") +
+                         " is not in increasing order.");
+    cycles = prm.get_integer("cycles");
+    loading = prm.get("loading");
+    period_factor = prm.get_double("period factor");
+    g0_estimate = prm.get_double("G0 estimate");
+    reference_strain_percent = prm.get_double("reference strain");
+    study_frequency = prm.get_double("study frequency");
+    representative_radius = prm.get_double("representative radius");
+    record_interval = prm.get_double("record interval");
+    profile_strips = prm.get_integer("profile strips");
+    lab_data = prm.get("lab data");
+    lab_test = prm.get("lab test");
+    lab_frequency = prm.get_double("lab frequency");
+    prm.leave_subsection();
+  }
+} // namespace torshear::dem

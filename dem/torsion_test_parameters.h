@@ -1,0 +1,36 @@
+#ifndef TORSHEAR_DEM_TORSION_TEST_PARAMETERS_H
+#define TORSHEAR_DEM_TORSION_TEST_PARAMETERS_H
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace torshear::dem
+{
+  /**
+   * @brief The cyclic torsional shear test on a built specimen
+   * ('torsional test' subsection; docs/theory/torsion_test.md).
+   */
+  struct TorsionTestParameters
+  {
+    std::vector<double> amplitudes_percent{1e-4, 4e-4, 1e-3, 4e-3, 1e-2, 4e-2};
+    unsigned int cycles = 2;          ///< per amplitude [-]
+    std::string loading = "quasi-static"; ///< quasi-static | study rate
+    double period_factor = 20.0;      ///< period / shear-wave transit time [-]
+    double g0_estimate = 150e6;       ///< for the transit time [Pa]
+    double reference_strain_percent = 0.05; ///< hyperbolic G(gamma) guess [%]
+    double study_frequency = 0.1;     ///< f of the study's rate law [Hz]
+    double representative_radius = 0.8; ///< r / R for gamma [-]
+    double record_interval = 2.0e-5;  ///< torque samples [s]
+    unsigned int profile_strips = 10; ///< twist profile strips [-]
+    std::string lab_data = "data/lab/lab_tests.csv"; ///< relative to the .prm
+    std::string lab_test = "TS1-100-01";
+    double lab_frequency = 0.1;       ///< [Hz]
+
+    static void declare(dealii::ParameterHandler &prm);
+    void parse(dealii::ParameterHandler &prm);
+  };
+} // namespace torshear::dem
+
+#endif
