@@ -2,6 +2,7 @@
 #include "apps/commands.h"
 #include "coupling/curves_parameters.h"
 #include "dem/specimen_parameters.h"
+#include "dem/torsion_test_parameters.h"
 #include "fem/fem_parameters.h"
 
 namespace torshear::apps
@@ -16,6 +17,7 @@ namespace torshear::apps
   {
     dem::DemParameters::declare(prm);
     dem::SpecimenParameters::declare(prm);
+    dem::TorsionTestParameters::declare(prm);
     coupling::CurvesParameters::declare(prm);
     fem::FemParameters::declare(prm);
   }

@@ -26,6 +26,8 @@ namespace
            "specimen\n"
            "  measure CASE.prm [N]   stress and void ratio profile of the "
            "case's particles\n"
+           "  run CASE.prm [--resume]  the cyclic torsional shear test end "
+           "to end\n"
            "  specimen CASE.prm [--from-phase N | --resume]\n"
            "                          build the torsional shear specimen "
            "(phases 1-3)\n";
@@ -58,6 +60,8 @@ int main(int argc, char **argv)
         return torshear::apps::continuum_command(args);
       if (command == "measure")
         return torshear::apps::measure_command(args);
+      if (command == "run")
+        return torshear::apps::run_command(args);
       if (command == "specimen")
         return torshear::apps::specimen_command(args);
       if (command == "-h" || command == "--help" || command == "help")

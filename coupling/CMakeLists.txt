@@ -7,6 +7,7 @@ add_library(torshear_coupling
   curves_parameters.cc
   curves_report.cc
   continuum_report.cc
+  torsion_results.cc
 )
 torshear_setup_target(torshear_coupling)
 target_link_libraries(torshear_coupling torshear_fem torshear_dem)

@@ -93,6 +93,36 @@ namespace torshear::coupling
         }
       return 0.5 * std::abs(a);
     }
+
+    /** One loop from sample b to sample e (exclusive), eqs. (1)-(4). */
+    CycleResult evaluate_loop(const LoopSeries &s, const std::size_t b,
+                              const std::size_t e, const unsigned int cycle)
+    {
+      std::vector<double> g(s.gamma.begin() + b, s.gamma.begin() + e);
+      std::vector<double> t(s.tau.begin() + b, s.tau.begin() + e);
+      const auto [gmin, gmax] = std::minmax_element(g.begin(), g.end());
+      const auto [tmin, tmax] = std::minmax_element(t.begin(), t.end());
+      CycleResult r;
+      r.cycle = cycle;
+      r.t_start = s.time[b];
+      r.t_end = s.time[std::min(e, s.time.size() - 1)];
+      r.n_samples = static_cast<unsigned int>(e - b);
+      const double gamma_pp = *gmax - *gmin;
+      const double tau_pp = *tmax - *tmin;
+      r.gamma_amplitude = 0.5 * gamma_pp;
+      r.tau_amplitude = 0.5 * tau_pp;
+      // eq. (1): secant modulus from peak-to-peak values
+      r.secant_modulus = tau_pp / gamma_pp;
+      r.loop_area = internal::polygon_area(g, t);
+      // eq. (2): triangle under the secant from the origin to the loop tip
+      // (the stress at the strain extremes)
+      const double tau_tip =
+        0.5 * (t[gmax - g.begin()] - t[gmin - g.begin()]);
+      r.triangle_area = 0.5 * r.gamma_amplitude * std::abs(tau_tip);
+      // eq. (4)
+      r.damping_ratio = r.loop_area / (4.0 * M_PI * r.triangle_area);
+      return r;
+    }
   } // namespace internal
 
   std::vector<CycleResult> analyse_loops(const LoopSeries &input,
@@ -141,33 +171,35 @@ namespace torshear::coupling
 
     std::vector<CycleResult> cycles;
     for (std::size_t c = 0; c + 1 < starts.size(); ++c)
+      cycles.push_back(internal::evaluate_loop(s, starts[c], starts[c + 1],
+                                               static_cast<unsigned int>(c + 1)));
+    return cycles;
+  }
+
+  std::vector<CycleResult>
+  analyse_loops_at(const LoopSeries &input,
+                   const std::vector<double> &cycle_starts,
+                   const LoopOptions &options)
+  {
+    internal::check_finite(input);
+    LoopSeries s = input;
+    internal::detrend(s, options);
+    std::vector<std::size_t> idx;
+    for (const double t0 : cycle_starts)
       {
-        const std::size_t b = starts[c], e = starts[c + 1];
-        std::vector<double> g(s.gamma.begin() + b, s.gamma.begin() + e);
-        std::vector<double> t(s.tau.begin() + b, s.tau.begin() + e);
-        const auto [gmin, gmax] = std::minmax_element(g.begin(), g.end());
-        const auto [tmin, tmax] = std::minmax_element(t.begin(), t.end());
-        CycleResult r;
-        r.cycle = static_cast<unsigned int>(c + 1);
-        r.t_start = s.time[b];
-        r.t_end = s.time[e];
-        r.n_samples = static_cast<unsigned int>(e - b);
-        const double gamma_pp = *gmax - *gmin;
-        const double tau_pp = *tmax - *tmin;
-        r.gamma_amplitude = 0.5 * gamma_pp;
-        r.tau_amplitude = 0.5 * tau_pp;
-        // eq. (1): secant modulus from peak-to-peak values
-        r.secant_modulus = tau_pp / gamma_pp;
-        r.loop_area = internal::polygon_area(g, t);
-        // eq. (2): triangle under the secant from the origin to the loop tip
-        // (the stress at the strain extremes)
-        const double tau_tip =
-          0.5 * (t[gmax - g.begin()] - t[gmin - g.begin()]);
-        r.triangle_area = 0.5 * r.gamma_amplitude * std::abs(tau_tip);
-        // eq. (4)
-        r.damping_ratio = r.loop_area / (4.0 * M_PI * r.triangle_area);
-        cycles.push_back(r);
+        const auto it = std::lower_bound(s.time.begin(), s.time.end(),
+                                         t0 - 1e-12 * std::abs(t0));
+        idx.push_back(static_cast<std::size_t>(it - s.time.begin()));
       }
+    std::vector<CycleResult> cycles;
+    for (std::size_t c = 0; c + 1 < idx.size(); ++c)
+      if (idx[c + 1] > idx[c] + 3 && idx[c + 1] <= s.time.size())
+        cycles.push_back(internal::evaluate_loop(
+          s, idx[c], std::min(idx[c + 1] + 1, s.time.size()),
+          static_cast<unsigned int>(c + 1)));
+    if (cycles.empty())
+      throw InputError(input.source + ": no complete cycle between the "
+                                      "given cycle start times.");
     return cycles;
   }
 

@@ -51,6 +51,17 @@ namespace torshear::coupling
   std::vector<CycleResult> analyse_loops(const LoopSeries &series,
                                          const LoopOptions &options = {});
 
+  /**
+   * @brief The same with the cycles given by their start times (a record
+   * whose drive is known, e.g. a prescribed twist): cycle c runs from the
+   * first sample at or after start c to the first at or after start c+1
+   * (included, so that the loop closes).
+   */
+  std::vector<CycleResult>
+  analyse_loops_at(const LoopSeries &series,
+                   const std::vector<double> &cycle_starts,
+                   const LoopOptions &options = {});
+
   /** @brief Mean of cycles [first, last] (1-based, clamped) of G and D. */
   CycleResult average_cycles(const std::vector<CycleResult> &cycles,
                              unsigned int first, unsigned int last);

@@ -24,5 +24,7 @@ add_library(torshear_dem
   dem_snapshot.cc
   stepping_loop.cc
   specimen_driver.cc
+  torsion_test_parameters.cc
+  torsion_test.cc
 )
 torshear_setup_target(torshear_dem)

@@ -75,6 +75,23 @@ namespace torshear::dem
     internal::read_particles(f, p);
   }
 
+  std::vector<std::vector<double>>
+  read_checkpoint_motion_states(const std::string &file_name)
+  {
+    using dealii::HDF5::File;
+    if (!std::filesystem::exists(file_name))
+      throw InputError("checkpoint '" + file_name + "' does not exist.");
+    File f(file_name, File::FileAccessMode::open);
+    const unsigned int n = f.get_attribute<unsigned int>("n_groups");
+    std::vector<std::vector<double>> states;
+    auto m = f.open_group("motion");
+    for (unsigned int k = 0; k < n; ++k)
+      states.push_back(m.open_group("group " + std::to_string(k))
+                         .open_dataset("body_state")
+                         .read<std::vector<double>>());
+    return states;
+  }
+
   void DemSolver::save_checkpoint(const std::string &file_name) const
   {
     using dealii::HDF5::File;

@@ -176,6 +176,10 @@ namespace torshear::dem
    */
   void read_checkpoint_particles(const std::string &file_name,
                                  ParticleArrays &p, double &time);
+
+  /** @brief The body_state() of every motion group of a checkpoint. */
+  std::vector<std::vector<double>>
+  read_checkpoint_motion_states(const std::string &file_name);
 } // namespace torshear::dem
 
 #endif

@@ -193,6 +193,62 @@ namespace torshear::dem
     return p;
   }
 
+  SpecimenStage SpecimenBuilder::twist_stage(
+    const ParticleArrays &confined,
+    const std::vector<std::array<double, 3>> &schedule, const double end_time,
+    const std::string &name) const
+  {
+    SpecimenStage st;
+    st.parameters = materials_for(3); // materials and walls of phase 3
+    st.name = name;
+    st.title = "cyclic twist";
+    st.initial = confined;
+    st.parameters.output_directory = base_.output_directory + "/" + name;
+    st.parameters.end_time = end_time;
+    st.timing = {end_time, end_time};
+    using Spec = DemParameters::MotionSpec;
+    Spec body, base, membrane;
+    body.motion.kind = MotionGroup::Kind::rigid_body;
+    body.motion.translation_free = true; // the load is held
+    body.motion.rotation_free = false;
+    body.motion.schedule = schedule;
+    body.motion.applied_force = -axial_load();
+    base.motion.kind = MotionGroup::Kind::fixed;
+    for (unsigned int i = 0; i < confined.size(); ++i)
+      {
+        if (confined.group[i] == 1)
+          body.member_ids.push_back(confined.id[i]);
+        else if (confined.group[i] == 2)
+          base.member_ids.push_back(confined.id[i]);
+        else if (confined.group[i] == 3)
+          membrane.member_ids.push_back(confined.id[i]);
+      }
+    if (body.member_ids.empty() || base.member_ids.empty() ||
+        membrane.member_ids.empty())
+      throw InputError("the state given to the twist is not a confined "
+                       "specimen (cap, base and membrane groups); start from "
+                       "the end checkpoint of phase 3.");
+    // the tether and servo of phase 3 (tethers referenced to the confined
+    // positions)
+    membrane.motion.kind = MotionGroup::Kind::tethered;
+    membrane.motion.tether_stiffness = s_.tether_stiffness;
+    const auto layout = membrane_layout(s_, radius_);
+    membrane.motion.radial_force = s_.confining_pressure * layout.tributary_area;
+    const double d = s_.membrane_diameter;
+    const double m_sphere = s_.membrane_density * M_PI / 6.0 * d * d * d;
+    membrane.motion.tether_damping = s_.membrane_damping_ratio * 2.0 *
+                                     std::sqrt(s_.tether_stiffness * m_sphere);
+    if (s_.membrane_servo_time > 0.0)
+      {
+        membrane.motion.target_contact_force =
+          membrane.motion.radial_force *
+          static_cast<double>(membrane.member_ids.size());
+        membrane.motion.servo_time = s_.membrane_servo_time;
+      }
+    st.parameters.motion_groups = {body, base, membrane};
+    return st;
+  }
+
   SpecimenStage SpecimenBuilder::stage(const unsigned int k,
                                        const ParticleArrays &previous) const
   {

@@ -45,6 +45,17 @@ namespace torshear::dem
      */
     SpecimenStage stage(unsigned int k, const ParticleArrays &previous) const;
 
+    /**
+     * @brief The cyclic twist of a confined specimen (the end state of
+     * phase 3): the cap and glued band turn by the schedule (segments
+     * {t_k, theta_k, f_k}, docs/theory/torsion_test.md) under the held axial
+     * load, the base band stays fixed, the membrane keeps its servo;
+     * output into dem/output/directory + "/" + name.
+     */
+    SpecimenStage twist_stage(const ParticleArrays &confined,
+                              const std::vector<std::array<double, 3>> &schedule,
+                              double end_time, const std::string &name) const;
+
     /** Specimen radius R (the mould) [m]. */
     double radius() const { return radius_; }
     /** Material indices of soil, cap and membrane. */

@@ -21,6 +21,12 @@ namespace torshear::dem
     prm.declare_entry("cycles", "2", Integer(1, 100),
                       "Cycles per amplitude; the study analysed the first "
                       "two [-]. Range [1, 100].");
+    prm.declare_entry("settle time", "5e-3", Double(0.0, 10.0),
+                      "The cap is held still this long before the first "
+                      "amplitude: the specimen re-settles after the stage "
+                      "change (tangential contact history and tether "
+                      "references are not carried over) [s]. Range "
+                      "[0, 10].");
     prm.declare_entry("loading", "quasi-static",
                       Selection("quasi-static|study rate"),
                       "quasi-static: period = period factor x the shear-wave "
@@ -69,6 +75,7 @@ namespace torshear::dem
                          prm.get("amplitudes") +
                          " is not in increasing order.");
     cycles = prm.get_integer("cycles");
+    settle_time = prm.get_double("settle time");
     loading = prm.get("loading");
     period_factor = prm.get_double("period factor");
     g0_estimate = prm.get_double("G0 estimate");

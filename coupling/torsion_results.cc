@@ -1,0 +1,251 @@
+#include "coupling/torsion_results.h"
+
+#include "coupling/hysteresis_loops.h"
+#include "coupling/lab_data.h"
+#include "dem/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace torshear::coupling
+{
+  namespace
+  {
+    namespace fs = std::filesystem;
+
+    struct Series
+    {
+      std::vector<double> time, gamma, tau, top, base;
+    };
+
+    Series read_series(const std::string &file)
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw InputError("cannot open '" + file + "'.");
+      Series s;
+      std::string line;
+      while (std::getline(in, line))
+        {
+          if (line.empty() || line[0] == '#' || line.rfind("time,", 0) == 0)
+            continue;
+          std::vector<double> v;
+          std::stringstream ss(line);
+          for (std::string x; std::getline(ss, x, ',');)
+            v.push_back(std::stod(x));
+          if (v.size() < 7)
+            continue;
+          s.time.push_back(v[0]);
+          s.gamma.push_back(v[3]);
+          s.top.push_back(v[4]);
+          s.base.push_back(v[5]);
+          s.tau.push_back(v[6]);
+        }
+      return s;
+    }
+
+    std::string fmt(const double v, const int precision = 4)
+    {
+      if (!std::isfinite(v))
+        return "-";
+      std::ostringstream o;
+      o.precision(precision);
+      o << v;
+      return o.str();
+    }
+  } // namespace
+
+  std::vector<AmplitudeResult>
+  analyse_twist_series(const std::string &series_csv,
+                       const std::vector<dem::TwistSegment> &segments,
+                       const unsigned int cycles)
+  {
+    const Series s = read_series(series_csv);
+    std::vector<AmplitudeResult> out;
+    for (const auto &seg : segments)
+      {
+        AmplitudeResult r;
+        r.amplitude_percent = seg.amplitude_percent;
+        r.period = seg.period;
+        r.transit_time = seg.transit_time;
+        r.inertial_number = seg.inertial_number;
+        const double t0 = seg.t_start, t1 = seg.t_start + cycles * seg.period;
+        LoopSeries ls;
+        ls.source = series_csv;
+        double top = 0.0, base = 0.0;
+        for (std::size_t k = 0; k < s.time.size(); ++k)
+          if (s.time[k] >= t0 - 1e-12 && s.time[k] <= t1 + 1e-12)
+            {
+              ls.time.push_back(s.time[k]);
+              ls.gamma.push_back(s.gamma[k]);
+              ls.tau.push_back(s.tau[k]);
+              top = std::max(top, std::abs(s.top[k]));
+              base = std::max(base, std::abs(s.base[k]));
+            }
+        r.base_to_top_torque = top > 0.0 ? base / top : NAN;
+        r.gamma_percent = r.modulus = r.damping_percent = NAN;
+        r.modulus_first = r.damping_first_percent = NAN;
+        if (ls.time.size() > 8 && ls.time.back() >= t1 - 2 * seg.period / 100)
+          {
+            std::vector<double> starts;
+            for (unsigned int c = 0; c <= cycles; ++c)
+              starts.push_back(t0 + c * seg.period);
+            LoopOptions o;
+            // a least-squares line in time off both signals: the slow
+            // relaxation of the torque after the stage change and offsets
+            o.detrend = "linear";
+            const auto c = analyse_loops_at(ls, starts, o);
+            const auto mean =
+              average_cycles(c, 1, static_cast<unsigned int>(c.size()));
+            r.n_cycles = static_cast<unsigned int>(c.size());
+            r.gamma_percent = 100.0 * mean.gamma_amplitude;
+            r.modulus = mean.secant_modulus;
+            r.damping_percent = 100.0 * mean.damping_ratio;
+            r.modulus_first = c.front().secant_modulus;
+            r.damping_first_percent = 100.0 * c.front().damping_ratio;
+          }
+        out.push_back(r);
+      }
+    return out;
+  }
+
+  DegradationCurve dem_curve(const std::vector<AmplitudeResult> &r)
+  {
+    DegradationCurve c;
+    c.label = "DEM";
+    double g0 = NAN;
+    for (const auto &a : r)
+      if (std::isfinite(a.modulus))
+        {
+          if (!std::isfinite(g0))
+            g0 = a.modulus;
+          c.gamma_percent.push_back(a.gamma_percent);
+          c.modulus_ratio.push_back(a.modulus / g0);
+          c.damping_percent.push_back(a.damping_percent);
+        }
+    return c;
+  }
+
+  void write_twist_report(const std::string &out,
+                          const std::vector<AmplitudeResult> &r,
+                          const std::vector<dem::TwistSegment> &segments,
+                          const dem::TorsionTestParameters &t,
+                          const std::string &lab_csv,
+                          const std::string &specimen_summary,
+                          const std::string &script_dir)
+  {
+    fs::create_directories(out);
+    {
+      std::ofstream f(out + "/results.csv");
+      f.precision(8);
+      f << "# amplitude commanded [%],gamma measured [%],G mean of cycles "
+           "[Pa],D mean [%],G cycle 1 [Pa],D cycle 1 [%],peak base/top "
+           "torque [-],period [s],transit time [s],inertial number [-],"
+           "cycles [-]\n"
+           "amplitude,gamma,G,D,G_first,D_first,base_to_top,period,transit,"
+           "inertial,cycles\n";
+      for (const auto &a : r)
+        f << a.amplitude_percent << ',' << a.gamma_percent << ',' << a.modulus
+          << ',' << a.damping_percent << ',' << a.modulus_first << ','
+          << a.damping_first_percent << ',' << a.base_to_top_torque << ','
+          << a.period << ',' << a.transit_time << ',' << a.inertial_number
+          << ',' << a.n_cycles << '\n';
+    }
+    const DegradationCurve dem = dem_curve(r);
+    // the lab curve of the chosen test and frequency
+    DegradationCurve lab;
+    lab.label = t.lab_test;
+    double lab_gmax = NAN;
+    if (fs::exists(lab_csv))
+      {
+        LabSelection sel;
+        sel.test_id = t.lab_test;
+        sel.frequency_hz = t.lab_frequency;
+        auto rec = select(load_lab_tests(lab_csv), sel);
+        std::sort(rec.begin(), rec.end(), [](const auto &a, const auto &b) {
+          return a.gamma_percent < b.gamma_percent;
+        });
+        for (const auto &x : rec)
+          {
+            lab.gamma_percent.push_back(x.gamma_percent);
+            lab.modulus_ratio.push_back(x.modulus_ratio);
+            lab.damping_percent.push_back(x.damping_percent);
+            if (!std::isfinite(lab_gmax) && x.modulus_ratio > 0.0)
+              lab_gmax = x.modulus_mpa / x.modulus_ratio;
+          }
+      }
+    StrainBands bands;
+    std::vector<BandResidual> res;
+    if (lab.gamma_percent.size() >= 2 && dem.gamma_percent.size() >= 2)
+      res = compare_curves(lab, dem, bands, {});
+    {
+      std::ofstream f(out + "/comparison.csv");
+      f << "# residuals DEM - lab per strain band (log-strain "
+           "interpolation of the DEM curve at the lab strains)\n"
+           "band,points,rms_G_over_G0,rms_D_percent_points\n";
+      for (const auto &b : res)
+        f << b.band << ',' << b.n_points << ',' << b.rms_modulus_ratio << ','
+          << b.rms_damping << '\n';
+    }
+    {
+      std::ofstream f(out + "/lab_curve.csv");
+      f << "# " << t.lab_test << " at " << t.lab_frequency
+        << " Hz\ngamma,G_over_G0,D\n";
+      for (std::size_t k = 0; k < lab.gamma_percent.size(); ++k)
+        f << lab.gamma_percent[k] << ',' << lab.modulus_ratio[k] << ','
+          << lab.damping_percent[k] << '\n';
+    }
+    std::ostringstream md;
+    md << "# Cyclic torsional shear test: DEM report\n\n"
+       << specimen_summary << "\n\n"
+       << "Loading: " << t.loading << ", " << t.cycles
+       << " cycles per amplitude; tau = R T / J_p from the torque of the "
+          "contacts between the cap's glued band and the soil, gamma = "
+          "theta r / H at r = "
+       << t.representative_radius
+       << " R; G = tau_pp / gamma_pp and D = A_loop / (4 pi A_t) per cycle, "
+          "averaged over the cycles (docs/theory/torsion_test.md).\n\n"
+       << "| amplitude [%] | gamma [%] | G [MPa] | G/G0 | D [%] | G cycle 1 "
+          "[MPa] | D cycle 1 [%] | base/top torque | period [s] | transit "
+          "[s] | inertial number |\n|---|---|---|---|---|---|---|---|---|---|"
+          "---|\n";
+    const double g0 = dem.modulus_ratio.empty() ? NAN : r.front().modulus;
+    for (const auto &a : r)
+      md << "| " << fmt(a.amplitude_percent) << " | " << fmt(a.gamma_percent)
+         << " | " << fmt(1e-6 * a.modulus) << " | " << fmt(a.modulus / g0)
+         << " | " << fmt(a.damping_percent) << " | "
+         << fmt(1e-6 * a.modulus_first) << " | "
+         << fmt(a.damping_first_percent) << " | "
+         << fmt(a.base_to_top_torque, 3) << " | " << fmt(a.period, 3)
+         << " | " << fmt(a.transit_time, 3) << " | "
+         << fmt(a.inertial_number, 3) << " |\n";
+    md << "\nG0 (DEM, smallest amplitude) = " << fmt(1e-6 * g0)
+       << " MPa; lab " << t.lab_test << " Gmax = " << fmt(lab_gmax)
+       << " MPa (the study: DEM 160 MPa, lab about 130 MPa for G1).\n\n"
+       << "## Against " << t.lab_test << " at " << t.lab_frequency
+       << " Hz\n\n| band | points | RMS of G/G0 | RMS of D [pp] |\n"
+          "|---|---|---|---|\n";
+    for (const auto &b : res)
+      md << "| " << b.band << " | " << b.n_points << " | "
+         << fmt(b.rms_modulus_ratio, 3) << " | " << fmt(b.rms_damping, 3)
+         << " |\n";
+    if (res.empty())
+      md << "| - | 0 | - | - |\n";
+    md << "\nBands: small < 1e-3 %, medium 1e-3 - 1e-2 %, large > 1e-2 %; "
+          "a band without lab points or DEM coverage has 0 points.\n\n"
+       << "Figures: `curves.png` (G/G0 and D against the lab), `loops.png`, "
+          "`profiles.png` (twist and strain along the height), "
+          "`cumulative_torque.png`.\n";
+    std::ofstream(out + "/report.md") << md.str();
+    const std::string python =
+      fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string command = python + " \"" + script_dir +
+                                "/plot_run.py\" \"" + out + "\"";
+    if (std::system(command.c_str()) != 0)
+      throw InputError("the plot script failed: " + command);
+    (void)segments;
+  }
+} // namespace torshear::coupling

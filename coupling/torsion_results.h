@@ -1,0 +1,52 @@
+#ifndef TORSHEAR_COUPLING_TORSION_RESULTS_H
+#define TORSHEAR_COUPLING_TORSION_RESULTS_H
+
+#include "coupling/curve_comparison.h"
+#include "dem/torsion_test.h"
+
+#include <string>
+#include <vector>
+
+namespace torshear::coupling
+{
+  /** @brief G and D of one amplitude of the DEM test. */
+  struct AmplitudeResult
+  {
+    double amplitude_percent = 0.0; ///< commanded [%]
+    double gamma_percent = 0.0;     ///< measured single amplitude [%]
+    double modulus = 0.0;           ///< secant G, mean of the cycles [Pa]
+    double damping_percent = 0.0;   ///< D, mean of the cycles [%]
+    double modulus_first = 0.0, damping_first_percent = 0.0; ///< cycle 1
+    double base_to_top_torque = 0.0; ///< peak torque ratio [-]
+    double period = 0.0, transit_time = 0.0, inertial_number = 0.0;
+    unsigned int n_cycles = 0;
+  };
+
+  /**
+   * @brief Splits the recorded series (series.csv of TwistRecorder) by the
+   * schedule and evaluates every cycle the lab way (eqs. of
+   * docs/theory/hysteresis_analysis.md).
+   */
+  std::vector<AmplitudeResult>
+  analyse_twist_series(const std::string &series_csv,
+                       const std::vector<dem::TwistSegment> &segments,
+                       unsigned int cycles);
+
+  /** @brief The DEM curve: G/G0 with G0 the smallest amplitude's G. */
+  DegradationCurve dem_curve(const std::vector<AmplitudeResult> &r);
+
+  /**
+   * @brief Writes results.csv, comparison.csv and report.md into `out`
+   * (the lab curve from `lab_csv`, test id and frequency), then the
+   * figures with scripts/plot_run.py (if python3 with matplotlib exists).
+   */
+  void write_twist_report(const std::string &out,
+                          const std::vector<AmplitudeResult> &r,
+                          const std::vector<dem::TwistSegment> &segments,
+                          const dem::TorsionTestParameters &t,
+                          const std::string &lab_csv,
+                          const std::string &specimen_summary,
+                          const std::string &script_dir);
+} // namespace torshear::coupling
+
+#endif

@@ -1,0 +1,82 @@
+#ifndef TORSHEAR_DEM_TORSION_TEST_H
+#define TORSHEAR_DEM_TORSION_TEST_H
+
+#include "dem/torsion_test_parameters.h"
+
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace torshear::dem
+{
+  class DemSolver;
+  class SpecimenBuilder;
+  struct ParticleArrays;
+
+  /** @brief One amplitude of the test (docs/theory/torsion_test.md). */
+  struct TwistSegment
+  {
+    double t_start = 0.0;          ///< [s]
+    double amplitude_percent = 0.0; ///< gamma_a at r = 0.8 R [%]
+    double theta0 = 0.0;           ///< top twist amplitude [rad]
+    double period = 0.0;           ///< [s]
+    double transit_time = 0.0;     ///< H / sqrt(G_guess / rho) [s]
+    double inertial_number = 0.0;  ///< peak gamma-rate d / sqrt(p / rho_s)
+  };
+
+  /**
+   * @brief The amplitude schedule: periods from the loading rule, segments
+   * back to back, each `cycles` periods long.
+   * @param height specimen height H [m]; radius R [m]; bulk_density
+   * rho = M_soil / (pi R^2 H) [kg/m^3]; mean_diameter [m]; pressure p [Pa]
+   */
+  std::vector<TwistSegment> twist_schedule(const TorsionTestParameters &t,
+                                           double height, double radius,
+                                           double bulk_density,
+                                           double mean_diameter,
+                                           double pressure);
+
+  /** @brief {t_k, theta_k, f_k} of a schedule for MotionGroup::schedule. */
+  std::vector<std::array<double, 3>>
+  motion_schedule(const std::vector<TwistSegment> &s);
+
+  /**
+   * @brief Samples the test while it runs: torque of the contacts between
+   * the cap's rigid body (motion group 1) and the rest, and of the fixed
+   * base band (group 2); the top twist; tau = R T / J_p and
+   * gamma = theta r / H; at the peak of each amplitude's last cycle the
+   * twist and strain along the height and the cumulative torque T(r) at
+   * mid-height. Files in `directory`: series.csv, profile_<k>.csv,
+   * cumulative_torque_<k>.csv (appended to after a resume).
+   */
+  class TwistRecorder
+  {
+  public:
+    TwistRecorder(const std::string &directory,
+                  const std::vector<TwistSegment> &segments,
+                  const TorsionTestParameters &t, double height, double radius,
+                  const ParticleArrays &start, double resume_time,
+                  unsigned int soil_type);
+
+    /** @brief Called after every step; samples when a record is due. */
+    void observe(const DemSolver &solver);
+
+  private:
+    void sample(const DemSolver &solver);
+    void profile(const DemSolver &solver, unsigned int k);
+
+    std::string directory_;
+    std::vector<TwistSegment> segments_;
+    TorsionTestParameters t_;
+    double height_, radius_;
+    unsigned int soil_type_;
+    double next_record_ = 0.0;
+    std::vector<double> next_profile_;
+    std::vector<double> x_start_, y_start_; ///< by id: positions at t = 0
+    std::ofstream series_;
+  };
+} // namespace torshear::dem
+
+#endif
