@@ -22,6 +22,8 @@ namespace torshear::apps
 } // namespace torshear::apps
 
 #include "dem/dem_parameters.h"
+#include "dem/specimen_parameters.h"
+#include "dem/torsion_test_parameters.h"
 
 namespace torshear::apps
 {
@@ -32,6 +34,15 @@ namespace torshear::apps
   dem::DemParameters load_dem_parameters(const std::string &file,
                                          dealii::ParameterHandler &prm);
 
+  /**
+   * @brief A specimen or test case: declares dem, specimen and torsional
+   * test, reads the file, parses and validates the DEM part, parses the
+   * others (InputError on any problem).
+   */
+  dem::DemParameters load_specimen_case(const std::string &file,
+                                        dealii::ParameterHandler &prm,
+                                        dem::SpecimenParameters &specimen,
+                                        dem::TorsionTestParameters &test);
   /** @brief Declares the parameters of every module (dem, curves). */
   void declare_all_parameters(dealii::ParameterHandler &prm);
 } // namespace torshear::apps

@@ -22,6 +22,24 @@ namespace torshear::apps
     fem::FemParameters::declare(prm);
   }
 
+  dem::DemParameters load_specimen_case(const std::string &file,
+                                        dealii::ParameterHandler &prm,
+                                        dem::SpecimenParameters &specimen,
+                                        dem::TorsionTestParameters &test)
+  {
+    dem::DemParameters::declare(prm);
+    dem::SpecimenParameters::declare(prm);
+    dem::TorsionTestParameters::declare(prm);
+    dem::read_parameter_file(file, prm);
+    dem::DemParameters base;
+    base.parse(prm);
+    base.input_directory = directory_of(file);
+    base.validate();
+    specimen.parse(prm);
+    test.parse(prm);
+    return base;
+  }
+
   dem::DemParameters load_dem_parameters(const std::string &file,
                                          dealii::ParameterHandler &prm)
   {

@@ -5,6 +5,7 @@
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
 #include "dem/specimen_builder.h"
+#include "dem/torsion_test_parameters.h"
 #include "dem/errors.h"
 #include "fem/fem_parameters.h"
 
@@ -59,6 +60,13 @@ namespace torshear::apps
         sp.parse(prm);
         const dem::SpecimenBuilder builder(p, sp);
         summary += std::string(summary.empty() ? "" : "; ") + "specimen: ok";
+      }
+    if (uses(text.str(), "torsional test"))
+      {
+        dem::TorsionTestParameters t;
+        t.parse(prm);
+        summary += std::string(summary.empty() ? "" : "; ") + "torsional test: " +
+                   std::to_string(t.amplitudes_percent.size()) + " amplitudes";
       }
     if (uses(text.str(), "curves"))
       {

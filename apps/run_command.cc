@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -31,18 +32,9 @@ namespace torshear::apps
       throw InputError(usage);
     const bool resume = args.size() == 2;
     dealii::ParameterHandler prm;
-    dem::DemParameters::declare(prm);
-    dem::SpecimenParameters::declare(prm);
-    dem::TorsionTestParameters::declare(prm);
-    dem::read_parameter_file(args[0], prm);
-    dem::DemParameters base;
-    base.parse(prm);
-    base.input_directory = directory_of(args[0]);
-    base.validate();
     dem::SpecimenParameters sp;
-    sp.parse(prm);
     dem::TorsionTestParameters tp;
-    tp.parse(prm);
+    const dem::DemParameters base = load_specimen_case(args[0], prm, sp, tp);
     const dem::SpecimenBuilder builder(base, sp); // validates, writes nothing
     const std::string out = base.output_directory;
     const std::string lab_csv =
@@ -132,12 +124,52 @@ namespace torshear::apps
     // 4. G and D, the lab comparison, the report
     const auto results = coupling::analyse_twist_series(
       st.parameters.output_directory + "/series.csv", segments, tp.cycles);
+    // the effective-medium bracket at the specimen's state (phase-3 stage.csv)
+    double e_core = NAN, z_soil = NAN, p_strips = NAN;
+    {
+      std::ifstream f(out + "/phase3/stage.csv");
+      std::string line, last;
+      while (std::getline(f, line))
+        if (line.rfind("phase3,", 0) == 0)
+          last = line;
+      std::vector<double> v;
+      std::stringstream ss(last);
+      for (std::string x; std::getline(ss, x, ',');)
+        v.push_back(x == "phase3" ? 0.0 : std::stod(x));
+      if (v.size() >= 13)
+        {
+          e_core = v[10];
+          z_soil = v[11];
+          p_strips = v[12];
+        }
+    }
+    const auto &soil = base.materials[builder.soil_type()];
+    const double gs = soil.young_modulus / (2.0 * (1.0 + soil.poisson_ratio));
+    const double phi = 1.0 / (1.0 + e_core);
+    const double g_smooth = coupling::emt_shear_modulus(
+      phi, z_soil, gs, soil.poisson_ratio, p_strips, false);
+    const double g_rough = coupling::emt_shear_modulus(
+      phi, z_soil, gs, soil.poisson_ratio, p_strips, true);
+    {
+      std::ofstream f(st.parameters.output_directory + "/emt.csv");
+      f << "# effective-medium small-strain G (Walton 1987) at the core solid "
+           "fraction, soil coordination and strip-averaged mean stress\n"
+           "phi,coordination,pressure,G_smooth,G_rough\n"
+        << phi << ',' << z_soil << ',' << p_strips << ',' << g_smooth << ','
+        << g_rough << '\n';
+    }
     std::ostringstream summary;
     summary << "Specimen: " << n_soil << " soil spheres, " << confined.size()
             << " spheres in all, H = " << H << " m, R = " << R
             << " m, bulk density " << rho << " kg/m^3, confining pressure "
             << sp.confining_pressure << " Pa (its preparation: "
-            << "specimen_report.md).";
+            << "specimen_report.md). Effective-medium small-strain G at its "
+               "core solid fraction "
+            << phi << ", soil coordination " << z_soil
+            << " and strip-averaged mean stress " << p_strips
+            << " Pa: smooth contacts " << 1e-6 * g_smooth
+            << " MPa, rough (no-slip) contacts " << 1e-6 * g_rough
+            << " MPa (Walton 1987; simulated packs lie between).";
     coupling::write_twist_report(st.parameters.output_directory, results,
                                  segments, tp, lab_csv, summary.str(),
                                  TORSHEAR_SCRIPT_DIR);

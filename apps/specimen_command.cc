@@ -43,15 +43,9 @@ namespace torshear::apps
                        usage);
 
     dealii::ParameterHandler prm;
-    dem::DemParameters::declare(prm);
-    dem::SpecimenParameters::declare(prm);
-    dem::read_parameter_file(args[0], prm);
-    dem::DemParameters base;
-    base.parse(prm);
-    base.input_directory = directory_of(args[0]);
-    base.validate();
     dem::SpecimenParameters sp;
-    sp.parse(prm);
+    dem::TorsionTestParameters tp; // declared so that a test case builds too
+    const dem::DemParameters base = load_specimen_case(args[0], prm, sp, tp);
     std::ostringstream text;
     prm.print_parameters(text, dealii::ParameterHandler::PRM);
     dem::SpecimenRunOptions options;

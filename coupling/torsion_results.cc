@@ -112,6 +112,20 @@ namespace torshear::coupling
     return out;
   }
 
+  double emt_shear_modulus(const double phi, const double z, const double gs,
+                           const double nu, const double p, const bool rough)
+  {
+    if (rough)
+      return (5.0 - 4.0 * nu) / (5.0 * (2.0 - nu)) *
+             std::cbrt(3.0 * z * z * phi * phi * gs * gs * p /
+                       (2.0 * M_PI * M_PI * (1.0 - nu) * (1.0 - nu)));
+    const double lambda = 2.0 * gs * nu / (1.0 - 2.0 * nu);
+    const double b = (1.0 / (4.0 * M_PI)) * (1.0 / gs + 1.0 / (gs + lambda));
+    const double k = std::cbrt(3.0 * phi * phi * z * z * p /
+                               (std::pow(M_PI, 4) * b * b)) / 6.0;
+    return 0.6 * k;
+  }
+
   DegradationCurve dem_curve(const std::vector<AmplitudeResult> &r)
   {
     DegradationCurve c;

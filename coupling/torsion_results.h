@@ -32,6 +32,17 @@ namespace torshear::coupling
                        const std::vector<dem::TwistSegment> &segments,
                        unsigned int cycles);
 
+  /**
+   * @brief Small-strain shear modulus of a random isotropic pack of
+   * Hertz-Mindlin spheres by effective medium theory (Walton 1987; Digby
+   * 1981; science notes 3.7): rough (no-slip) contacts
+   * G = (5 - 4 nu)/(5 (2 - nu)) [3 Z^2 phi^2 Gs^2 P / (2 pi^2 (1 - nu)^2)]^(1/3),
+   * smooth contacts G = 3/5 K with K = (1/6)[3 phi^2 Z^2 P / (pi^4 B^2)]^(1/3),
+   * B = (1/4 pi)(1/mu + 1/(mu + lambda)) [Pa].
+   */
+  double emt_shear_modulus(double phi, double z, double grain_shear_modulus,
+                           double nu, double pressure, bool rough);
+
   /** @brief The DEM curve: G/G0 with G0 the smallest amplitude's G. */
   DegradationCurve dem_curve(const std::vector<AmplitudeResult> &r);
 

@@ -193,6 +193,16 @@ namespace torshear::dem
     return p;
   }
 
+  MotionGroup SpecimenBuilder::loaded_cap() const
+  {
+    MotionGroup g;
+    g.kind = MotionGroup::Kind::rigid_body;
+    g.translation_free = true;
+    g.rotation_free = false;
+    g.applied_force = -axial_load();
+    return g;
+  }
+
   SpecimenStage SpecimenBuilder::twist_stage(
     const ParticleArrays &confined,
     const std::vector<std::array<double, 3>> &schedule, const double end_time,
@@ -208,11 +218,8 @@ namespace torshear::dem
     st.timing = {end_time, end_time};
     using Spec = DemParameters::MotionSpec;
     Spec body, base, membrane;
-    body.motion.kind = MotionGroup::Kind::rigid_body;
-    body.motion.translation_free = true; // the load is held
-    body.motion.rotation_free = false;
+    body.motion = loaded_cap(); // the load is held
     body.motion.schedule = schedule;
-    body.motion.applied_force = -axial_load();
     base.motion.kind = MotionGroup::Kind::fixed;
     for (unsigned int i = 0; i < confined.size(); ++i)
       {
@@ -238,6 +245,9 @@ namespace torshear::dem
     const double m_sphere = s_.membrane_density * M_PI / 6.0 * d * d * d;
     membrane.motion.tether_damping = s_.membrane_damping_ratio * 2.0 *
                                      std::sqrt(s_.tether_stiffness * m_sphere);
+    // the servo keeps running (holding it at its phase-3 value gave a
+    // softer specimen and larger loops in the G1 run, docs/results.md); the
+    // caller starts it from the value it reached in phase 3
     if (s_.membrane_servo_time > 0.0)
       {
         membrane.motion.target_contact_force =
@@ -295,10 +305,7 @@ namespace torshear::dem
         st.initial = previous;
         const double h = cap_bottom(previous);
         Spec body, base;
-        body.motion.kind = Kind::rigid_body;
-        body.motion.translation_free = true;
-        body.motion.rotation_free = false;
-        body.motion.applied_force = -axial_load();
+        body.motion = loaded_cap();
         base.motion.kind = Kind::fixed;
         for (unsigned int i = 0; i < previous.size(); ++i)
           if (previous.type[i] == cap_type_ ||
@@ -318,10 +325,7 @@ namespace torshear::dem
         st.timing = s_.confinement;
         st.initial = previous;
         Spec body, base, membrane;
-        body.motion.kind = Kind::rigid_body;
-        body.motion.translation_free = true;
-        body.motion.rotation_free = false;
-        body.motion.applied_force = -axial_load();
+        body.motion = loaded_cap();
         base.motion.kind = Kind::fixed;
         for (unsigned int i = 0; i < previous.size(); ++i)
           if (previous.group[i] == 1)

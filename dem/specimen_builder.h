@@ -71,6 +71,8 @@ namespace torshear::dem
 
   private:
     DemParameters materials_for(unsigned int stage) const;
+    /** The cap's rigid body: vertical translation free under p pi R^2. */
+    MotionGroup loaded_cap() const;
 
     DemParameters base_;
     SpecimenParameters s_;

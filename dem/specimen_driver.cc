@@ -149,9 +149,12 @@ namespace torshear::dem
     bool restart_running = false;
     if (resume)
       {
+        // after the last stage that has its end checkpoint (an earlier
+        // stage may have been run elsewhere: --from-phase)
         start = 0;
-        while (start < SpecimenBuilder::n_stages && fs::exists(end_file(start)))
-          ++start;
+        for (unsigned int k = 0; k < SpecimenBuilder::n_stages; ++k)
+          if (fs::exists(end_file(k)))
+            start = k + 1;
         if (start == SpecimenBuilder::n_stages)
           {
             log << "specimen complete: " << end_file(start - 1) << "\n";

@@ -1,16 +1,15 @@
 #!/usr/bin/env bash
-# The README's run command. Until the cyclic torsional shear test lands this
-# runs the DEM showcase: G1-size glass beads settling in the 50 mm cylinder
-# of the reference study (examples/settling_column_g1.prm), then plots it.
-# Output: output/settling_column_g1/ (energies.csv, final_state.csv,
-# particle_*.csv, parameters_used.prm, snapshot_*.h5 + snapshots.xmf,
-# energies.png, final_state.png).
+# The README's run command: the cyclic torsional shear test of the reference
+# study on G1 at full size (examples/g1_ts_test.prm): builds the specimen
+# once (5100 beads, cap, membrane; reused from output/g1_ts/phase3.h5 on
+# later runs), twists it at six amplitudes from 1e-4 % to 4e-2 %, and writes
+# G and D against the lab test TS1-100-01 with the figures.
+# Output: output/g1_ts/specimen_report.md and output/g1_ts/twist/ (report.md,
+# results.csv, comparison.csv, curves.png, loops.png, profiles.png,
+# cumulative_torque.png, series.csv, snapshots.xmf). After a kill, run it
+# again with --resume: bash scripts/run_main_job.sh --resume
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/apps/torshear dem examples/settling_column_g1.prm
-# Debian's interpreter carries python3-matplotlib
-PYTHON=/usr/bin/python3
-[ -x "$PYTHON" ] || PYTHON=python3
-"$PYTHON" scripts/plot_dem_run.py output/settling_column_g1
-echo "Results: output/settling_column_g1/ (plots: energies.png, final_state.png)"
+./build/apps/torshear run examples/g1_ts_test.prm "$@"
+echo "Results: output/g1_ts/twist/report.md (figures beside it)"

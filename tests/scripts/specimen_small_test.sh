@@ -22,8 +22,8 @@ awk -F, '$1 == "phase3" {
   load = 100e3 * 3.14159265 * 0.010 ^ 2
   ok = 1
   if ($5 != 1) { print "phase 3 not at rest"; ok = 0 }
-  if ($15 + $16 < 0.95 * load || $15 + $16 > 1.05 * load) { print "cap force balance off:", $15 + $16, "vs", load; ok = 0 }
-  if ($16 > 0.1 * load) { print "membrane carries", $16, "N of", load; ok = 0 }
+  if ($14 + $15 < 0.95 * load || $14 + $15 > 1.05 * load) { print "cap force balance off:", $14 + $15, "vs", load; ok = 0 }
+  if ($15 > 0.1 * load) { print "membrane carries", $15, "N of", load; ok = 0 }
   if ($10 < 0.5 || $10 > 1.0) { print "void ratio", $10; ok = 0 }
   if ($8 != 300) { print "soil count", $8; ok = 0 }
   exit !ok }' specimen_small_full/phase3/stage.csv || exit 1
@@ -35,7 +35,8 @@ for i in $(seq 1 1200); do [ -f specimen_small_killed/phase3/checkpoint.h5 ] && 
 sleep 0.3; kill -9 $pid; wait $pid 2>/dev/null
 test -f specimen_small_killed/phase3/checkpoint.h5 || { echo "no checkpoint written"; exit 1; }
 test ! -f specimen_small_killed/phase3.h5 || { echo "phase 3 ended before the kill"; exit 1; }
-"$exe" specimen killed.prm --resume | grep -q "resumed from" || { echo "did not resume"; exit 1; }
+"$exe" specimen killed.prm --resume > resumed.log 2>&1 || { tail -20 resumed.log; exit 1; }
+grep -q "resumed from" resumed.log || { echo "did not resume"; exit 1; }
 cmp specimen_small_full/phase3/final_state.csv specimen_small_killed/phase3/final_state.csv &&
 cmp specimen_small_full/phase3/energies.csv specimen_small_killed/phase3/energies.csv &&
 echo "resumed phase 3 is byte-identical"
