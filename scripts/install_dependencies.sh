@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages torshear needs, only if some are missing.
-# Usage: bash scripts/install_dependencies.sh [--bench]
-#   --bench  also installs LIGGGHTS for the side-by-side benchmark.
+# Usage: bash scripts/install_dependencies.sh [--bench | --paraview]
+#   --bench     also installs LIGGGHTS for the side-by-side benchmark.
+#   --paraview  also installs ParaView and a virtual display for the
+#               headless screenshots (scripts/paraview_screenshot.py).
 set -euo pipefail
 
 packages=(cmake make g++ pkg-config libdeal.ii-dev libeigen3-dev petsc-dev
           libhdf5-openmpi-dev libopenmpi-dev openmpi-bin libgtest-dev
           python3 python3-numpy python3-matplotlib)
+if [ "${1:-}" = "--paraview" ]; then
+  packages+=(paraview python3-paraview xvfb xauth)
+fi
 if [ "${1:-}" = "--bench" ]; then
   packages+=(liggghts time)
 fi
