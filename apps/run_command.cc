@@ -170,8 +170,8 @@ namespace torshear::apps
             << " Pa: smooth contacts " << 1e-6 * g_smooth
             << " MPa, rough (no-slip) contacts " << 1e-6 * g_rough
             << " MPa (Walton 1987; simulated packs lie between).";
-    coupling::write_twist_report(st.parameters.output_directory, results,
-                                 segments, tp, lab_csv, summary.str(),
+    coupling::write_twist_report(st.parameters.output_directory, results, tp,
+                                 lab_csv, summary.str(),
                                  TORSHEAR_SCRIPT_DIR);
     std::cout << "report: " << st.parameters.output_directory << "/report.md"
               << std::endl;

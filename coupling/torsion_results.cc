@@ -145,7 +145,6 @@ namespace torshear::coupling
 
   void write_twist_report(const std::string &out,
                           const std::vector<AmplitudeResult> &r,
-                          const std::vector<dem::TwistSegment> &segments,
                           const dem::TorsionTestParameters &t,
                           const std::string &lab_csv,
                           const std::string &specimen_summary,
@@ -260,6 +259,5 @@ namespace torshear::coupling
                                 "/plot_run.py\" \"" + out + "\"";
     if (std::system(command.c_str()) != 0)
       throw InputError("the plot script failed: " + command);
-    (void)segments;
   }
 } // namespace torshear::coupling

@@ -53,7 +53,6 @@ namespace torshear::coupling
    */
   void write_twist_report(const std::string &out,
                           const std::vector<AmplitudeResult> &r,
-                          const std::vector<dem::TwistSegment> &segments,
                           const dem::TorsionTestParameters &t,
                           const std::string &lab_csv,
                           const std::string &specimen_summary,
