@@ -46,10 +46,12 @@ namespace torshear::apps
       throw InputError("'dem/walls/number of cylinders' = 0: the profile is "
                        "measured in the cylinder of the case.");
     const dem::DemSolver solver(parameters);
-    // (contact forces of particle pairs only: the base plane's reactions on
-    // the lowest slab are not included)
+    // particle pairs for the coordination, walls added for the stress
     const auto &p = solver.particles();
     const auto contacts = solver.contact_forces();
+    auto with_walls = contacts;
+    for (const auto &c : solver.wall_contact_forces())
+      with_walls.push_back(c);
     const double r = parameters.cylinders[0].wall.radius;
     const double area = M_PI * r * r, g = std::abs(parameters.gravity[2]);
     double top = 0.0;
@@ -66,7 +68,7 @@ namespace torshear::apps
       {
         const double z0 = k * h, z1 = (k + 1) * h;
         auto inside = [&](double, double, double z) { return z >= z0 && z < z1; };
-        const auto s = dem::local_stress(p, contacts, inside, area * h);
+        const auto s = dem::local_stress(p, with_walls, inside, area * h);
         double solid = 0.0;
         unsigned int n = 0, c = 0;
         for (unsigned int i = 0; i < p.n_local; ++i)

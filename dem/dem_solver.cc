@@ -362,6 +362,26 @@ namespace torshear::dem
     return out;
   }
 
+  std::vector<ContactRecord> DemSolver::wall_contact_forces() const
+  {
+    std::vector<ContactRecord> out;
+    std::visit(
+      [&](const auto &tables) {
+        using Law = typename std::decay_t<decltype(tables)>::LawType;
+        for (unsigned int k = 0; k < planes_.size(); ++k)
+          collect_wall_forces<Law>(tables.walls[k], planes_[k], particles_,
+                                   wall_histories_[k], time_step(), out);
+        for (unsigned int k = 0; k < cylinders_.size(); ++k)
+          {
+            const unsigned int w = static_cast<unsigned int>(planes_.size()) + k;
+            collect_wall_forces<Law>(tables.walls[w], cylinders_[k], particles_,
+                                     wall_histories_[w], time_step(), out);
+          }
+      },
+      tables_);
+    return out;
+  }
+
   EnergyState DemSolver::energies() const
   {
     EnergyState e;

@@ -117,6 +117,13 @@ namespace torshear::dem
     std::vector<ContactRecord> contact_forces() const;
 
     /**
+     * @brief The same for the particles touching walls (planes, then
+     * cylinders): id_j is wall_partner_id (dem/wall_forces.h) and the
+     * partner "centre" the nearest point of the wall surface.
+     */
+    std::vector<ContactRecord> wall_contact_forces() const;
+
+    /**
      * @brief Writes the complete state (particles, forces, contact list and
      * history, wall histories and positions, motion references, time) to an
      * HDF5 file, via a temporary name renamed at the end, so that a crash

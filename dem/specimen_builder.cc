@@ -147,6 +147,14 @@ namespace torshear::dem
         "the cap cannot be at rest before the load is complete."));
   }
 
+  double SpecimenBuilder::membrane_tributary_area() const
+  {
+    // the pressure acts on the soil surface r = R, not on the cylinder of
+    // the sphere centres (docs/theory/specimen.md, eq. 9)
+    return membrane_layout(s_, radius_).tributary_area * radius_ /
+           (radius_ + 0.5 * s_.membrane_diameter);
+  }
+
   double SpecimenBuilder::axial_load() const
   {
     return s_.confining_pressure * M_PI * radius_ * radius_;
@@ -239,8 +247,7 @@ namespace torshear::dem
     // positions)
     membrane.motion.kind = MotionGroup::Kind::tethered;
     membrane.motion.tether_stiffness = s_.tether_stiffness;
-    const auto layout = membrane_layout(s_, radius_);
-    membrane.motion.radial_force = s_.confining_pressure * layout.tributary_area;
+    membrane.motion.radial_force = s_.confining_pressure * membrane_tributary_area();
     const double d = s_.membrane_diameter;
     const double m_sphere = s_.membrane_density * M_PI / 6.0 * d * d * d;
     membrane.motion.tether_damping = s_.membrane_damping_ratio * 2.0 *
@@ -351,7 +358,7 @@ namespace torshear::dem
           for (unsigned int i = 0; i < previous.size(); ++i)
             if (previous.type[i] == soil_type_)
               r_soil = std::max(r_soil, previous.radius[i]);
-          const double f = s_.confining_pressure * layout.tributary_area;
+          const double f = s_.confining_pressure * membrane_tributary_area();
           const double limit = s_.tether_stiffness > 0.0 ?
                                  std::min(f / s_.tether_stiffness, r_soil) :
                                  r_soil;
@@ -387,13 +394,13 @@ namespace torshear::dem
         if (s_.membrane_servo_time > 0.0)
           {
             membrane.motion.target_contact_force =
-              s_.confining_pressure * layout.tributary_area * tethered_ids.size();
+              s_.confining_pressure * membrane_tributary_area() * tethered_ids.size();
             membrane.motion.servo_time = s_.membrane_servo_time;
           }
         membrane.motion.kind = Kind::tethered;
         membrane.motion.tether_stiffness = s_.tether_stiffness;
         membrane.motion.radial_force =
-          s_.confining_pressure * layout.tributary_area;
+          s_.confining_pressure * membrane_tributary_area();
         const double d = s_.membrane_diameter;
         const double m_sphere = s_.membrane_density * M_PI / 6.0 * d * d * d;
         membrane.motion.tether_damping = s_.membrane_damping_ratio * 2.0 *

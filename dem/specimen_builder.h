@@ -64,6 +64,8 @@ namespace torshear::dem
     unsigned int membrane_type() const { return membrane_type_; }
     /** Axial load p pi R^2 [N]. */
     double axial_load() const;
+    /** Soil surface per membrane sphere, 2 pi R H_m / N [m^2]. */
+    double membrane_tributary_area() const;
     const SpecimenParameters &specimen() const { return s_; }
 
     /** Height of the cap's lower face (lowest cap sphere bottom) [m]. */

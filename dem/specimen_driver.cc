@@ -31,7 +31,9 @@ namespace torshear::dem
         << solver.particles().n_local << ',' << s.n_soil << ',' << s.height
         << ',' << s.void_ratio << ',' << s.void_ratio_core << ','
         << s.coordination << ',' << s.strip_mean_stress << ','
-        << s.cap_force_soil << ',' << s.cap_force_membrane;
+        << s.cap_force_soil << ',' << s.cap_force_membrane << ','
+        << s.membrane_force_soil << ',' << s.membrane_force_membrane << ','
+        << s.lateral_pressure;
       return o.str();
     }
 
@@ -40,10 +42,13 @@ namespace torshear::dem
       "at rest [-],rms speed [m/s],particles [-],soil particles [-],height "
       "H [m],void ratio pi R^2 H / V_s - 1 [-],core void ratio 0.2-0.8 H "
       "[-],soil coordination [-],strip-averaged mean stress [Pa],upward "
-      "force on cap and band from the soil [N],from the membrane [N]\n"
+      "force on cap and band from the soil [N],from the membrane [N],outward "
+      "force on the tethered membrane from the soil [N],from membrane "
+      "spheres [N],lateral pressure of the soil on the membrane [Pa]\n"
       "stage,time,steps,wall_seconds,at_rest,rms_speed,particles,soil,height,"
       "void_ratio,void_ratio_core,coordination,strip_mean_stress,"
-      "cap_force_soil,cap_force_membrane\n";
+      "cap_force_soil,cap_force_membrane,membrane_force_soil,"
+      "membrane_force_membrane,lateral_pressure\n";
 
     void write_text(const std::string &file, const std::string &text)
     {
@@ -71,8 +76,8 @@ namespace torshear::dem
            "correction (docs/theory/specimen.md).\n\n"
         << "| stage | simulated [s] | steps | wall [s] | at rest | rms speed "
            "[m/s] | particles | H [mm] | e | e core | coordination | strip "
-           "mean p [kPa] |\n|---|---|---|---|---|---|---|---|---|---|---|---|"
-           "---|\n";
+           "mean p [kPa] | lateral p on the membrane [kPa] |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       double wall = 0.0;
       for (const auto &name : SpecimenBuilder::stage_names())
         {
@@ -95,7 +100,11 @@ namespace torshear::dem
             << " | " << std::stod(v[5]) << " | " << v[6] << " | "
             << 1e3 * std::stod(v[8]) << " | " << std::stod(v[9]) << " | "
             << std::stod(v[10]) << " | " << std::stod(v[11]) << " | "
-            << 1e-3 * std::stod(v[12]) << " |\n";
+            << 1e-3 * std::stod(v[12]) << " | "
+            << (v.size() > 17 && v[0] == "phase3"
+                  ? std::to_string(1e-3 * std::stod(v[17])).substr(0, 6)
+                  : std::string("-"))
+            << " |\n";
         }
       r << "\nStepping wall-clock of the stages present: " << wall
         << " s.\n\n## Strips at the end of each stage\n";
@@ -217,7 +226,7 @@ namespace torshear::dem
           next_check += dt_check;
           at_rest = rms_speed(s) < sp.rest_speed &&
                     rigid_body_imbalance(s) < 0.02 &&
-                    membrane_servo_error(s) < 0.05;
+                    membrane_servo_error(s) < sp.membrane_servo_tolerance;
           return at_rest;
         };
         const double seconds =
@@ -238,7 +247,10 @@ namespace torshear::dem
                   << ", strip-averaged p = " << summary.strip_mean_stress
                   << " Pa; cap carried by soil " << summary.cap_force_soil
                   << " N, by membrane " << summary.cap_force_membrane
-                  << " N (load " << builder.axial_load() << " N); checkpoint "
+                  << " N (load " << builder.axial_load()
+                  << " N); lateral pressure on the membrane "
+                  << summary.lateral_pressure << " Pa (membrane-membrane "
+                  << summary.membrane_force_membrane << " N); checkpoint "
                   << end_file(k) << std::endl;
         write_report(out, builder);
         results.push_back({st.name, solver.time(), solver.n_steps(), seconds,

@@ -126,6 +126,10 @@ namespace torshear::dem
                       "study's constant p x tributary area, of which the "
                       "spheres that hang between surface grains and the "
                       "tethers keep about a third [s]. Range [0, 10].");
+    prm.declare_entry("membrane servo tolerance", "0.01", Double(1.0e-4, 0.5),
+                      "Phase 3 is at rest only when the soil's outward force "
+                      "on the membrane is within this fraction of its target "
+                      "[-]. Range [1e-4, 0.5].");
     prm.declare_entry("tether reference", "wrapped",
                       Selection("wrapped|cylinder"),
                       "Where each sphere is tethered: wrapped = where it was "
@@ -181,6 +185,7 @@ namespace torshear::dem
     membrane_damping_ratio = prm.get_double("membrane damping ratio");
     tether_reference = prm.get("tether reference");
     membrane_servo_time = prm.get_double("membrane servo time");
+    membrane_servo_tolerance = prm.get_double("membrane servo tolerance");
     prm.enter_subsection("confinement");
     confinement = parse_timing(prm);
     prm.leave_subsection();

@@ -57,6 +57,7 @@ namespace torshear::dem
     double membrane_damping_ratio = 1.0;  ///< drag / critical of tether [-]
     std::string tether_reference = "wrapped"; ///< wrapped | cylinder
     double membrane_servo_time = 5.0e-3;  ///< 0: constant inward force [s]
+    double membrane_servo_tolerance = 0.01; ///< rest: servo error below [-]
     StageTiming confinement{0.01, 0.05};
 
     static void declare(dealii::ParameterHandler &prm);

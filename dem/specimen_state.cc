@@ -125,11 +125,47 @@ namespace torshear::dem
           (is_membrane[other] ? s.cap_force_membrane : s.cap_force_soil) += fz;
         }
     }
+    {
+      // the confinement as the soil feels it: outward radial contact force
+      // on the tethered membrane spheres, split by partner
+      std::vector<unsigned char> tethered(is_soil.size(), 0);
+      std::size_t n_tethered = 0;
+      for (const auto &g : solver.motion_groups())
+        if (g.kind == MotionGroup::Kind::tethered)
+          for (const auto id : g.member_ids)
+            {
+              tethered[id] = 1;
+              ++n_tethered;
+            }
+      for (const auto &c : contacts)
+        for (int side = 0; side < 2; ++side)
+          {
+            const std::uint64_t me = side == 0 ? c.id_i : c.id_j;
+            const std::uint64_t other = side == 0 ? c.id_j : c.id_i;
+            if (!tethered[me])
+              continue;
+            const double x = side == 0 ? c.xi : c.xj, y = side == 0 ? c.yi : c.yj;
+            const double h = std::hypot(x, y);
+            if (h == 0.0)
+              continue;
+            const double sign = side == 0 ? 1.0 : -1.0; // force on me
+            const double fr = sign * (c.fx * x + c.fy * y) / h;
+            (is_soil[other] ? s.membrane_force_soil : s.membrane_force_membrane) += fr;
+          }
+      if (n_tethered > 0)
+        s.lateral_pressure = s.membrane_force_soil /
+                             (builder.membrane_tributary_area() * n_tethered);
+    }
+    // Love-Weber sums every contact of a particle, walls (the base plane)
+    // included
+    auto with_walls = contacts;
+    for (const auto &c : solver.wall_contact_forces())
+      with_walls.push_back(c);
     const auto boxes = slice_strips(R, slice, 0.0, s.height, n_strips);
     double sum = 0.0;
     for (const auto &b : boxes)
       {
-        const auto sigma = local_stress(p, contacts, b);
+        const auto sigma = local_stress(p, with_walls, b);
         s.strips.z_mid.push_back(0.5 * (b.lo[2] + b.hi[2]));
         s.strips.mean_stress.push_back(mean_stress(sigma));
         s.strips.sigma_xx.push_back(-sigma[0]);

@@ -33,6 +33,12 @@ namespace torshear::dem
     /// upward contact force on the cap (+ glued band) from the soil and
     /// from the membrane spheres [N]
     double cap_force_soil = 0.0, cap_force_membrane = 0.0;
+    /// outward radial contact force on the tethered membrane spheres from
+    /// the soil and from other membrane spheres (hoop contacts) [N]
+    double membrane_force_soil = 0.0, membrane_force_membrane = 0.0;
+    /// membrane_force_soil over the lateral area of the tethered spheres
+    /// (their tributary areas): the confinement the soil feels [Pa]
+    double lateral_pressure = 0.0;
     StripProfile strips;
   };
 

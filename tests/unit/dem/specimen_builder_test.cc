@@ -212,12 +212,16 @@ TEST(SpecimenBuilder, StagesFromAColumn)
   EXPECT_EQ(n_membrane, 45u * 60u);
   EXPECT_EQ(g[2].motion.kind, dem::MotionGroup::Kind::tethered);
   EXPECT_NEAR(g[2].motion.radial_force,
-              100e3 * 2 * M_PI * 10.5e-3 * 0.045 / 2700, 1e-12);
+              100e3 * 2 * M_PI * 10.0e-3 * 0.045 / 2700, 1e-12);
   // sealed rings: every membrane sphere of the body lies above the band
   // limit less the largest soil radius
   for (const auto id : g[0].member_ids)
-    if (id >= glued.size())
-      EXPECT_GT(conf.initial.z[id], 0.9 * h - 1.75e-3);
+    {
+      if (id >= glued.size())
+        {
+          EXPECT_GT(conf.initial.z[id], 0.9 * h - 1.75e-3);
+        }
+    }
 }
 
 // Bad combinations name the entry and its range.

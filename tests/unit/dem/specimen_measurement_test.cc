@@ -3,6 +3,7 @@
 #include "dem/dem_solver.h"
 #include "dem/particle_insertion.h"
 #include "dem/specimen_measurement.h"
+#include "dem/wall_forces.h"
 
 #include <gtest/gtest.h>
 
@@ -41,6 +42,47 @@ TEST(SpecimenMeasurement, HydrostaticLatticeStressVoidRatioCoordination)
   EXPECT_NEAR(dem::mean_stress(sigma), f / (d * d), 1e-9 * f / (d * d));
   EXPECT_NEAR(dem::void_ratio(s.particles(), box),
               d * d * d / (4.0 / 3.0 * M_PI * r * r * r) - 1.0, 1e-12);
+}
+
+// The same lattice standing on a glass plane that every bottom sphere
+// overlaps by delta: the plane pushes each with the Hertz force of a
+// sphere on a half-space, f_w = 4/3 E* sqrt(r) delta^1.5 = sqrt(2) f, at the
+// arm r - delta/2 = d/2, so the bottom layer's sigma_zz is
+// -(f + f_w) (d/2) / d^3. Without the wall contacts Love-Weber would give
+// only -f (d/2) / d^3.
+TEST(SpecimenMeasurement, WallContactsEnterTheLoveWeberStress)
+{
+  auto m = test_support::glass(0.2, 0.2);
+  auto prm = test_support::scenario(m);
+  const double r = 1.5e-3, delta = 2e-6, d = 2 * r - delta;
+  test_support::add_plane(prm, 0.0, 0.0, -(r - delta), 0.0, 0.0, 1.0);
+  dem::ParticleArrays p;
+  unsigned int id = 0;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j)
+      for (int k = 0; k < 3; ++k)
+        p.add(id++, i * d, j * d, k * d, r, m.density, 0);
+  const dem::DemSolver s(prm, &p);
+  const auto walls = s.wall_contact_forces();
+  ASSERT_EQ(walls.size(), 49u);
+  const double e_star = m.young_modulus / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
+  const double f = 4.0 / 3.0 * e_star * std::sqrt(r / 2) * std::pow(delta, 1.5);
+  const double f_w = 4.0 / 3.0 * e_star * std::sqrt(r) * std::pow(delta, 1.5);
+  for (const auto &c : walls)
+    {
+      EXPECT_EQ(c.id_j, dem::wall_partner_id);
+      EXPECT_NEAR(c.fz, f_w, 1e-9 * f_w);
+      EXPECT_NEAR(c.cz, -0.5 * d, 1e-15); // centre of the overlap
+      EXPECT_NEAR(c.zj, -(r - delta), 1e-15); // the plane
+    }
+  auto all = s.contact_forces();
+  all.insert(all.end(), walls.begin(), walls.end());
+  // the bottom layer's interior 5 x 5 particles
+  const dem::MeasurementBox box{{{0.5 * d, 0.5 * d, -0.5 * d}},
+                                {{5.5 * d, 5.5 * d, 0.5 * d}}};
+  const auto sigma = dem::local_stress(s.particles(), all, box);
+  const double expected = -(f + f_w) * 0.5 * d / (d * d * d);
+  EXPECT_NEAR(sigma[8], expected, 1e-9 * std::abs(expected));
 }
 
 // A packing rotated rigidly by theta(z) = k z: the mean twist of each strip
