@@ -123,7 +123,8 @@ namespace torshear::apps
 
     // 4. G and D, the lab comparison, the report
     const auto results = coupling::analyse_twist_series(
-      st.parameters.output_directory + "/series.csv", segments, tp.cycles);
+      st.parameters.output_directory + "/series.csv", segments, tp.cycles,
+      tp.loop_harmonics);
     // the effective-medium bracket at the specimen's state (phase-3 stage.csv)
     double e_core = NAN, z_soil = NAN, p_strips = NAN;
     {

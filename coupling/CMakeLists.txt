@@ -1,5 +1,6 @@
 add_library(torshear_coupling
   hysteresis_loops.cc
+  loop_smoothing.cc
   degradation_models.cc
   curve_fit.cc
   lab_data.cc

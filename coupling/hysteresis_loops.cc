@@ -1,5 +1,7 @@
 #include "coupling/hysteresis_loops.h"
 
+#include "coupling/loop_smoothing.h"
+
 #include "dem/errors.h"
 
 #include <algorithm>
@@ -194,9 +196,22 @@ namespace torshear::coupling
     std::vector<CycleResult> cycles;
     for (std::size_t c = 0; c + 1 < idx.size(); ++c)
       if (idx[c + 1] > idx[c] + 3 && idx[c + 1] <= s.time.size())
-        cycles.push_back(internal::evaluate_loop(
-          s, idx[c], std::min(idx[c + 1] + 1, s.time.size()),
-          static_cast<unsigned int>(c + 1)));
+        {
+          const std::size_t e = std::min(idx[c + 1] + 1, s.time.size());
+          if (options.harmonics == 0)
+            {
+              cycles.push_back(internal::evaluate_loop(
+                s, idx[c], e, static_cast<unsigned int>(c + 1)));
+              continue;
+            }
+          const auto f =
+            periodic_fit(s, cycle_starts[c], cycle_starts[c + 1] - cycle_starts[c],
+                         options.harmonics);
+          auto r = internal::evaluate_loop(f, 0, f.time.size(),
+                                           static_cast<unsigned int>(c + 1));
+          r.n_samples = static_cast<unsigned int>(e - idx[c]);
+          cycles.push_back(r);
+        }
     if (cycles.empty())
       throw InputError(input.source + ": no complete cycle between the "
                                       "given cycle start times.");

@@ -26,6 +26,10 @@ namespace torshear::coupling
     /// Crossing band: an up-crossing needs gamma to pass from below -h to
     /// above +h, h = fraction x robust amplitude [-] (noise immunity)
     double crossing_band = 0.2;
+    /// analyse_loops_at only: > 0 evaluates each cycle on its periodic fit
+    /// with this many harmonics (coupling/loop_smoothing.h) instead of the
+    /// raw samples; 0 uses the samples [-]
+    unsigned int harmonics = 0;
   };
 
   /** @brief Result of one complete cycle, eqs. (1)-(4). */

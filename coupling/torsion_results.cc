@@ -38,11 +38,13 @@ namespace torshear::coupling
             v.push_back(std::stod(x));
           if (v.size() < 7)
             continue;
-          s.time.push_back(v[0]);
-          s.gamma.push_back(v[3]);
-          s.top.push_back(v[4]);
-          s.base.push_back(v[5]);
-          s.tau.push_back(v[6]);
+          // the interval means when the file has them (dem/torsion_test.h)
+          const bool means = v.size() >= 16;
+          s.time.push_back(means ? v[9] : v[0]);
+          s.gamma.push_back(means ? v[11] : v[3]);
+          s.top.push_back(means ? v[12] : v[4]);
+          s.base.push_back(means ? v[13] : v[5]);
+          s.tau.push_back(means ? v[14] : v[6]);
         }
       return s;
     }
@@ -61,7 +63,8 @@ namespace torshear::coupling
   std::vector<AmplitudeResult>
   analyse_twist_series(const std::string &series_csv,
                        const std::vector<dem::TwistSegment> &segments,
-                       const unsigned int cycles)
+                       const unsigned int cycles,
+                       const unsigned int harmonics)
   {
     const Series s = read_series(series_csv);
     std::vector<AmplitudeResult> out;
@@ -97,6 +100,7 @@ namespace torshear::coupling
             // a least-squares line in time off both signals: the slow
             // relaxation of the torque after the stage change and offsets
             o.detrend = "linear";
+            o.harmonics = harmonics;
             const auto c = analyse_loops_at(ls, starts, o);
             const auto mean =
               average_cycles(c, 1, static_cast<unsigned int>(c.size()));

@@ -25,12 +25,13 @@ namespace torshear::coupling
   /**
    * @brief Splits the recorded series (series.csv of TwistRecorder) by the
    * schedule and evaluates every cycle the lab way (eqs. of
-   * docs/theory/hysteresis_analysis.md).
+   * docs/theory/hysteresis_analysis.md), each cycle on its periodic fit
+   * of `harmonics` harmonics (0: the raw samples).
    */
   std::vector<AmplitudeResult>
   analyse_twist_series(const std::string &series_csv,
                        const std::vector<dem::TwistSegment> &segments,
-                       unsigned int cycles);
+                       unsigned int cycles, unsigned int harmonics = 0);
 
   /**
    * @brief Small-strain shear modulus of a random isotropic pack of

@@ -124,6 +124,17 @@ namespace torshear::dem
     std::vector<ContactRecord> wall_contact_forces() const;
 
     /**
+     * @brief Moment about the vertical axis through (axis_x, axis_y) of
+     * the contact forces, taken at the contact points, on the particles of
+     * motion group `group` (1-based) and material `type` from particles of
+     * the same material outside the group [N m]: the study's torque of a
+     * glued band. Visits only the pairs that qualify (cheap enough to call
+     * every few steps).
+     */
+    double band_torque_z(std::uint16_t group, std::uint16_t type,
+                         double axis_x = 0.0, double axis_y = 0.0) const;
+
+    /**
      * @brief Writes the complete state (particles, forces, contact list and
      * history, wall histories and positions, motion references, time) to an
      * HDF5 file, via a temporary name renamed at the end, so that a crash

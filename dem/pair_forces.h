@@ -145,26 +145,26 @@ namespace torshear::dem
     for (const ContactTally &c : tallies)
       tally.add(c);
   }
-} // namespace torshear::dem
 
-#endif
-
-namespace torshear::dem
-{
   /**
-   * @brief Observer: the force of every touching pair, evaluated by the same
-   * law on copies of the history (serial, outside the time loop).
+   * @brief Observer: visits the touching pairs (i, j) of the neighbour list
+   * for which select(i, j) holds, with their kinematics and the force of the
+   * same law evaluated on copies of the history (serial, outside the time
+   * loop; nothing is modified). select runs before any geometry, so a cheap
+   * filter keeps a partial sweep cheap.
    */
-  template <class Law>
-  void collect_pair_forces(const std::vector<typename Law::Params> &table,
-                           const unsigned int n_types, const ParticleArrays &p,
-                           const NeighborList &nl, const double dt,
-                           std::vector<ContactRecord> &out)
+  template <class Law, class Select, class Visit>
+  void visit_touching_pairs(const std::vector<typename Law::Params> &table,
+                            const unsigned int n_types, const ParticleArrays &p,
+                            const NeighborList &nl, const double dt,
+                            Select &&select, Visit &&visit)
   {
     for (unsigned int i = 0; i < p.size(); ++i)
       for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k)
         {
           const std::uint32_t j = nl.partner[k];
+          if (!select(i, j))
+            continue;
           const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j],
                        dz = p.z[i] - p.z[j];
           const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -200,24 +200,42 @@ namespace torshear::dem
                                   {nl.roll_x[k], nl.roll_y[k], nl.roll_z[k]}};
           const PairForce f =
             Law::evaluate(table[p.type[i] * n_types + p.type[j]], kin, h, 0.0 * dt);
-          ContactRecord r;
-          r.id_i = p.id[i];
-          r.id_j = p.id[j];
-          r.fx = f.fx;
-          r.fy = f.fy;
-          r.fz = f.fz;
-          r.cx = p.x[i] - kin.lever_i * kin.nx;
-          r.cy = p.y[i] - kin.lever_i * kin.ny;
-          r.cz = p.z[i] - kin.lever_i * kin.nz;
-          r.xi = p.x[i];
-          r.yi = p.y[i];
-          r.zi = p.z[i];
-          r.xj = p.x[j];
-          r.yj = p.y[j];
-          r.zj = p.z[j];
-          r.tiz = f.tiz;
-          r.tjz = f.tjz;
-          out.push_back(r);
+          visit(i, j, kin, f);
         }
   }
+
+  /** @brief Observer: the force of every touching pair. */
+  template <class Law>
+  void collect_pair_forces(const std::vector<typename Law::Params> &table,
+                           const unsigned int n_types, const ParticleArrays &p,
+                           const NeighborList &nl, const double dt,
+                           std::vector<ContactRecord> &out)
+  {
+    visit_touching_pairs<Law>(
+      table, n_types, p, nl, dt,
+      [](unsigned int, unsigned int) { return true; },
+      [&](const unsigned int i, const unsigned int j, const Kinematics &kin,
+          const PairForce &f) {
+        ContactRecord r;
+        r.id_i = p.id[i];
+        r.id_j = p.id[j];
+        r.fx = f.fx;
+        r.fy = f.fy;
+        r.fz = f.fz;
+        r.cx = p.x[i] - kin.lever_i * kin.nx;
+        r.cy = p.y[i] - kin.lever_i * kin.ny;
+        r.cz = p.z[i] - kin.lever_i * kin.nz;
+        r.xi = p.x[i];
+        r.yi = p.y[i];
+        r.zi = p.z[i];
+        r.xj = p.x[j];
+        r.yj = p.y[j];
+        r.zj = p.z[j];
+        r.tiz = f.tiz;
+        r.tjz = f.tjz;
+        out.push_back(r);
+      });
+  }
 } // namespace torshear::dem
+
+#endif

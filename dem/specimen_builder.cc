@@ -371,11 +371,13 @@ namespace torshear::dem
                          layout.centres[m][2], 0.5 * s_.membrane_diameter,
                          s_.membrane_density,
                          static_cast<std::uint16_t>(membrane_type_));
-        // the membrane is sealed to the cap (the O-ring of the lab): spheres
-        // beside the glued band move with the cap (from the reach of the
+        // the membrane is sealed to the cap (the O-ring of the lab): the
+        // spheres beside the cap move with it ('membrane seal' = cap), or
+        // also those beside the glued band (= band, from the reach of the
         // largest soil sphere below the band limit, so that band spheres
-        // never drag tethered membrane spheres down); the rest is tethered,
-        // also beside the fixed base band, which cannot drag them
+        // never drag tethered membrane spheres down, at the price of no
+        // confinement beside the band); the rest is tethered, also beside
+        // the fixed base band
         const double h = cap_bottom(previous);
         double reach = 0.0;
         for (unsigned int i = 0; i < previous.size(); ++i)
@@ -385,7 +387,10 @@ namespace torshear::dem
         for (std::size_t m = 0; m < layout.centres.size(); ++m)
           {
             const double z = layout.centres[m][2];
-            if (z > (1.0 - s_.band_fraction) * h - reach)
+            const double seal = s_.membrane_seal == "band" ?
+                                  (1.0 - s_.band_fraction) * h - reach :
+                                  h;
+            if (z > seal)
               body.member_ids.push_back(first + m);
             else
               tethered_ids.push_back(first + m);

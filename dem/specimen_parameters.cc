@@ -130,6 +130,13 @@ namespace torshear::dem
                       "Phase 3 is at rest only when the soil's outward force "
                       "on the membrane is within this fraction of its target "
                       "[-]. Range [1e-4, 0.5].");
+    prm.declare_entry("membrane seal", "cap", Selection("cap|band"),
+                      "Which membrane spheres move with the cap's rigid body "
+                      "instead of being tethered: cap = those beside the cap "
+                      "(above its lower face, the lab's O-ring; the glued "
+                      "band stays confined by the pressure); band = also "
+                      "those beside the glued band (no confinement there) "
+                      "[-].");
     prm.declare_entry("tether reference", "wrapped",
                       Selection("wrapped|cylinder"),
                       "Where each sphere is tethered: wrapped = where it was "
@@ -184,6 +191,7 @@ namespace torshear::dem
     tether_stiffness = prm.get_double("tether stiffness");
     membrane_damping_ratio = prm.get_double("membrane damping ratio");
     tether_reference = prm.get("tether reference");
+    membrane_seal = prm.get("membrane seal");
     membrane_servo_time = prm.get_double("membrane servo time");
     membrane_servo_tolerance = prm.get_double("membrane servo tolerance");
     prm.enter_subsection("confinement");

@@ -56,6 +56,7 @@ namespace torshear::dem
     double tether_stiffness = 100.0;      ///< k [N/m]
     double membrane_damping_ratio = 1.0;  ///< drag / critical of tether [-]
     std::string tether_reference = "wrapped"; ///< wrapped | cylinder
+    std::string membrane_seal = "cap";        ///< cap | band
     double membrane_servo_time = 5.0e-3;  ///< 0: constant inward force [s]
     double membrane_servo_tolerance = 0.01; ///< rest: servo error below [-]
     StageTiming confinement{0.01, 0.05};

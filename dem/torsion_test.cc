@@ -78,11 +78,15 @@ namespace torshear::dem
       }
     const std::string file = directory + "/series.csv";
     const char *header =
-      "# time [s],segment [-],theta top [rad],gamma at r = 0.8 R [-],"
-      "torque on the soil from the cap band [N m],torque on the soil from "
-      "the base band [N m],tau = R T / J_p [Pa],vertical load on the cap "
-      "[N],cap height change [m]\n"
-      "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z\n";
+      "# time [s],segment [-],theta top [rad],gamma at r [-],torque on the "
+      "soil from the cap band [N m],torque on the soil from the base band "
+      "[N m],tau = r T / J_p [Pa],vertical load on the cap [N],cap height "
+      "change [m],then the means over the interval before the row: time "
+      "[s],theta [rad],gamma [-],torque from the cap band [N m],from the "
+      "base band [N m],tau [Pa],samples [-]\n"
+      "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z,"
+      "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
+      "tau_mean,samples\n";
     if (resume_time > 0.0 && std::filesystem::exists(file))
       {
         // keep the rows up to the checkpoint, drop the ones after it
@@ -114,6 +118,9 @@ namespace torshear::dem
                      (std::floor(resume_time / t.record_interval + 1e-9) + 1) *
                        t.record_interval :
                      0.0;
+    next_average_ = next_record_ - t.record_interval * (1.0 - 1.0 / t.torque_samples);
+    // (after a resume the first row's mean covers only the rest of its
+    // interval: the samples column says how many it has)
     for (const auto &s : segments)
       next_profile_.push_back(s.t_start + (t.cycles - 1) * s.period +
                               0.25 * s.period);
@@ -124,10 +131,18 @@ namespace torshear::dem
 
   void TwistRecorder::observe(const DemSolver &solver)
   {
+    // the means: torque_samples evenly spaced samples, the last at the row
+    const double step = t_.record_interval / t_.torque_samples;
+    if (solver.time() >= next_average_ * (1.0 - 1e-12))
+      {
+        accumulate(solver);
+        next_average_ = next_record_ - t_.record_interval + (n_sum_ + 1) * step;
+      }
     if (solver.time() >= next_record_ * (1.0 - 1e-12))
       {
         sample(solver);
         next_record_ += t_.record_interval;
+        next_average_ = next_record_ - t_.record_interval + step;
       }
     for (unsigned int k = 0; k < next_profile_.size(); ++k)
       if (solver.time() >= next_profile_[k])
@@ -137,38 +152,50 @@ namespace torshear::dem
         }
   }
 
+  std::array<double, 2> TwistRecorder::band_torques(const DemSolver &solver) const
+  {
+    // the study's torque: contacts between band soil and the rest of the
+    // soil (membrane spheres excluded: their ring contacts would add the
+    // membrane's hoop forces); the soil receives minus the band's torque
+    const auto type = static_cast<std::uint16_t>(soil_type_);
+    return {{-solver.band_torque_z(1, type), -solver.band_torque_z(2, type)}};
+  }
+
+  void TwistRecorder::accumulate(const DemSolver &solver)
+  {
+    const auto t = band_torques(solver);
+    sum_time_ += solver.time();
+    sum_theta_ += solver.motion_groups()[0].body_angle;
+    sum_top_ += t[0];
+    sum_base_ += t[1];
+    ++n_sum_;
+  }
+
   void TwistRecorder::sample(const DemSolver &solver)
   {
     const auto &g = solver.motion_groups();
-    const auto &p = solver.particles();
-    // the study's torque: contacts between band soil and the rest of the
-    // soil (membrane spheres excluded: their ring contacts are tangential
-    // and would add the membrane's hoop forces)
-    std::vector<ContactRecord> contacts;
-    for (const auto &c : solver.contact_forces())
-      if (p.type[solver.index_of(c.id_i)] == soil_type_ &&
-          p.type[solver.index_of(c.id_j)] == soil_type_)
-        contacts.push_back(c);
-    auto member_of = [&](const unsigned int group) {
-      return [&, group](const std::uint64_t id) {
-        return p.group[solver.index_of(id)] == group;
-      };
-    };
-    // torque on the band from the soil; the soil receives minus that
-    const double t_top = -band_torque(contacts, member_of(1));
-    const double t_base = -band_torque(contacts, member_of(2));
+    const auto t = band_torques(solver);
     const double theta = g[0].body_angle;
+    const double r = t_.representative_radius * radius_;
     const double jp = M_PI * std::pow(radius_, 4) / 2.0;
     unsigned int seg = 0;
     for (unsigned int k = 0; k < segments_.size(); ++k)
       if (segments_[k].t_start <= solver.time())
         seg = k;
+    const double n = std::max(1u, n_sum_);
+    const double theta_mean = n_sum_ ? sum_theta_ / n : theta;
+    const double top_mean = n_sum_ ? sum_top_ / n : t[0];
     series_ << solver.time() << ',' << seg << ',' << theta << ','
-            << theta * t_.representative_radius * radius_ / height_ << ','
-            << t_top << ',' << t_base << ',' << radius_ * t_top / jp << ','
-            << -g[0].body_force + g[0].applied_force << ',' << g[0].z_offset
-            << '\n';
+            << theta * r / height_ << ',' << t[0] << ',' << t[1] << ','
+            << r * t[0] / jp << ',' << -g[0].body_force + g[0].applied_force
+            << ',' << g[0].z_offset << ','
+            << (n_sum_ ? sum_time_ / n : solver.time()) << ',' << theta_mean
+            << ',' << theta_mean * r / height_ << ',' << top_mean << ','
+            << (n_sum_ ? sum_base_ / n : t[1]) << ',' << r * top_mean / jp
+            << ',' << n_sum_ << '\n';
     series_.flush();
+    sum_time_ = sum_theta_ = sum_top_ = sum_base_ = 0.0;
+    n_sum_ = 0;
   }
 
   void TwistRecorder::profile(const DemSolver &solver, const unsigned int k)

@@ -45,8 +45,9 @@ namespace torshear::dem
   /**
    * @brief Samples the test while it runs: torque of the contacts between
    * the cap's rigid body (motion group 1) and the rest, and of the fixed
-   * base band (group 2); the top twist; tau = R T / J_p and
-   * gamma = theta r / H; at the peak of each amplitude's last cycle the
+   * base band (group 2); the top twist; tau = r T / J_p and
+   * gamma = theta r / H (r = representative radius x R), as instants and
+   * as means over the interval before each row; at the peak of each amplitude's last cycle the
    * twist and strain along the height and the cumulative torque T(r) at
    * mid-height. Files in `directory`: series.csv, profile_<k>.csv,
    * cumulative_torque_<k>.csv (appended to after a resume).
@@ -65,7 +66,10 @@ namespace torshear::dem
 
   private:
     void sample(const DemSolver &solver);
+    void accumulate(const DemSolver &solver);
     void profile(const DemSolver &solver, unsigned int k);
+    /** Torques on the soil from the cap band and the base band [N m]. */
+    std::array<double, 2> band_torques(const DemSolver &solver) const;
 
     std::string directory_;
     std::vector<TwistSegment> segments_;
@@ -73,6 +77,11 @@ namespace torshear::dem
     double height_, radius_;
     unsigned int soil_type_;
     double next_record_ = 0.0;
+    double next_average_ = 0.0;
+    /// running sums over the current interval: time, theta, top and base
+    /// torque, and the number of samples
+    double sum_time_ = 0.0, sum_theta_ = 0.0, sum_top_ = 0.0, sum_base_ = 0.0;
+    unsigned int n_sum_ = 0;
     std::vector<double> next_profile_;
     std::vector<double> x_start_, y_start_; ///< by id: positions at t = 0
     std::ofstream series_;

@@ -45,10 +45,22 @@ namespace torshear::dem
     prm.declare_entry("study frequency", "0.1", Double(1e-4, 100.0),
                       "f of the study's rate law [Hz]. Range [1e-4, 100].");
     prm.declare_entry("representative radius", "0.8", Double(0.1, 1.0),
-                      "r / R at which gamma = theta r / H [-]. Range "
-                      "[0.1, 1].");
+                      "r / R at which gamma = theta r / H and tau = r T / "
+                      "J_p (the same radius, so that tau / gamma is G of an "
+                      "elastic specimen) [-]. Range [0.1, 1].");
     prm.declare_entry("record interval", "2e-5", Double(1e-8, 1.0),
-                      "Time between torque samples [s]. Range [1e-8, 1].");
+                      "Time between rows of series.csv [s]. Range [1e-8, 1].");
+    prm.declare_entry("torque samples per record", "10", Integer(1, 10000),
+                      "Each row also holds the mean of twist and band torques "
+                      "over this many evenly spaced samples of the interval "
+                      "before it (the analysis uses the means: they filter "
+                      "the contact vibrations that instant samples alias) "
+                      "[-]. Range [1, 10000].");
+    prm.declare_entry("loop harmonics", "7", Integer(0, 50),
+                      "G and D of each cycle from its periodic fit with this "
+                      "many harmonics (drift and noise above them removed; "
+                      "docs/theory/hysteresis_analysis.md); 0: from the raw "
+                      "samples [-]. Range [0, 50].");
     prm.declare_entry("profile strips", "10", Integer(2, 100),
                       "Strips of the twist profile along the height [-]. "
                       "Range [2, 100].");
@@ -83,6 +95,8 @@ namespace torshear::dem
     study_frequency = prm.get_double("study frequency");
     representative_radius = prm.get_double("representative radius");
     record_interval = prm.get_double("record interval");
+    torque_samples = prm.get_integer("torque samples per record");
+    loop_harmonics = prm.get_integer("loop harmonics");
     profile_strips = prm.get_integer("profile strips");
     lab_data = prm.get("lab data");
     lab_test = prm.get("lab test");

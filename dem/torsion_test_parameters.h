@@ -23,7 +23,9 @@ namespace torshear::dem
     double reference_strain_percent = 0.05; ///< hyperbolic G(gamma) guess [%]
     double study_frequency = 0.1;     ///< f of the study's rate law [Hz]
     double representative_radius = 0.8; ///< r / R for gamma [-]
-    double record_interval = 2.0e-5;  ///< torque samples [s]
+    double record_interval = 2.0e-5;  ///< rows of series.csv [s]
+    unsigned int torque_samples = 10; ///< samples averaged per row [-]
+    unsigned int loop_harmonics = 7;  ///< periodic fit of each cycle [-]
     unsigned int profile_strips = 10; ///< twist profile strips [-]
     std::string lab_data = "data/lab/lab_tests.csv"; ///< relative to the .prm
     std::string lab_test = "TS1-100-01";

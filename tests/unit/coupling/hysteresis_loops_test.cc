@@ -4,9 +4,12 @@
 #include "../../common/synthetic_loops.h"
 #include "coupling/degradation_models.h"
 #include "coupling/hysteresis_loops.h"
+#include "coupling/loop_smoothing.h"
 #include "dem/errors.h"
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include <cmath>
 #include <filesystem>
@@ -170,4 +173,69 @@ TEST(HysteresisLoops, CsvReaderNamesFileAndLine)
       EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
     }
   std::filesystem::remove(file);
+}
+
+// Periodic fit of a noisy Kelvin-Voigt loop: tau = G gamma + eta dgamma/dt
+// plus white noise of 30 % of the stress amplitude (fixed seed), 400 samples
+// a cycle. The raw peak-to-peak secant is inflated by the noise peaks; the
+// 3-harmonic fit recovers G and D = w eta / (2 G). Tolerances: the standard
+// error of a harmonic coefficient is sigma sqrt(2 / N) = 2 % of the
+// amplitude; the extremes of three noisy harmonics add a few per cent.
+TEST(HysteresisLoops, PeriodicFitFiltersNoise)
+{
+  const double g = 100e6, ga = 1e-5, period = 0.01, w = 2 * M_PI / period;
+  const double eta = 2 * 0.05 * g / w; // D = 5 %
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.3 * g * ga);
+  coupling::LoopSeries s;
+  const unsigned int m = 400;
+  for (unsigned int k = 0; k <= 2 * m; ++k)
+    {
+      const double t = period * k / m;
+      s.time.push_back(t);
+      s.gamma.push_back(ga * std::sin(w * t));
+      s.tau.push_back(g * ga * std::sin(w * t) + eta * ga * w * std::cos(w * t) +
+                      noise(rng));
+    }
+  const std::vector<double> starts{0.0, period, 2 * period};
+  coupling::LoopOptions raw, fit;
+  raw.detrend = fit.detrend = "linear";
+  fit.harmonics = 3;
+  const auto a = coupling::analyse_loops_at(s, starts, raw);
+  const auto b = coupling::analyse_loops_at(s, starts, fit);
+  const double g_true = std::hypot(g, eta * w);
+  for (unsigned int c = 0; c < 2; ++c)
+    {
+      EXPECT_GT(a[c].secant_modulus / g_true, 1.4) << "raw, cycle " << c;
+      EXPECT_NEAR(b[c].secant_modulus / g_true, 1.0, 0.08) << "fit, cycle " << c;
+      EXPECT_NEAR(b[c].damping_ratio, 0.05, 0.015) << "fit, cycle " << c;
+      EXPECT_EQ(b[c].n_samples, m + 1);
+    }
+}
+
+// On a clean Masing loop (hyperbolic, gamma_a = gamma_r) the fit with the
+// default 7 harmonics stays close to the raw analysis: the loop tips are
+// cusps, whose Fourier series converges as 1/k^2, so the truncation costs
+// about 1 % of the tip stress and little of the area.
+TEST(HysteresisLoops, PeriodicFitKeepsMasingLoops)
+{
+  const double g0 = 150e6, gr = 5e-4;
+  auto backbone = [&](double x) { return g0 * x / (1.0 + std::abs(x) / gr); };
+  const auto s = test_support::masing_series(backbone, gr, 3, 400);
+  const std::vector<double> starts{1.0, 2.0, 3.0};
+  coupling::LoopOptions fit;
+  fit.detrend = "none";
+  fit.harmonics = 7;
+  const auto b = coupling::analyse_loops_at(s, starts, fit);
+  const double d = coupling::masing_damping_closed_form(1.0);
+  for (const auto &r : b)
+    {
+      EXPECT_NEAR(r.secant_modulus / (g0 / 2.0), 1.0, 0.02) << r.cycle;
+      EXPECT_NEAR(r.damping_ratio / d, 1.0, 0.03) << r.cycle;
+    }
+  coupling::LoopSeries few = s;
+  few.time.resize(12);
+  few.gamma.resize(12);
+  few.tau.resize(12);
+  EXPECT_THROW(coupling::periodic_fit(few, 0.0, 1.0, 7), InputError);
 }

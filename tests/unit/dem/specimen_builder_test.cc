@@ -213,14 +213,28 @@ TEST(SpecimenBuilder, StagesFromAColumn)
   EXPECT_EQ(g[2].motion.kind, dem::MotionGroup::Kind::tethered);
   EXPECT_NEAR(g[2].motion.radial_force,
               100e3 * 2 * M_PI * 10.0e-3 * 0.045 / 2700, 1e-12);
-  // sealed rings: every membrane sphere of the body lies above the band
-  // limit less the largest soil radius
+  // sealed rings ('membrane seal' = cap): every membrane sphere of the body
+  // lies beside the cap, and spheres beside the glued band are tethered
   for (const auto id : g[0].member_ids)
     {
       if (id >= glued.size())
         {
-          EXPECT_GT(conf.initial.z[id], 0.9 * h - 1.75e-3);
+          EXPECT_GT(conf.initial.z[id], h);
         }
+    }
+  unsigned int beside_band = 0;
+  for (const auto id : g[2].member_ids)
+    beside_band += conf.initial.z[id] > 0.9 * h && conf.initial.z[id] < h;
+  EXPECT_GT(beside_band, 0u);
+  // 'membrane seal' = band: the body takes them from the band limit less
+  // the largest soil radius
+  auto sb = small_specimen();
+  sb.membrane_seal = "band";
+  const dem::SpecimenBuilder bb(small_base(), sb);
+  const auto conf_b = bb.stage(3, glued);
+  for (const auto id : conf_b.parameters.motion_groups[2].member_ids)
+    {
+      EXPECT_LT(conf_b.initial.z[id], 0.9 * h - 1.75e-3 + 1e-12);
     }
 }
 
