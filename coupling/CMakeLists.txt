@@ -9,6 +9,11 @@ add_library(torshear_coupling
   curves_report.cc
   continuum_report.cc
   torsion_results.cc
+  continuum_alongside.cc
+  profile_metrics.cc
+  profile_report.cc
+  profile_lockin.cc
+  torsion_run.cc
 )
 torshear_setup_target(torshear_coupling)
 target_link_libraries(torshear_coupling torshear_fem torshear_dem)

@@ -152,7 +152,8 @@ namespace torshear::coupling
                           const dem::TorsionTestParameters &t,
                           const std::string &lab_csv,
                           const std::string &specimen_summary,
-                          const std::string &script_dir)
+                          const std::string &script_dir,
+                          const std::string &extra_sections)
   {
     fs::create_directories(out);
     {
@@ -219,12 +220,15 @@ namespace torshear::coupling
     md << "# Cyclic torsional shear test: DEM report\n\n"
        << specimen_summary << "\n\n"
        << "Loading: " << t.loading << ", " << t.cycles
-       << " cycles per amplitude; tau = R T / J_p from the torque of the "
+       << " cycles per amplitude; tau = r T / J_p from the torque of the "
           "contacts between the cap's glued band and the soil, gamma = "
-          "theta r / H at r = "
+          "theta r / H, both at r = "
        << t.representative_radius
-       << " R; G = tau_pp / gamma_pp and D = A_loop / (4 pi A_t) per cycle, "
-          "averaged over the cycles (docs/theory/torsion_test.md).\n\n"
+       << " R; G = tau_pp / gamma_pp and D = A_loop / (4 pi A_t) per cycle "
+          "on its periodic fit of "
+       << t.loop_harmonics
+       << " harmonics (0: raw samples), averaged over the cycles "
+          "(docs/theory/torsion_test.md).\n\n"
        << "| amplitude [%] | gamma [%] | G [MPa] | G/G0 | D [%] | G cycle 1 "
           "[MPa] | D cycle 1 [%] | base/top torque | period [s] | transit "
           "[s] | inertial number |\n|---|---|---|---|---|---|---|---|---|---|"
@@ -253,6 +257,7 @@ namespace torshear::coupling
       md << "| - | 0 | - | - |\n";
     md << "\nBands: small < 1e-3 %, medium 1e-3 - 1e-2 %, large > 1e-2 %; "
           "a band without lab points or DEM coverage has 0 points.\n\n"
+       << extra_sections
        << "Figures: `curves.png` (G/G0 and D against the lab), `loops.png`, "
           "`profiles.png` (twist and strain along the height), "
           "`cumulative_torque.png`.\n";

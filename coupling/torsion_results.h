@@ -57,7 +57,8 @@ namespace torshear::coupling
                           const dem::TorsionTestParameters &t,
                           const std::string &lab_csv,
                           const std::string &specimen_summary,
-                          const std::string &script_dir);
+                          const std::string &script_dir,
+                          const std::string &extra_sections = "");
 } // namespace torshear::coupling
 
 #endif

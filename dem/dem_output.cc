@@ -94,6 +94,7 @@ namespace torshear::dem
       }
     start_ = last_print_ = std::chrono::steady_clock::now();
     start_step_ = solver.n_steps();
+    start_time_ = solver.time();
   }
 
   void DemOutput::write_row(const DemSolver &solver)
@@ -144,7 +145,11 @@ namespace torshear::dem
     const double steps = static_cast<double>(solver.n_steps() - start_step_);
     const double rate =
       elapsed > 0.0 ? steps * solver.particles().n_local / elapsed : 0.0;
-    const double fraction = end_time > 0.0 ? solver.time() / end_time : 1.0;
+    // of this run: from where it started (0, a restart, or the end of the
+    // stage it continues) to end_time
+    const double span = end_time - start_time_;
+    const double fraction =
+      span > 0.0 ? std::min(1.0, (solver.time() - start_time_) / span) : 1.0;
     const double eta =
       fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
     char line[256];

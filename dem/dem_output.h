@@ -51,6 +51,7 @@ namespace torshear::dem
     std::vector<std::unique_ptr<std::ofstream>> tracked_;
     std::chrono::steady_clock::time_point start_, last_print_;
     unsigned long start_step_ = 0;
+    double start_time_ = 0.0; ///< simulated time when this output began [s]
   };
 } // namespace torshear::dem
 

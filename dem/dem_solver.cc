@@ -411,6 +411,37 @@ namespace torshear::dem
     return t;
   }
 
+  std::vector<double> DemSolver::plane_torque_z(const double z0,
+                                                const std::vector<double> &radii,
+                                                const std::uint16_t type) const
+  {
+    std::vector<double> t(radii.size(), 0.0);
+    const auto &p = particles_;
+    std::visit(
+      [&](const auto &tables) {
+        using Law = typename std::decay_t<decltype(tables)>::LawType;
+        visit_touching_pairs<Law>(
+          tables.pairs, materials_.n_types(), p, neighbors_, time_step(),
+          [&](const unsigned int i, const unsigned int j) {
+            return p.type[i] == type && p.type[j] == type &&
+                   (p.z[i] >= z0) != (p.z[j] >= z0);
+          },
+          [&](const unsigned int i, const unsigned int, const Kinematics &kin,
+              const PairForce &f) {
+            const double cx = p.x[i] - kin.lever_i * kin.nx;
+            const double cy = p.y[i] - kin.lever_i * kin.ny;
+            const double sign = p.z[i] >= z0 ? 1.0 : -1.0; // on the upper one
+            const double moment = sign * (cx * f.fy - cy * f.fx);
+            const double rc = std::hypot(cx, cy);
+            for (std::size_t m = 0; m < radii.size(); ++m)
+              if (rc < radii[m])
+                t[m] += moment;
+          });
+      },
+      tables_);
+    return t;
+  }
+
   EnergyState DemSolver::energies() const
   {
     EnergyState e;

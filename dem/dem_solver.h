@@ -135,6 +135,15 @@ namespace torshear::dem
                          double axis_x = 0.0, double axis_y = 0.0) const;
 
     /**
+     * @brief Cumulative torque through the plane z = z0: for each r_k, the
+     * moment about the z axis of the contact forces on the upper particle
+     * of the pairs of material `type` that straddle the plane, with the
+     * contact point inside r_k of the axis [N m] (radii increasing).
+     */
+    std::vector<double> plane_torque_z(double z0, const std::vector<double> &radii,
+                                       std::uint16_t type) const;
+
+    /**
      * @brief Writes the complete state (particles, forces, contact list and
      * history, wall histories and positions, motion references, time) to an
      * HDF5 file, via a temporary name renamed at the end, so that a crash

@@ -11,6 +11,41 @@
 
 namespace torshear::dem
 {
+  namespace
+  {
+    /** Opens a series: fresh with its header, or after a resume keeping
+        the rows up to resume_time (the ones after it are run again). */
+    void open_series(std::ofstream &out, const std::string &file,
+                     const std::string &header, const double resume_time)
+    {
+      if (resume_time > 0.0 && std::filesystem::exists(file))
+        {
+          std::ifstream in(file);
+          std::ostringstream kept;
+          std::string line;
+          while (std::getline(in, line))
+            {
+              if (line.empty() || line[0] == '#' || line.rfind("time", 0) == 0)
+                {
+                  kept << line << '\n';
+                  continue;
+                }
+              if (std::stod(line.substr(0, line.find(','))) <=
+                  resume_time * (1.0 + 1e-12))
+                kept << line << '\n';
+            }
+          in.close();
+          out.open(file);
+          out << kept.str();
+        }
+      else
+        {
+          out.open(file);
+          out << header;
+        }
+    }
+  } // namespace
+
   std::vector<TwistSegment> twist_schedule(const TorsionTestParameters &t,
                                            const double height,
                                            const double radius,
@@ -57,7 +92,8 @@ namespace torshear::dem
                                const double height, const double radius,
                                const ParticleArrays &start,
                                const double resume_time,
-                               const unsigned int soil_type)
+                               const unsigned int soil_type,
+                               const double start_time)
     : directory_(directory)
     , segments_(segments)
     , t_(t)
@@ -76,57 +112,52 @@ namespace torshear::dem
         x_start_[start.id[i]] = start.x[i];
         y_start_[start.id[i]] = start.y[i];
       }
-    const std::string file = directory + "/series.csv";
-    const char *header =
-      "# time [s],segment [-],theta top [rad],gamma at r [-],torque on the "
-      "soil from the cap band [N m],torque on the soil from the base band "
-      "[N m],tau = r T / J_p [Pa],vertical load on the cap [N],cap height "
-      "change [m],then the means over the interval before the row: time "
-      "[s],theta [rad],gamma [-],torque from the cap band [N m],from the "
-      "base band [N m],tau [Pa],samples [-]\n"
-      "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z,"
-      "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
-      "tau_mean,samples\n";
-    if (resume_time > 0.0 && std::filesystem::exists(file))
-      {
-        // keep the rows up to the checkpoint, drop the ones after it
-        std::ifstream in(file);
-        std::ostringstream kept;
-        std::string line;
-        while (std::getline(in, line))
-          {
-            if (line.empty() || line[0] == '#' || line.rfind("time,", 0) == 0)
-              {
-                kept << line << '\n';
-                continue;
-              }
-            if (std::stod(line.substr(0, line.find(','))) <=
-                resume_time * (1.0 + 1e-12))
-              kept << line << '\n';
-          }
-        in.close();
-        series_.open(file);
-        series_ << kept.str();
-      }
-    else
-      {
-        series_.open(file);
-        series_ << header;
-      }
+    // the strips of the twist profile and the radii of the cumulative
+    // torque, recorded with every row (the analysis takes their
+    // amplitude at the drive frequency: coupling/profile_lockin.h)
+    for (unsigned int j = 1; j <= 20; ++j)
+      torque_radii_.push_back(radius * j / 20.0);
+    std::ostringstream strips_header, torque_header;
+    strips_header << "# mean twist of the soil spheres (r > 0.2 R) of each of "
+                  << t.profile_strips << " horizontal strips over H = " << height
+                  << " m, from the start of the test [rad]; strip j spans "
+                     "[j, j + 1] H / n\ntime";
+    for (unsigned int j = 0; j < t.profile_strips; ++j)
+      strips_header << ",twist_" << j;
+    strips_header << "\n";
+    torque_header << "# cumulative torque T(r) through z = H/2 (soil-soil "
+                     "contacts, contact point inside r) [N m]; r_k = k R / 20\n"
+                     "time";
+    for (unsigned int j = 0; j < torque_radii_.size(); ++j)
+      torque_header << ",T_" << j + 1;
+    torque_header << "\n";
+    open_series(series_, directory + "/series.csv",
+                "# time [s],segment [-],theta top [rad],gamma at r [-],torque on the "
+                "soil from the cap band [N m],torque on the soil from the base band "
+                "[N m],tau = r T / J_p [Pa],vertical load on the cap [N],cap height "
+                "change [m],then the means over the interval before the row: time "
+                "[s],theta [rad],gamma [-],torque from the cap band [N m],from the "
+                "base band [N m],tau [Pa],samples [-]\n"
+                "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z,"
+                "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
+                "tau_mean,samples\n",
+                resume_time);
+    open_series(strips_, directory + "/strip_twist.csv", strips_header.str(),
+                resume_time);
+    open_series(plane_torque_, directory + "/plane_torque.csv",
+                torque_header.str(), resume_time);
     series_.precision(12);
+    strips_.precision(10);
+    plane_torque_.precision(10);
     next_record_ = resume_time > 0.0 ?
-                     (std::floor(resume_time / t.record_interval + 1e-9) + 1) *
-                       t.record_interval :
-                     0.0;
+                     start_time + (std::floor((resume_time - start_time) /
+                                                t.record_interval +
+                                              1e-9) +
+                                   1) * t.record_interval :
+                     start_time;
     next_average_ = next_record_ - t.record_interval * (1.0 - 1.0 / t.torque_samples);
     // (after a resume the first row's mean covers only the rest of its
     // interval: the samples column says how many it has)
-    for (const auto &s : segments)
-      next_profile_.push_back(s.t_start + (t.cycles - 1) * s.period +
-                              0.25 * s.period);
-    for (auto &p : next_profile_)
-      if (p <= resume_time)
-        p = 1e300; // written before the interruption
   }
 
   void TwistRecorder::observe(const DemSolver &solver)
@@ -144,12 +175,6 @@ namespace torshear::dem
         next_record_ += t_.record_interval;
         next_average_ = next_record_ - t_.record_interval + step;
       }
-    for (unsigned int k = 0; k < next_profile_.size(); ++k)
-      if (solver.time() >= next_profile_[k])
-        {
-          profile(solver, k);
-          next_profile_[k] = 1e300;
-        }
   }
 
   std::array<double, 2> TwistRecorder::band_torques(const DemSolver &solver) const
@@ -194,11 +219,12 @@ namespace torshear::dem
             << (n_sum_ ? sum_base_ / n : t[1]) << ',' << r * top_mean / jp
             << ',' << n_sum_ << '\n';
     series_.flush();
+    profiles(solver);
     sum_time_ = sum_theta_ = sum_top_ = sum_base_ = 0.0;
     n_sum_ = 0;
   }
 
-  void TwistRecorder::profile(const DemSolver &solver, const unsigned int k)
+  void TwistRecorder::profiles(const DemSolver &solver)
   {
     // the soil, bands included
     const auto &all = solver.particles();
@@ -207,36 +233,19 @@ namespace torshear::dem
       if (all.type[i] == soil_type_)
         p.add(all.id[i], all.x[i], all.y[i], all.z[i], all.radius[i], 1.0,
               all.type[i]);
-    const auto t = strip_twist(p, x_start_, y_start_, 0.0, height_,
-                               t_.profile_strips, 0.2 * radius_);
-    const auto gamma =
-      shear_strain_profile(t, t_.representative_radius * radius_);
-    std::ostringstream o;
-    o.precision(8);
-    o << "# twist and strain along the height at the peak of the last cycle "
-         "of amplitude " << segments_[k].amplitude_percent
-      << " %; twist from the start of the test, strain r dtheta/dz at r = "
-      << t_.representative_radius << " R\n"
-      << "# z [m],twist [rad],gamma [-],particles [-]\nz,twist,gamma,n\n";
-    for (std::size_t j = 0; j < t.z.size(); ++j)
-      o << t.z[j] << ',' << t.twist[j] << ','
-        << (j < gamma.size() ? gamma[j] : NAN) << ',' << t.n_particles[j]
-        << '\n';
-    std::ofstream(directory_ + "/profile_" + std::to_string(k) + ".csv")
-      << o.str();
-    std::vector<double> radii;
-    for (int j = 1; j <= 20; ++j)
-      radii.push_back(radius_ * j / 20.0);
-    const auto tr = cumulative_torque(solver.contact_forces(), 0.5 * height_,
-                                      radii);
-    std::ostringstream c;
-    c.precision(8);
-    c << "# cumulative torque through z = H/2 at the peak of amplitude "
-      << segments_[k].amplitude_percent << " %\n# r [m],T(r) [N m]\nr,T\n";
-    for (std::size_t j = 0; j < radii.size(); ++j)
-      c << radii[j] << ',' << tr[j] << '\n';
-    std::ofstream(directory_ + "/cumulative_torque_" + std::to_string(k) +
-                  ".csv")
-      << c.str();
+    const auto tw = strip_twist(p, x_start_, y_start_, 0.0, height_,
+                                t_.profile_strips, 0.2 * radius_);
+    strips_ << solver.time();
+    for (const double v : tw.twist)
+      strips_ << ',' << v;
+    strips_ << '\n';
+    strips_.flush();
+    const auto tr = solver.plane_torque_z(0.5 * height_, torque_radii_,
+                                          static_cast<std::uint16_t>(soil_type_));
+    plane_torque_ << solver.time();
+    for (const double v : tr)
+      plane_torque_ << ',' << v;
+    plane_torque_ << '\n';
+    plane_torque_.flush();
   }
 } // namespace torshear::dem

@@ -47,10 +47,12 @@ namespace torshear::dem
    * the cap's rigid body (motion group 1) and the rest, and of the fixed
    * base band (group 2); the top twist; tau = r T / J_p and
    * gamma = theta r / H (r = representative radius x R), as instants and
-   * as means over the interval before each row; at the peak of each amplitude's last cycle the
-   * twist and strain along the height and the cumulative torque T(r) at
-   * mid-height. Files in `directory`: series.csv, profile_<k>.csv,
-   * cumulative_torque_<k>.csv (appended to after a resume).
+   * as means over the interval before each row; with every row the mean
+   * twist of each horizontal strip of soil and the cumulative torque T(r)
+   * through H/2. Files in `directory`: series.csv, strip_twist.csv,
+   * plane_torque.csv (appended to after a resume). The first
+   * row is at start_time [s] (a fresh start; resume_time = 0), or after
+   * resume_time (> 0: the rows after it are dropped and rewritten).
    */
   class TwistRecorder
   {
@@ -59,7 +61,7 @@ namespace torshear::dem
                   const std::vector<TwistSegment> &segments,
                   const TorsionTestParameters &t, double height, double radius,
                   const ParticleArrays &start, double resume_time,
-                  unsigned int soil_type);
+                  unsigned int soil_type, double start_time = 0.0);
 
     /** @brief Called after every step; samples when a record is due. */
     void observe(const DemSolver &solver);
@@ -67,7 +69,8 @@ namespace torshear::dem
   private:
     void sample(const DemSolver &solver);
     void accumulate(const DemSolver &solver);
-    void profile(const DemSolver &solver, unsigned int k);
+    /** Strip twists and the cumulative torque of the row. */
+    void profiles(const DemSolver &solver);
     /** Torques on the soil from the cap band and the base band [N m]. */
     std::array<double, 2> band_torques(const DemSolver &solver) const;
 
@@ -82,9 +85,9 @@ namespace torshear::dem
     /// torque, and the number of samples
     double sum_time_ = 0.0, sum_theta_ = 0.0, sum_top_ = 0.0, sum_base_ = 0.0;
     unsigned int n_sum_ = 0;
-    std::vector<double> next_profile_;
+    std::vector<double> torque_radii_;
     std::vector<double> x_start_, y_start_; ///< by id: positions at t = 0
-    std::ofstream series_;
+    std::ofstream series_, strips_, plane_torque_;
   };
 } // namespace torshear::dem
 

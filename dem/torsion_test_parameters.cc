@@ -61,9 +61,30 @@ namespace torshear::dem
                       "many harmonics (drift and noise above them removed; "
                       "docs/theory/hysteresis_analysis.md); 0: from the raw "
                       "samples [-]. Range [0, 50].");
+    prm.declare_entry("continuum pressure exponent", "0.5", Double(0.0, 1.0),
+                      "n of G0 = G_ref (p / p_ref)^n in the continuum "
+                      "reference run alongside (its G_ref is the DEM's "
+                      "small-strain G) [-]. Range [0, 1].");
+    prm.declare_entry("continuum refinements", "3", Integer(1, 7),
+                      "Global refinements of the continuum reference's mesh "
+                      "[-]. Range [1, 7].");
     prm.declare_entry("profile strips", "10", Integer(2, 100),
                       "Strips of the twist profile along the height [-]. "
                       "Range [2, 100].");
+    prm.declare_entry("membrane torsional restraint", "free",
+                      Selection("free|tethered"),
+                      "During the test: free = the tethers and the drag of "
+                      "the membrane spheres act only radially and vertically, "
+                      "so the membrane follows the soil's twist as a latex "
+                      "membrane (whose torsional stiffness is 1e-4 of the "
+                      "soil's) does; tethered = the study's full tethers to "
+                      "fixed points, which anchor the twisting soil to the "
+                      "ground along its height [-].");
+    prm.declare_entry("specimen from", "", dealii::Patterns::Anything(),
+                      "Empty: the specimen is built in (or taken from) this "
+                      "case's output directory; else the output directory of "
+                      "another case whose specimen to twist (its phase3.h5; "
+                      "the specimen subsection must be the same) [-].");
     prm.declare_entry("lab data", "../data/lab/lab_tests.csv",
                       dealii::Patterns::Anything(),
                       "Lab tests CSV, relative to the .prm file [-].");
@@ -97,6 +118,10 @@ namespace torshear::dem
     record_interval = prm.get_double("record interval");
     torque_samples = prm.get_integer("torque samples per record");
     loop_harmonics = prm.get_integer("loop harmonics");
+    specimen_from = prm.get("specimen from");
+    membrane_restraint = prm.get("membrane torsional restraint");
+    continuum_pressure_exponent = prm.get_double("continuum pressure exponent");
+    continuum_refinements = prm.get_integer("continuum refinements");
     profile_strips = prm.get_integer("profile strips");
     lab_data = prm.get("lab data");
     lab_test = prm.get("lab test");

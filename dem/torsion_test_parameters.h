@@ -26,7 +26,11 @@ namespace torshear::dem
     double record_interval = 2.0e-5;  ///< rows of series.csv [s]
     unsigned int torque_samples = 10; ///< samples averaged per row [-]
     unsigned int loop_harmonics = 7;  ///< periodic fit of each cycle [-]
+    double continuum_pressure_exponent = 0.5; ///< n of the continuum [-]
+    unsigned int continuum_refinements = 3;   ///< its mesh [-]
     unsigned int profile_strips = 10; ///< twist profile strips [-]
+    std::string specimen_from;        ///< another case's output directory
+    std::string membrane_restraint = "free"; ///< free | tethered
     std::string lab_data = "data/lab/lab_tests.csv"; ///< relative to the .prm
     std::string lab_test = "TS1-100-01";
     double lab_frequency = 0.1;       ///< [Hz]

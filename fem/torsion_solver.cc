@@ -61,9 +61,21 @@ namespace torshear::fem
   {
     const auto &p = parameters_;
     const double wall = p.radius - p.inner_radius;
-    const unsigned int nz = static_cast<unsigned int>(
-      std::clamp(std::round(p.height / wall), 1.0, 64.0));
-    GridGenerator::subdivided_hyper_rectangle(triangulation_, {1u, nz},
+    // near-square cells, with a cell boundary at the lower edge of the
+    // rigid top band so that the band is exactly its height
+    auto cells = [&](const double length) {
+      return static_cast<unsigned int>(
+        std::clamp(std::round(length / wall), 1.0, 64.0));
+    };
+    std::vector<std::vector<double>> steps(2);
+    steps[0] = {wall};
+    const double free_height = p.height - p.band_height;
+    for (unsigned int k = 0, n = cells(free_height); k < n; ++k)
+      steps[1].push_back(free_height / n);
+    if (p.band_height > 0.0)
+      for (unsigned int k = 0, n = cells(p.band_height); k < n; ++k)
+        steps[1].push_back(p.band_height / n);
+    GridGenerator::subdivided_hyper_rectangle(triangulation_, steps,
                                               Point<2>(p.inner_radius, 0.0),
                                               Point<2>(p.radius, p.height),
                                               true);

@@ -78,12 +78,25 @@ def main():
             tw = col(rows, "twist")
             top = max(abs(v) for v in tw) or 1.0
             amp = res[k]["amplitude"] if k < len(res) else "?"
-            ax[0].plot([v / top for v in tw], z, "o-", label="%s %%" % amp)
+            line = ax[0].plot([v / top for v in tw], z, "o-",
+                              label="%s %%" % amp)[0]
             gam = [float(r["gamma"]) for r in rows]
             gmax = max(abs(v) for v in gam if v == v) or 1.0
-            ax[1].plot([v / gmax for v in gam], z, "o-", label="%s %%" % amp)
-        ax[0].set_xlabel("twist / max twist [-]")
-        ax[1].set_xlabel("gamma(z) / max [-]")
+            ax[1].plot([v / gmax for v in gam], z, "o-", color=line.get_color(),
+                       label="%s %%" % amp)
+            # the continuum reference (dashed), scaled as the DEM's
+            cont = os.path.join(out, "continuum_profile_%d.csv" % k)
+            if os.path.exists(cont):
+                crow = read(cont)
+                cz = [1e3 * v for v in col(crow, "z")]
+                ctw = col(crow, "twist")
+                ctop = max(abs(v) for v in ctw) or 1.0
+                ax[0].plot([v / ctop for v in ctw], cz, "--",
+                           color=line.get_color(), lw=0.8)
+                ax[1].plot([v / gmax for v in col(crow, "gamma")], cz, "--",
+                           color=line.get_color(), lw=0.8)
+        ax[0].set_xlabel("twist / max twist [-] (dashed: continuum)")
+        ax[1].set_xlabel("gamma(z) / DEM max [-] (dashed: continuum)")
         for a in ax:
             a.set_ylabel("z [mm]")
             a.grid(True, alpha=0.3)

@@ -2,5 +2,6 @@ torshear_add_gtest(coupling_unit_tests unit
   hysteresis_loops_test.cc
   degradation_models_test.cc
   lab_data_test.cc
+  profile_metrics_test.cc
 )
 target_link_libraries(coupling_unit_tests torshear_coupling)

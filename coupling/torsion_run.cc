@@ -1,0 +1,234 @@
+#include "coupling/torsion_run.h"
+
+#include "coupling/continuum_alongside.h"
+#include "coupling/profile_lockin.h"
+#include "coupling/profile_report.h"
+#include "coupling/torsion_results.h"
+#include "dem/dem_output.h"
+#include "dem/dem_solver.h"
+#include "dem/errors.h"
+#include "dem/specimen_builder.h"
+#include "dem/specimen_driver.h"
+#include "dem/stepping_loop.h"
+#include "dem/torsion_test.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace torshear::coupling
+{
+  std::string run_torsion_test(const dem::DemParameters &base,
+                               const dem::SpecimenParameters &sp,
+                               const dem::TorsionTestParameters &tp,
+                               const std::string &parameters_text,
+                               const TorsionRunMode mode,
+                               const std::string &script_directory,
+                               std::ostream &log)
+  {
+    namespace fs = std::filesystem;
+    const bool resume = mode == TorsionRunMode::resume;
+    const bool analyse_only = mode == TorsionRunMode::analyse;
+    const dem::SpecimenBuilder builder(base, sp); // validates, writes nothing
+    const std::string out = base.output_directory;
+    const std::string lab_csv =
+      (fs::path(base.input_directory) / tp.lab_data).string();
+    if (!fs::exists(lab_csv))
+      throw InputError("'torsional test/lab data' = '" + tp.lab_data +
+                       "': " + lab_csv + " does not exist.");
+
+    // 1. the specimen, built once (a finished build is reused)
+    // (or the one of another case: 'specimen from', same specimen section)
+    const std::string specimen_dir =
+      tp.specimen_from.empty() ? out : tp.specimen_from;
+    const std::string specimen = specimen_dir + "/" +
+                                 fs::path(dem::specimen_checkpoint(base)).filename().string();
+    if (!tp.specimen_from.empty() && !fs::exists(specimen))
+      throw InputError("'torsional test/specimen from' = '" + tp.specimen_from +
+                       "': " + specimen + " does not exist; build it with "
+                       "torshear specimen or torshear run on its case.");
+    if (!fs::exists(specimen))
+      {
+                dem::SpecimenRunOptions o;
+        o.resume = true;
+        o.parameters_text = parameters_text;
+        dem::run_specimen(base, sp, o, log);
+      }
+    else
+      log << "specimen: " << specimen << " (built before; delete it "
+                << "to rebuild)\n";
+    dem::ParticleArrays confined;
+    double t_confined = 0.0;
+    dem::read_checkpoint_particles(specimen, confined, t_confined);
+
+    // 2. the schedule from the specimen's geometry
+    const double H = builder.cap_bottom(confined), R = builder.radius();
+    double m_soil = 0.0, d_sum = 0.0;
+    unsigned int n_soil = 0;
+    for (unsigned int i = 0; i < confined.size(); ++i)
+      if (confined.type[i] == builder.soil_type())
+        {
+          m_soil += confined.mass[i];
+          d_sum += 2.0 * confined.radius[i];
+          ++n_soil;
+        }
+    const double rho = m_soil / (M_PI * R * R * H);
+    // the test continues the specimen's clock (its contact history, loads
+    // and servo are taken over from the checkpoint): times are shifted by
+    // the end time of phase 3
+    auto segments = dem::twist_schedule(tp, H, R, rho, d_sum / n_soil,
+                                        sp.confining_pressure);
+    for (auto &s : segments)
+      s.t_start += t_confined;
+    const double end =
+      segments.back().t_start + tp.cycles * segments.back().period;
+    log << "cyclic twist: H = " << H << " m, bulk density " << rho
+              << " kg/m^3, " << segments.size() << " amplitudes, "
+              << tp.cycles << " cycles each, " << end - t_confined
+              << " s simulated from t = " << t_confined << " s\n"
+              << "  amplitude [%]  theta0 [rad]  period [s]  transit [s]  "
+                 "inertial number\n";
+    for (const auto &s : segments)
+      log << "  " << s.amplitude_percent << "  " << s.theta0 << "  "
+                << s.period << "  " << s.transit_time << "  "
+                << s.inertial_number << "\n";
+
+    // 3. the twist
+    auto st = builder.twist_stage(confined, dem::motion_schedule(segments),
+                                  end, "twist");
+    st.parameters.motion_groups[2].motion.tether_tangential =
+      tp.membrane_restraint == "tethered";
+    if (analyse_only && !fs::exists(out + "/twist.h5"))
+      throw InputError("--analyse: " + out + "/twist.h5 does not exist; the "
+                       "twist has not finished (run without --analyse, or "
+                       "--resume).");
+    if (!analyse_only)
+      {
+        dem::DemSolver solver(st.parameters, &st.initial);
+        const std::string running = st.parameters.output_directory +
+                                    "/checkpoint.h5";
+        const bool restart = resume && fs::exists(running);
+        if (restart)
+          {
+            solver.load_checkpoint(running);
+            log << "resumed from " << running << " at t = " << solver.time()
+                      << " s\n";
+          }
+        else
+          {
+            // the confined specimen as it was: tangential springs, membrane
+            // servo, cap state and the clock (a rebuilt state would lose the
+            // springs and ramp the cap load again: a shock the soil takes
+            // milliseconds to forget)
+            solver.load_checkpoint(specimen);
+          }
+        log << solver.header();
+        dem::DemOutput output(solver, st.parameters.output_directory, restart);
+        dem::TwistRecorder recorder(st.parameters.output_directory, segments, tp, H,
+                                    R, confined, restart ? solver.time() : 0.0,
+                                    builder.soil_type(), t_confined);
+        dem::SteppingLoop loop;
+        loop.phase = "twist";
+        loop.end_time = end;
+        loop.checkpoint_file = running;
+        loop.restart = restart;
+        loop.stop = [&](const dem::DemSolver &s) {
+          recorder.observe(s);
+          return false;
+        };
+        dem::run_stepping_loop(solver, st.parameters, output, loop, log);
+        solver.save_checkpoint(out + "/twist.h5");
+        output.write_final(solver);
+      }
+
+    // 4. G and D, the profiles, the lab comparison, the report
+    write_lockin_profiles(st.parameters.output_directory, segments, tp.cycles,
+                          H, R, tp.representative_radius);
+    const auto results = analyse_twist_series(
+      st.parameters.output_directory + "/series.csv", segments, tp.cycles,
+      tp.loop_harmonics);
+    // the effective-medium bracket at the specimen's state (phase-3 stage.csv)
+    double e_core = NAN, z_soil = NAN, p_strips = NAN;
+    {
+      std::ifstream f(specimen_dir + "/phase3/stage.csv");
+      std::string line, last;
+      while (std::getline(f, line))
+        if (line.rfind("phase3,", 0) == 0)
+          last = line;
+      std::vector<double> v;
+      std::stringstream ss(last);
+      for (std::string x; std::getline(ss, x, ',');)
+        v.push_back(x == "phase3" ? 0.0 : std::stod(x));
+      if (v.size() >= 13)
+        {
+          e_core = v[10];
+          z_soil = v[11];
+          p_strips = v[12];
+        }
+    }
+    const auto &soil = base.materials[builder.soil_type()];
+    const double gs = soil.young_modulus / (2.0 * (1.0 + soil.poisson_ratio));
+    const double phi = 1.0 / (1.0 + e_core);
+    const double g_smooth = emt_shear_modulus(
+      phi, z_soil, gs, soil.poisson_ratio, p_strips, false);
+    const double g_rough = emt_shear_modulus(
+      phi, z_soil, gs, soil.poisson_ratio, p_strips, true);
+    {
+      std::ofstream f(st.parameters.output_directory + "/emt.csv");
+      f << "# effective-medium small-strain G (Walton 1987) at the core solid "
+           "fraction, soil coordination and strip-averaged mean stress\n"
+           "phi,coordination,pressure,G_smooth,G_rough\n"
+        << phi << ',' << z_soil << ',' << p_strips << ',' << g_smooth << ','
+        << g_rough << '\n';
+    }
+    std::ostringstream summary;
+    summary << "Specimen: " << n_soil << " soil spheres, " << confined.size()
+            << " spheres in all, H = " << H << " m, R = " << R
+            << " m, bulk density " << rho << " kg/m^3, confining pressure "
+            << sp.confining_pressure << " Pa (its preparation: "
+            << "specimen_report.md). Effective-medium small-strain G at its "
+               "core solid fraction "
+            << phi << ", soil coordination " << z_soil
+            << " and strip-averaged mean stress " << p_strips
+            << " Pa: smooth contacts " << 1e-6 * g_smooth
+            << " MPa, rough (no-slip) contacts " << 1e-6 * g_rough
+            << " MPa (Walton 1987; simulated packs lie between).";
+    // 5. the continuum reference alongside, from the DEM's own G0, and the
+    // profiles against it and the study
+    ContinuumAlongsideInput ci;
+    ci.radius = R;
+    ci.height = H;
+    ci.band_fraction = sp.band_fraction;
+    ci.base_fraction = sp.base_band_fraction;
+    ci.confining_pressure = sp.confining_pressure;
+    ci.unit_weight = rho * std::abs(base.gravity[2]);
+    ci.pressure_exponent = tp.continuum_pressure_exponent;
+    ci.representative_radius = tp.representative_radius;
+    ci.refinements = tp.continuum_refinements;
+    std::vector<ContinuumProfile> continuum;
+    if (!results.empty() && std::isfinite(results.front().modulus) &&
+        results.front().modulus > 0.0)
+      {
+        ci.shear_modulus = results.front().modulus;
+        std::vector<double> g, ratio;
+        for (const auto &a : results)
+          {
+            g.push_back(1e-2 * a.gamma_percent);
+            ratio.push_back(a.modulus / ci.shear_modulus);
+          }
+        ci.reference_strain = fit_reference_strain(g, ratio, 5e-4);
+        for (const auto &s : segments)
+          ci.theta.push_back(s.theta0);
+        log << "continuum reference: G_DEM0 = " << ci.shear_modulus
+                  << " Pa, gamma_r = " << ci.reference_strain << std::endl;
+        continuum = run_continuum_alongside(ci);
+      }
+    const std::string profiles = write_profile_section(
+      st.parameters.output_directory, results, ci, continuum);
+    write_twist_report(st.parameters.output_directory, results, tp,
+                                 lab_csv, summary.str(), script_directory,
+                                 profiles);
+    return st.parameters.output_directory + "/report.md";
+  }
+} // namespace torshear::coupling
