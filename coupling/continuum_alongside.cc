@@ -6,6 +6,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
+#include <memory>
 #include <limits>
 
 namespace torshear::coupling
@@ -83,18 +84,29 @@ namespace torshear::coupling
     p.write_vtu = false;
     p.validate();
     auto solve = [&](const fem::FemParameters &q, const double theta) {
-      fem::TorsionSolver solver(q, MPI_COMM_SELF);
-      // monotonic to the peak in a few steps (the backbone: a Masing
-      // cycle's peak lies on it)
-      const unsigned int steps = 8;
-      for (unsigned int s = 1; s <= steps; ++s)
-        solver.solve_twist(theta * s / steps, s);
+      // monotonic to the peak (the backbone: a Masing cycle's peak lies
+      // on it), in more steps when Newton fails (strongly nonlinear when
+      // theta r / H is many gamma_r)
+      std::unique_ptr<fem::TorsionSolver> solver;
+      for (unsigned int steps = 8;; steps *= 4)
+        try
+          {
+            solver = std::make_unique<fem::TorsionSolver>(q, MPI_COMM_SELF);
+            for (unsigned int s = 1; s <= steps; ++s)
+              solver->solve_twist(theta * s / steps, s);
+            break;
+          }
+        catch (const std::exception &)
+          {
+            if (steps >= 512)
+              throw;
+          }
       ContinuumProfile c;
       c.theta = theta;
       // the lab's (and the DEM's) definition: gamma = theta r / H over the
       // whole height H, tau = r T / J
-      c.modulus = solver.torque() * in.height / (q.polar_moment() * theta);
-      const auto h = solver.height_profile(n_heights);
+      c.modulus = solver->torque() * in.height / (q.polar_moment() * theta);
+      const auto h = solver->height_profile(n_heights);
       for (std::size_t k = 0; k < h.z.size(); ++k)
         {
           c.z.push_back(h.z[k] + z0);

@@ -97,8 +97,6 @@ namespace torshear::coupling
     // 3. the twist
     auto st = builder.twist_stage(confined, dem::motion_schedule(segments),
                                   end, "twist");
-    st.parameters.motion_groups[2].motion.tether_tangential =
-      tp.membrane_restraint == "tethered";
     if (analyse_only && !fs::exists(out + "/twist.h5"))
       throw InputError("--analyse: " + out + "/twist.h5 does not exist; the "
                        "twist has not finished (run without --analyse, or "
@@ -222,7 +220,17 @@ namespace torshear::coupling
           ci.theta.push_back(s.theta0);
         log << "continuum reference: G_DEM0 = " << ci.shear_modulus
                   << " Pa, gamma_r = " << ci.reference_strain << std::endl;
-        continuum = run_continuum_alongside(ci);
+        try
+          {
+            continuum = run_continuum_alongside(ci);
+          }
+        catch (const std::exception &e)
+          {
+            // the DEM's report does not depend on it: say so and go on
+            log << "continuum reference failed (the report is written "
+                   "without it): "
+                << e.what() << std::endl;
+          }
       }
     const std::string profiles = write_profile_section(
       st.parameters.output_directory, results, ci, continuum);

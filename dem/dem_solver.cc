@@ -411,6 +411,41 @@ namespace torshear::dem
     return t;
   }
 
+  std::array<double, 2>
+  DemSolver::band_torques_z(const std::array<std::uint16_t, 2> groups,
+                            const std::uint16_t type) const
+  {
+    std::array<double, 2> t{{0.0, 0.0}};
+    const auto &p = particles_;
+    std::visit(
+      [&](const auto &tables) {
+        using Law = typename std::decay_t<decltype(tables)>::LawType;
+        visit_touching_pairs<Law>(
+          tables.pairs, materials_.n_types(), p, neighbors_, time_step(),
+          [&](const unsigned int i, const unsigned int j) {
+            return p.type[i] == type && p.type[j] == type &&
+                   p.group[i] != p.group[j] &&
+                   (p.group[i] == groups[0] || p.group[j] == groups[0] ||
+                    p.group[i] == groups[1] || p.group[j] == groups[1]);
+          },
+          [&](const unsigned int i, const unsigned int j, const Kinematics &kin,
+              const PairForce &f) {
+            const double cx = p.x[i] - kin.lever_i * kin.nx;
+            const double cy = p.y[i] - kin.lever_i * kin.ny;
+            const double moment = cx * f.fy - cy * f.fx; // of the force on i
+            for (unsigned int g = 0; g < 2; ++g)
+              {
+                if (p.group[i] == groups[g])
+                  t[g] += moment;
+                else if (p.group[j] == groups[g])
+                  t[g] -= moment;
+              }
+          });
+      },
+      tables_);
+    return t;
+  }
+
   std::vector<double> DemSolver::plane_torque_z(const double z0,
                                                 const std::vector<double> &radii,
                                                 const std::uint16_t type) const

@@ -12,6 +12,8 @@
 #include "dem/particle_arrays.h"
 #include "dem/walls/wall_history.h"
 
+#include <array>
+
 #include <string>
 #include <variant>
 #include <vector>
@@ -133,6 +135,10 @@ namespace torshear::dem
      */
     double band_torque_z(std::uint16_t group, std::uint16_t type,
                          double axis_x = 0.0, double axis_y = 0.0) const;
+
+    /** @brief The same for two groups in one sweep (axis through 0, 0). */
+    std::array<double, 2> band_torques_z(std::array<std::uint16_t, 2> groups,
+                                         std::uint16_t type) const;
 
     /**
      * @brief Cumulative torque through the plane z = z0: for each r_k, the

@@ -61,10 +61,6 @@ namespace torshear::dem
     /// pressure alone acts radially: the membrane holds its place on the
     /// surface but does not pull out of the pores)
     bool tether_radial = true;
-    /// false: neither the spring nor the drag acts along e_theta (about the
-    /// axis): the members follow the soil's twist freely, as a latex
-    /// membrane does, instead of anchoring it to the reference positions
-    bool tether_tangential = true;
     /// > 0: servo on the radial force (the same for every member) holding
     /// the members' total outward contact force at this value [N]
     double target_contact_force = 0.0;

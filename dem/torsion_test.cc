@@ -183,7 +183,8 @@ namespace torshear::dem
     // soil (membrane spheres excluded: their ring contacts would add the
     // membrane's hoop forces); the soil receives minus the band's torque
     const auto type = static_cast<std::uint16_t>(soil_type_);
-    return {{-solver.band_torque_z(1, type), -solver.band_torque_z(2, type)}};
+    const auto t = solver.band_torques_z({{1, 2}}, type);
+    return {{-t[0], -t[1]}};
   }
 
   void TwistRecorder::accumulate(const DemSolver &solver)

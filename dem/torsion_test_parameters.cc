@@ -71,15 +71,6 @@ namespace torshear::dem
     prm.declare_entry("profile strips", "10", Integer(2, 100),
                       "Strips of the twist profile along the height [-]. "
                       "Range [2, 100].");
-    prm.declare_entry("membrane torsional restraint", "free",
-                      Selection("free|tethered"),
-                      "During the test: free = the tethers and the drag of "
-                      "the membrane spheres act only radially and vertically, "
-                      "so the membrane follows the soil's twist as a latex "
-                      "membrane (whose torsional stiffness is 1e-4 of the "
-                      "soil's) does; tethered = the study's full tethers to "
-                      "fixed points, which anchor the twisting soil to the "
-                      "ground along its height [-].");
     prm.declare_entry("specimen from", "", dealii::Patterns::Anything(),
                       "Empty: the specimen is built in (or taken from) this "
                       "case's output directory; else the output directory of "
@@ -119,7 +110,6 @@ namespace torshear::dem
     torque_samples = prm.get_integer("torque samples per record");
     loop_harmonics = prm.get_integer("loop harmonics");
     specimen_from = prm.get("specimen from");
-    membrane_restraint = prm.get("membrane torsional restraint");
     continuum_pressure_exponent = prm.get_double("continuum pressure exponent");
     continuum_refinements = prm.get_integer("continuum refinements");
     profile_strips = prm.get_integer("profile strips");

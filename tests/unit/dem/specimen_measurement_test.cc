@@ -135,3 +135,52 @@ TEST(SpecimenMeasurement, BandAndCumulativeTorqueSumMomentsAtContactPoints)
   EXPECT_NEAR(t[1], 3.0, 1e-12);
   EXPECT_NEAR(t[2], 3.0, 1e-12);
 }
+
+// The solver's filtered sweeps against the contact-list measurements: a
+// lattice whose layers spin about the axis at different rates (the
+// tangential dashpots give every layer-to-layer contact a moment), the
+// bottom layer group 2, the top one group 1.
+TEST(SpecimenMeasurement, SolverBandAndPlaneTorquesMatchTheContactList)
+{
+  auto m = test_support::glass(0.2, 0.5);
+  auto prm = test_support::scenario(m);
+  const double r = 1.5e-3, delta = 2e-6, d = 2 * r - delta;
+  dem::ParticleArrays p;
+  unsigned int id = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j)
+      for (int k = 0; k < 5; ++k)
+        {
+          const double x = i * d, y = j * d, w = 10.0 * (k + 1) * (k % 2 ? -1 : 1);
+          p.add(id, x, y, k * d, r, m.density, 0);
+          p.vx[id] = -w * y;
+          p.vy[id] = w * x;
+          ++id;
+        }
+  // group 1: the top layer, group 2: the bottom one (prescribed velocity,
+  // so that the velocities above are kept)
+  dem::DemParameters::MotionSpec top_band, bottom_band;
+  top_band.motion.kind = bottom_band.motion.kind = dem::MotionGroup::Kind::fixed;
+  top_band.id_max = bottom_band.id_max = 100000;
+  top_band.z_min = 3.5 * d;
+  bottom_band.z_max = 0.5 * d;
+  prm.motion_groups = {top_band, bottom_band};
+  const dem::DemSolver s(prm, &p);
+  const auto contacts = s.contact_forces();
+  auto in_group = [&](const std::uint16_t g) {
+    return [&, g](const std::uint64_t i) { return s.particles().group[s.index_of(i)] == g; };
+  };
+  const double top = dem::band_torque(contacts, in_group(1));
+  const double bottom = dem::band_torque(contacts, in_group(2));
+  ASSERT_GT(std::abs(top), 1e-9);
+  const auto both = s.band_torques_z({{1, 2}}, 0);
+  EXPECT_NEAR(both[0], top, 1e-12 * std::abs(top));
+  EXPECT_NEAR(both[1], bottom, 1e-12 * std::abs(bottom));
+  EXPECT_NEAR(s.band_torque_z(1, 0), top, 1e-12 * std::abs(top));
+  const std::vector<double> radii{0.004, 0.008, 0.02};
+  const auto plane = s.plane_torque_z(2.5 * d, radii, 0);
+  const auto list = dem::cumulative_torque(contacts, 2.5 * d, radii);
+  for (std::size_t k = 0; k < radii.size(); ++k)
+    EXPECT_NEAR(plane[k], list[k], 1e-12 * std::abs(list.back()));
+  ASSERT_GT(std::abs(list.back()), 1e-9);
+}
