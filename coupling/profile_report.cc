@@ -50,8 +50,8 @@ namespace torshear::coupling
            "amplitude,r2,band_height,band_over_H,torque_ratio,G_continuum,"
            "rms_gamma\n";
     md << "## Along the height\n\n"
-       << "Twist and strain at the peak of each amplitude's last cycle "
-          "(`profiles.png`); the twist band is the part of the height above "
+       << "Twist and strain: amplitudes in phase with the top twist over "
+          "each amplitude's cycles (`profiles.png`); the twist band is the part of the height above "
           "the level where the twist reaches 10 % of the top strip's "
           "(docs/theory/torsion_test.md). The study: T(0.8 R)/T(R) about "
           "0.9, twist linear at the smallest amplitude, band about H/2 (G1) "

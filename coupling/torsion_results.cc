@@ -1,5 +1,7 @@
 #include "coupling/torsion_results.h"
 
+#include "coupling/profile_lockin.h"
+
 #include "coupling/hysteresis_loops.h"
 #include "coupling/lab_data.h"
 #include "dem/errors.h"
@@ -78,17 +80,24 @@ namespace torshear::coupling
         const double t0 = seg.t_start, t1 = seg.t_start + cycles * seg.period;
         LoopSeries ls;
         ls.source = series_csv;
-        double top = 0.0, base = 0.0;
+        std::vector<double> ls_top, ls_base;
         for (std::size_t k = 0; k < s.time.size(); ++k)
           if (s.time[k] >= t0 - 1e-12 && s.time[k] <= t1 + 1e-12)
             {
               ls.time.push_back(s.time[k]);
               ls.gamma.push_back(s.gamma[k]);
               ls.tau.push_back(s.tau[k]);
-              top = std::max(top, std::abs(s.top[k]));
-              base = std::max(base, std::abs(s.base[k]));
+              ls_top.push_back(s.top[k]);
+              ls_base.push_back(s.base[k]);
             }
-        r.base_to_top_torque = top > 0.0 ? base / top : NAN;
+        // amplitudes in phase with the twist (offsets, drift and noise off
+        // the drive frequency do not count)
+        const double top = in_phase_amplitude(ls.time, ls_top, seg.t_start,
+                                              seg.period, cycles);
+        const double base = in_phase_amplitude(ls.time, ls_base, seg.t_start,
+                                               seg.period, cycles);
+        // the soil's torque balance: T_base = -T_top when quasi-static
+        r.base_to_top_torque = top != 0.0 ? -base / top : NAN;
         r.gamma_percent = r.modulus = r.damping_percent = NAN;
         r.modulus_first = r.damping_first_percent = NAN;
         if (ls.time.size() > 8 && ls.time.back() >= t1 - 2 * seg.period / 100)
@@ -160,7 +169,7 @@ namespace torshear::coupling
       std::ofstream f(out + "/results.csv");
       f.precision(8);
       f << "# amplitude commanded [%],gamma measured [%],G mean of cycles "
-           "[Pa],D mean [%],G cycle 1 [Pa],D cycle 1 [%],peak base/top "
+           "[Pa],D mean [%],G cycle 1 [Pa],D cycle 1 [%],base/top torque in phase "
            "torque [-],period [s],transit time [s],inertial number [-],"
            "cycles [-]\n"
            "amplitude,gamma,G,D,G_first,D_first,base_to_top,period,transit,"

@@ -97,6 +97,8 @@ namespace torshear::coupling
     // 3. the twist
     auto st = builder.twist_stage(confined, dem::motion_schedule(segments),
                                   end, "twist");
+    st.parameters.motion_groups[2].motion.tether_tangential_drag =
+      tp.membrane_tangential_drag;
     if (analyse_only && !fs::exists(out + "/twist.h5"))
       throw InputError("--analyse: " + out + "/twist.h5 does not exist; the "
                        "twist has not finished (run without --analyse, or "

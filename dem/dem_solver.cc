@@ -423,10 +423,12 @@ namespace torshear::dem
         visit_touching_pairs<Law>(
           tables.pairs, materials_.n_types(), p, neighbors_, time_step(),
           [&](const unsigned int i, const unsigned int j) {
-            return p.type[i] == type && p.type[j] == type &&
-                   p.group[i] != p.group[j] &&
-                   (p.group[i] == groups[0] || p.group[j] == groups[0] ||
-                    p.group[i] == groups[1] || p.group[j] == groups[1]);
+            // a member of either group and a soil particle outside it
+            if (p.group[i] == p.group[j])
+              return false;
+            const bool mi = p.group[i] == groups[0] || p.group[i] == groups[1];
+            const bool mj = p.group[j] == groups[0] || p.group[j] == groups[1];
+            return (mi && p.type[j] == type) || (mj && p.type[i] == type);
           },
           [&](const unsigned int i, const unsigned int j, const Kinematics &kin,
               const PairForce &f) {
@@ -435,9 +437,9 @@ namespace torshear::dem
             const double moment = cx * f.fy - cy * f.fx; // of the force on i
             for (unsigned int g = 0; g < 2; ++g)
               {
-                if (p.group[i] == groups[g])
+                if (p.group[i] == groups[g] && p.type[j] == type)
                   t[g] += moment;
-                else if (p.group[j] == groups[g])
+                else if (p.group[j] == groups[g] && p.type[i] == type)
                   t[g] -= moment;
               }
           });

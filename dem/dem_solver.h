@@ -136,7 +136,13 @@ namespace torshear::dem
     double band_torque_z(std::uint16_t group, std::uint16_t type,
                          double axis_x = 0.0, double axis_y = 0.0) const;
 
-    /** @brief The same for two groups in one sweep (axis through 0, 0). */
+    /**
+     * @brief Moments about the z axis of the contact forces on the members
+     * of each of two groups, whatever their material (cap spheres, glued
+     * soil, sealed membrane), from particles of material `type` outside
+     * the group, in one sweep [N m]: the torque a rigid body passes to the
+     * soil (minus it).
+     */
     std::array<double, 2> band_torques_z(std::array<std::uint16_t, 2> groups,
                                          std::uint16_t type) const;
 

@@ -154,8 +154,16 @@ namespace torshear::dem
             sx -= sr * ex;
             sy -= sr * ey;
           }
-        p.fx[i] += sx - tether_damping * p.vx[i] - f_radial * ex;
-        p.fy[i] += sy - tether_damping * p.vy[i] - f_radial * ey;
+        double dx = -tether_damping * p.vx[i], dy = -tether_damping * p.vy[i];
+        if (!tether_tangential_drag)
+          {
+            // minus its e_theta = (-ey, ex) component
+            const double drag_t = -dx * ey + dy * ex;
+            dx += drag_t * ey;
+            dy -= drag_t * ex;
+          }
+        p.fx[i] += sx + dx - f_radial * ex;
+        p.fy[i] += sy + dy - f_radial * ey;
         p.fz[i] += -tether_stiffness * (p.z[i] - z_ref[m]) -
                    tether_damping * p.vz[i];
       }

@@ -61,6 +61,10 @@ namespace torshear::dem
     /// pressure alone acts radially: the membrane holds its place on the
     /// surface but does not pull out of the pores)
     bool tether_radial = true;
+    /// false: the drag acts only radially and vertically (it damps the
+    /// tether oscillation), not along e_theta, where it would be a viscous
+    /// anchor of a twisting specimen to the ground
+    bool tether_tangential_drag = true;
     /// > 0: servo on the radial force (the same for every member) holding
     /// the members' total outward contact force at this value [N]
     double target_contact_force = 0.0;

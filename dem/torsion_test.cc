@@ -133,7 +133,7 @@ namespace torshear::dem
     torque_header << "\n";
     open_series(series_, directory + "/series.csv",
                 "# time [s],segment [-],theta top [rad],gamma at r [-],torque on the "
-                "soil from the cap band [N m],torque on the soil from the base band "
+                "soil from the cap's rigid body [N m],torque on the soil from the base band "
                 "[N m],tau = r T / J_p [Pa],vertical load on the cap [N],cap height "
                 "change [m],then the means over the interval before the row: time "
                 "[s],theta [rad],gamma [-],torque from the cap band [N m],from the "
@@ -179,9 +179,10 @@ namespace torshear::dem
 
   std::array<double, 2> TwistRecorder::band_torques(const DemSolver &solver) const
   {
-    // the study's torque: contacts between band soil and the rest of the
-    // soil (membrane spheres excluded: their ring contacts would add the
-    // membrane's hoop forces); the soil receives minus the band's torque
+    // the torque the cap's rigid body (glued band, cap spheres, membrane
+    // rings sealed to it) passes to the free soil, and the base band's:
+    // the study's band torque plus the few direct cap-soil contacts
+    // (membrane-soil contacts of the tethered membrane are left out)
     const auto type = static_cast<std::uint16_t>(soil_type_);
     const auto t = solver.band_torques_z({{1, 2}}, type);
     return {{-t[0], -t[1]}};

@@ -71,6 +71,14 @@ namespace torshear::dem
     prm.declare_entry("profile strips", "10", Integer(2, 100),
                       "Strips of the twist profile along the height [-]. "
                       "Range [2, 100].");
+    prm.declare_entry("membrane tangential drag", "false",
+                      dealii::Patterns::Bool(),
+                      "During the test, whether the drag of the membrane "
+                      "spheres (specimen/membrane damping ratio, there to damp "
+                      "the tether oscillation) also acts about the axis: "
+                      "true, it is a viscous anchor of the twisting soil to "
+                      "the ground (at a period of 5 ms it added about 5 "
+                      "points of D); false, radial and vertical only [-].");
     prm.declare_entry("specimen from", "", dealii::Patterns::Anything(),
                       "Empty: the specimen is built in (or taken from) this "
                       "case's output directory; else the output directory of "
@@ -110,6 +118,7 @@ namespace torshear::dem
     torque_samples = prm.get_integer("torque samples per record");
     loop_harmonics = prm.get_integer("loop harmonics");
     specimen_from = prm.get("specimen from");
+    membrane_tangential_drag = prm.get_bool("membrane tangential drag");
     continuum_pressure_exponent = prm.get_double("continuum pressure exponent");
     continuum_refinements = prm.get_integer("continuum refinements");
     profile_strips = prm.get_integer("profile strips");

@@ -30,6 +30,7 @@ namespace torshear::dem
     unsigned int continuum_refinements = 3;   ///< its mesh [-]
     unsigned int profile_strips = 10; ///< twist profile strips [-]
     std::string specimen_from;        ///< another case's output directory
+    bool membrane_tangential_drag = false; ///< drag about the axis too
     std::string lab_data = "data/lab/lab_tests.csv"; ///< relative to the .prm
     std::string lab_test = "TS1-100-01";
     double lab_frequency = 0.1;       ///< [Hz]

@@ -177,6 +177,8 @@ TEST(SpecimenMeasurement, SolverBandAndPlaneTorquesMatchTheContactList)
   EXPECT_NEAR(both[0], top, 1e-12 * std::abs(top));
   EXPECT_NEAR(both[1], bottom, 1e-12 * std::abs(bottom));
   EXPECT_NEAR(s.band_torque_z(1, 0), top, 1e-12 * std::abs(top));
+  // (one material here: every member is soil, so the rigid-body torque of
+  // band_torques_z is the band torque of the contact list)
   const std::vector<double> radii{0.004, 0.008, 0.02};
   const auto plane = s.plane_torque_z(2.5 * d, radii, 0);
   const auto list = dem::cumulative_torque(contacts, 2.5 * d, radii);
