@@ -128,13 +128,9 @@ add_test(NAME cli_specimen_membrane_overlap_exits_2
 set_tests_properties(cli_specimen_missing_checkpoint_exits_2
   cli_specimen_membrane_overlap_exits_2 PROPERTIES LABELS unit)
 # The cyclic torsional shear test through the whole pipeline on the reduced
-# specimen (physical sanity of G and D, report and figures). Label
-# 'acceptance': the open acceptance check of the test issue; it fails today
-# (the smallest-amplitude G is 4-10 times the effective-medium bracket, see
-# docs/results.md) and is left out of the default suite until it passes:
-# cd build && ctest -L acceptance
+# specimen (physical sanity of G and D, report and figures; about 85 s).
 add_test(NAME cli_run_small_pipeline
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/run_small_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
 set_tests_properties(cli_run_small_pipeline PROPERTIES
-  LABELS acceptance PROCESSORS 2 TIMEOUT 400)
+  LABELS verification PROCESSORS 2 TIMEOUT 400)

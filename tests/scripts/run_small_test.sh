@@ -27,6 +27,7 @@ awk -F, 'FNR == 1 && FILENAME ~ /emt/ { next }
     for (k = 1; k <= n; k++) {
       if (!(g[k] > 0)) { print "G not positive at amplitude", k; ok = 0 }
       if (!(dd[k] >= 0)) { print "D negative at amplitude", k; ok = 0 }
+      if (!(dd[k] < 100)) { print "D of", dd[k], "% at amplitude", k, "is not a loop"; ok = 0 }
       if (k > 1 && g[k] > 1.15 * g[k - 1]) { print "G rises at amplitude", k; ok = 0 }
     }
     if (!(g[1] >= 0.5 * gs && g[1] <= 2 * gr)) {
