@@ -1,6 +1,7 @@
 #include "coupling/profile_report.h"
 
 #include "coupling/profile_metrics.h"
+#include "coupling/report_format.h"
 
 #include <cmath>
 #include <fstream>
@@ -10,15 +11,6 @@ namespace torshear::coupling
 {
   namespace
   {
-    std::string f4(const double v, const int precision = 4)
-    {
-      if (!std::isfinite(v))
-        return "-";
-      std::ostringstream o;
-      o.precision(precision);
-      o << v;
-      return o.str();
-    }
 
     /** Linear interpolation of y(x) at x0 (x increasing); NaN outside. */
     double interpolate(const std::vector<double> &x, const std::vector<double> &y,
@@ -60,14 +52,14 @@ namespace torshear::coupling
       md << "Continuum reference (fem/, axisymmetric, the deformable height "
             "between the fixed base band and the glued band, "
             "Hardin-Drnevich backbone): G_ref = "
-         << f4(1e-6 * continuum.front().material_modulus)
+         << format_number(1e-6 * continuum.front().material_modulus)
          << " MPa at mid-height (set so that its lab-way G at small strain "
             "equals the DEM's G0 = "
-         << f4(1e-6 * in.shear_modulus)
+         << format_number(1e-6 * in.shear_modulus)
          << " MPa: the rigid bands stiffen the lab-way modulus), pressure "
             "exponent "
          << in.pressure_exponent << ", gamma_r = "
-         << f4(100.0 * in.reference_strain)
+         << format_number(100.0 * in.reference_strain)
          << " % (hyperbolic fit to the DEM's G/G0).\n\n";
     md << "| amplitude [%] | twist R^2 | twist band [mm] | band / H | "
           "T(0.8R)/T(R) | continuum G [MPa] | RMS gamma/gamma_nom DEM - "
@@ -109,11 +101,11 @@ namespace torshear::coupling
         csv << r[k].amplitude_percent << ',' << m.linearity_r2 << ','
             << m.band_height << ',' << m.band_height / in.height << ','
             << m.torque_ratio << ',' << g_cont << ',' << rms << '\n';
-        md << "| " << f4(r[k].amplitude_percent) << " | "
-           << f4(m.linearity_r2, 4) << " | " << f4(1e3 * m.band_height, 3)
-           << " | " << f4(m.band_height / in.height, 3) << " | "
-           << f4(m.torque_ratio, 3) << " | " << f4(1e-6 * g_cont) << " | "
-           << f4(rms, 3) << " |\n";
+        md << "| " << format_number(r[k].amplitude_percent) << " | "
+           << format_number(m.linearity_r2, 4) << " | " << format_number(1e3 * m.band_height, 3)
+           << " | " << format_number(m.band_height / in.height, 3) << " | "
+           << format_number(m.torque_ratio, 3) << " | " << format_number(1e-6 * g_cont) << " | "
+           << format_number(rms, 3) << " |\n";
       }
     std::ofstream(directory + "/profiles.csv") << csv.str();
     md << "\n";

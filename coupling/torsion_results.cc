@@ -1,6 +1,7 @@
 #include "coupling/torsion_results.h"
 
 #include "coupling/profile_lockin.h"
+#include "coupling/report_format.h"
 
 #include "coupling/hysteresis_loops.h"
 #include "coupling/lab_data.h"
@@ -51,15 +52,6 @@ namespace torshear::coupling
       return s;
     }
 
-    std::string fmt(const double v, const int precision = 4)
-    {
-      if (!std::isfinite(v))
-        return "-";
-      std::ostringstream o;
-      o.precision(precision);
-      o << v;
-      return o.str();
-    }
   } // namespace
 
   std::vector<AmplitudeResult>
@@ -244,23 +236,23 @@ namespace torshear::coupling
           "---|\n";
     const double g0 = dem.modulus_ratio.empty() ? NAN : r.front().modulus;
     for (const auto &a : r)
-      md << "| " << fmt(a.amplitude_percent) << " | " << fmt(a.gamma_percent)
-         << " | " << fmt(1e-6 * a.modulus) << " | " << fmt(a.modulus / g0)
-         << " | " << fmt(a.damping_percent) << " | "
-         << fmt(1e-6 * a.modulus_first) << " | "
-         << fmt(a.damping_first_percent) << " | "
-         << fmt(a.base_to_top_torque, 3) << " | " << fmt(a.period, 3)
-         << " | " << fmt(a.transit_time, 3) << " | "
-         << fmt(a.inertial_number, 3) << " |\n";
-    md << "\nG0 (DEM, smallest amplitude) = " << fmt(1e-6 * g0)
-       << " MPa; lab " << t.lab_test << " Gmax = " << fmt(lab_gmax)
+      md << "| " << format_number(a.amplitude_percent) << " | " << format_number(a.gamma_percent)
+         << " | " << format_number(1e-6 * a.modulus) << " | " << format_number(a.modulus / g0)
+         << " | " << format_number(a.damping_percent) << " | "
+         << format_number(1e-6 * a.modulus_first) << " | "
+         << format_number(a.damping_first_percent) << " | "
+         << format_number(a.base_to_top_torque, 3) << " | " << format_number(a.period, 3)
+         << " | " << format_number(a.transit_time, 3) << " | "
+         << format_number(a.inertial_number, 3) << " |\n";
+    md << "\nG0 (DEM, smallest amplitude) = " << format_number(1e-6 * g0)
+       << " MPa; lab " << t.lab_test << " Gmax = " << format_number(lab_gmax)
        << " MPa (the study: DEM 160 MPa, lab about 130 MPa for G1).\n\n"
        << "## Against " << t.lab_test << " at " << t.lab_frequency
        << " Hz\n\n| band | points | RMS of G/G0 | RMS of D [pp] |\n"
           "|---|---|---|---|\n";
     for (const auto &b : res)
       md << "| " << b.band << " | " << b.n_points << " | "
-         << fmt(b.rms_modulus_ratio, 3) << " | " << fmt(b.rms_damping, 3)
+         << format_number(b.rms_modulus_ratio, 3) << " | " << format_number(b.rms_damping, 3)
          << " |\n";
     if (res.empty())
       md << "| - | 0 | - | - |\n";

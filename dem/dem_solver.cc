@@ -383,32 +383,9 @@ namespace torshear::dem
   }
 
   double DemSolver::band_torque_z(const std::uint16_t group,
-                                  const std::uint16_t type,
-                                  const double axis_x,
-                                  const double axis_y) const
+                                  const std::uint16_t type) const
   {
-    double t = 0.0;
-    const auto &p = particles_;
-    std::visit(
-      [&](const auto &tables) {
-        using Law = typename std::decay_t<decltype(tables)>::LawType;
-        visit_touching_pairs<Law>(
-          tables.pairs, materials_.n_types(), p, neighbors_, time_step(),
-          [&](const unsigned int i, const unsigned int j) {
-            return p.type[i] == type && p.type[j] == type &&
-                   (p.group[i] == group) != (p.group[j] == group);
-          },
-          [&](const unsigned int i, const unsigned int, const Kinematics &kin,
-              const PairForce &f) {
-            const double cx = p.x[i] - kin.lever_i * kin.nx - axis_x;
-            const double cy = p.y[i] - kin.lever_i * kin.ny - axis_y;
-            // f acts on i; on the band member
-            const double sign = p.group[i] == group ? 1.0 : -1.0;
-            t += sign * (cx * f.fy - cy * f.fx);
-          });
-      },
-      tables_);
-    return t;
+    return band_torques_z({{group, group}}, type)[0];
   }
 
   std::array<double, 2>

@@ -126,15 +126,12 @@ namespace torshear::dem
     std::vector<ContactRecord> wall_contact_forces() const;
 
     /**
-     * @brief Moment about the vertical axis through (axis_x, axis_y) of
-     * the contact forces, taken at the contact points, on the particles of
-     * motion group `group` (1-based) and material `type` from particles of
-     * the same material outside the group [N m]: the study's torque of a
-     * glued band. Visits only the pairs that qualify (cheap enough to call
-     * every few steps).
+     * @brief Moment about the z axis of the contact forces, taken at the
+     * contact points, on the members of motion group `group` (1-based)
+     * from particles of material `type` outside it [N m]: the torque a
+     * glued band receives (band_torques_z for one group).
      */
-    double band_torque_z(std::uint16_t group, std::uint16_t type,
-                         double axis_x = 0.0, double axis_y = 0.0) const;
+    double band_torque_z(std::uint16_t group, std::uint16_t type) const;
 
     /**
      * @brief Moments about the z axis of the contact forces on the members
