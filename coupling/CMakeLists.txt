@@ -14,6 +14,11 @@ add_library(torshear_coupling
   profile_report.cc
   profile_lockin.cc
   torsion_run.cc
+  measurement_chain.cc
+  gap_effects.cc
+  gap_metric.cc
+  gap_attribution.cc
+  gap_twins.cc
 )
 torshear_setup_target(torshear_coupling)
 target_link_libraries(torshear_coupling torshear_fem torshear_dem)

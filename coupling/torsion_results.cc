@@ -19,40 +19,35 @@ namespace torshear::coupling
   {
     namespace fs = std::filesystem;
 
-    struct Series
-    {
-      std::vector<double> time, gamma, tau, top, base;
-    };
-
-    Series read_series(const std::string &file)
-    {
-      std::ifstream in(file);
-      if (!in)
-        throw InputError("cannot open '" + file + "'.");
-      Series s;
-      std::string line;
-      while (std::getline(in, line))
-        {
-          if (line.empty() || line[0] == '#' || line.rfind("time,", 0) == 0)
-            continue;
-          std::vector<double> v;
-          std::stringstream ss(line);
-          for (std::string x; std::getline(ss, x, ',');)
-            v.push_back(std::stod(x));
-          if (v.size() < 7)
-            continue;
-          // the interval means when the file has them (dem/torsion_test.h)
-          const bool means = v.size() >= 16;
-          s.time.push_back(means ? v[9] : v[0]);
-          s.gamma.push_back(means ? v[11] : v[3]);
-          s.top.push_back(means ? v[12] : v[4]);
-          s.base.push_back(means ? v[13] : v[5]);
-          s.tau.push_back(means ? v[14] : v[6]);
-        }
-      return s;
-    }
-
   } // namespace
+
+  TwistSeries read_twist_series(const std::string &file)
+  {
+    std::ifstream in(file);
+    if (!in)
+      throw InputError("cannot open '" + file + "'.");
+    TwistSeries s;
+    std::string line;
+    while (std::getline(in, line))
+      {
+        if (line.empty() || line[0] == '#' || line.rfind("time,", 0) == 0)
+          continue;
+        std::vector<double> v;
+        std::stringstream ss(line);
+        for (std::string x; std::getline(ss, x, ',');)
+          v.push_back(std::stod(x));
+        if (v.size() < 7)
+          continue;
+        // the interval means when the file has them (dem/torsion_test.h)
+        const bool means = v.size() >= 16;
+        s.time.push_back(means ? v[9] : v[0]);
+        s.gamma.push_back(means ? v[11] : v[3]);
+        s.top.push_back(means ? v[12] : v[4]);
+        s.base.push_back(means ? v[13] : v[5]);
+        s.tau.push_back(means ? v[14] : v[6]);
+      }
+    return s;
+  }
 
   std::vector<AmplitudeResult>
   analyse_twist_series(const std::string &series_csv,
@@ -60,7 +55,17 @@ namespace torshear::coupling
                        const unsigned int cycles,
                        const unsigned int harmonics)
   {
-    const Series s = read_series(series_csv);
+    return analyse_twist_series(read_twist_series(series_csv), segments,
+                                cycles, harmonics, series_csv);
+  }
+
+  std::vector<AmplitudeResult>
+  analyse_twist_series(const TwistSeries &s,
+                       const std::vector<dem::TwistSegment> &segments,
+                       const unsigned int cycles,
+                       const unsigned int harmonics,
+                       const std::string &series_csv)
+  {
     std::vector<AmplitudeResult> out;
     for (const auto &seg : segments)
       {

@@ -23,6 +23,20 @@ namespace torshear::coupling
   };
 
   /**
+   * @brief The recorded twist as the analysis reads it (series.csv of
+   * TwistRecorder: the interval means when present): gamma at the
+   * representative radius [-], tau = r T_top / J_p [Pa], torques on the soil
+   * from the cap's rigid body and from the base band [N m].
+   */
+  struct TwistSeries
+  {
+    std::vector<double> time, gamma, tau, top, base;
+  };
+
+  /** @brief Reads series.csv; InputError if it cannot be opened. */
+  TwistSeries read_twist_series(const std::string &series_csv);
+
+  /**
    * @brief Splits the recorded series (series.csv of TwistRecorder) by the
    * schedule and evaluates every cycle the lab way (eqs. of
    * docs/theory/hysteresis_analysis.md), each cycle on its periodic fit
@@ -32,6 +46,13 @@ namespace torshear::coupling
   analyse_twist_series(const std::string &series_csv,
                        const std::vector<dem::TwistSegment> &segments,
                        unsigned int cycles, unsigned int harmonics = 0);
+
+  /** @brief The same on a series in memory (`source` names it in logs). */
+  std::vector<AmplitudeResult>
+  analyse_twist_series(const TwistSeries &series,
+                       const std::vector<dem::TwistSegment> &segments,
+                       unsigned int cycles, unsigned int harmonics,
+                       const std::string &source);
 
   /**
    * @brief Small-strain shear modulus of a random isotropic pack of

@@ -19,13 +19,11 @@
 
 namespace torshear::coupling
 {
-  std::string run_torsion_test(const dem::DemParameters &base,
+  CyclicTwist run_cyclic_twist(const dem::DemParameters &base,
                                const dem::SpecimenParameters &sp,
                                const dem::TorsionTestParameters &tp,
                                const std::string &parameters_text,
-                               const TorsionRunMode mode,
-                               const std::string &script_directory,
-                               std::ostream &log)
+                               const TorsionRunMode mode, std::ostream &log)
   {
     namespace fs = std::filesystem;
     const bool resume = mode == TorsionRunMode::resume;
@@ -141,12 +139,41 @@ namespace torshear::coupling
         solver.save_checkpoint(out + "/twist.h5");
         output.write_final(solver);
       }
+    CyclicTwist c;
+    c.specimen_directory = specimen_dir;
+    c.twist_directory = st.parameters.output_directory;
+    c.segments = segments;
+    c.height = H;
+    c.radius = R;
+    c.bulk_density = rho;
+    c.n_soil = n_soil;
+    c.n_particles = confined.size();
+    return c;
+  }
+
+  std::string run_torsion_test(const dem::DemParameters &base,
+                               const dem::SpecimenParameters &sp,
+                               const dem::TorsionTestParameters &tp,
+                               const std::string &parameters_text,
+                               const TorsionRunMode mode,
+                               const std::string &script_directory,
+                               std::ostream &log)
+  {
+    const std::string lab_csv =
+      (std::filesystem::path(base.input_directory) / tp.lab_data).string();
+    const dem::SpecimenBuilder builder(base, sp);
+    const CyclicTwist c =
+      run_cyclic_twist(base, sp, tp, parameters_text, mode, log);
+    const std::string &specimen_dir = c.specimen_directory;
+    const auto &segments = c.segments;
+    const double H = c.height, R = c.radius, rho = c.bulk_density;
+    const unsigned int n_soil = c.n_soil;
 
     // 4. G and D, the profiles, the lab comparison, the report
-    write_lockin_profiles(st.parameters.output_directory, segments, tp.cycles,
+    write_lockin_profiles(c.twist_directory, segments, tp.cycles,
                           H, R, tp.representative_radius);
     const auto results = analyse_twist_series(
-      st.parameters.output_directory + "/series.csv", segments, tp.cycles,
+      c.twist_directory + "/series.csv", segments, tp.cycles,
       tp.loop_harmonics);
     // the effective-medium bracket at the specimen's state (phase-3 stage.csv)
     double e_core = NAN, z_soil = NAN, p_strips = NAN;
@@ -175,7 +202,7 @@ namespace torshear::coupling
     const double g_rough = emt_shear_modulus(
       phi, z_soil, gs, soil.poisson_ratio, p_strips, true);
     {
-      std::ofstream f(st.parameters.output_directory + "/emt.csv");
+      std::ofstream f(c.twist_directory + "/emt.csv");
       f << "# effective-medium small-strain G (Walton 1987) at the core solid "
            "fraction, soil coordination and strip-averaged mean stress\n"
            "phi,coordination,pressure,G_smooth,G_rough\n"
@@ -183,7 +210,7 @@ namespace torshear::coupling
         << g_rough << '\n';
     }
     std::ostringstream summary;
-    summary << "Specimen: " << n_soil << " soil spheres, " << confined.size()
+    summary << "Specimen: " << n_soil << " soil spheres, " << c.n_particles
             << " spheres in all, H = " << H << " m, R = " << R
             << " m, bulk density " << rho << " kg/m^3, confining pressure "
             << sp.confining_pressure << " Pa (its preparation: "
@@ -235,10 +262,10 @@ namespace torshear::coupling
           }
       }
     const std::string profiles = write_profile_section(
-      st.parameters.output_directory, results, ci, continuum);
-    write_twist_report(st.parameters.output_directory, results, tp,
+      c.twist_directory, results, ci, continuum);
+    write_twist_report(c.twist_directory, results, tp,
                                  lab_csv, summary.str(), script_directory,
                                  profiles);
-    return st.parameters.output_directory + "/report.md";
+    return c.twist_directory + "/report.md";
   }
 } // namespace torshear::coupling

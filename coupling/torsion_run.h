@@ -3,10 +3,12 @@
 
 #include "dem/dem_parameters.h"
 #include "dem/specimen_parameters.h"
+#include "dem/torsion_test.h"
 #include "dem/torsion_test_parameters.h"
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace torshear::coupling
 {
@@ -17,6 +19,29 @@ namespace torshear::coupling
     resume,  ///< from the twist's running checkpoint (if any)
     analyse  ///< analysis and report of a finished twist only
   };
+
+  /** @brief Where a cyclic twist lives and its schedule. */
+  struct CyclicTwist
+  {
+    std::string specimen_directory; ///< the confined specimen's stages
+    std::string twist_directory;    ///< series.csv and the twist's outputs
+    std::vector<dem::TwistSegment> segments; ///< on the specimen's clock
+    double height = 0.0, radius = 0.0; ///< H (base to cap face), R [m]
+    double bulk_density = 0.0;         ///< soil mass / (pi R^2 H) [kg/m^3]
+    unsigned int n_soil = 0, n_particles = 0;
+  };
+
+  /**
+   * @brief The specimen (built once, or taken from 'specimen from') and the
+   * cyclic twist continuing its confined state, recorded in
+   * <output>/twist/series.csv; no analysis. `analyse` steps nothing and
+   * throws InputError if the twist has not finished.
+   */
+  CyclicTwist run_cyclic_twist(const dem::DemParameters &base,
+                               const dem::SpecimenParameters &sp,
+                               const dem::TorsionTestParameters &tp,
+                               const std::string &parameters_text,
+                               TorsionRunMode mode, std::ostream &log);
 
   /**
    * @brief The cyclic torsional shear test end to end

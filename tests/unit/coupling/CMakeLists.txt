@@ -3,5 +3,7 @@ torshear_add_gtest(coupling_unit_tests unit
   degradation_models_test.cc
   lab_data_test.cc
   profile_metrics_test.cc
+  measurement_chain_test.cc
+  gap_attribution_test.cc
 )
 target_link_libraries(coupling_unit_tests torshear_coupling)

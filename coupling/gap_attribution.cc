@@ -1,0 +1,175 @@
+#include "coupling/gap_attribution.h"
+
+#include "dem/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace torshear::coupling
+{
+  namespace
+  {
+    constexpr double chi2_one_dof_95 = 3.841458820694124;
+
+    // the curve at `value`, linear between the computed values
+    ModelCurve at_value(const EffectResponse &r, const double value)
+    {
+      const auto &v = r.values;
+      if (v.size() == 1)
+        return r.curves.front();
+      std::size_t k = 0;
+      while (k + 2 < v.size() && value > v[k + 1])
+        ++k;
+      const double w = std::clamp((value - v[k]) / (v[k + 1] - v[k]), 0.0, 1.0);
+      const auto &a = r.curves[k], &b = r.curves[k + 1];
+      ModelCurve c = a;
+      for (std::size_t i = 0; i < c.modulus.size(); ++i)
+        {
+          c.gamma_percent[i] = std::exp((1 - w) * std::log(a.gamma_percent[i]) +
+                                        w * std::log(b.gamma_percent[i]));
+          c.modulus[i] = std::exp((1 - w) * std::log(a.modulus[i]) +
+                                  w * std::log(b.modulus[i]));
+          c.damping_percent[i] =
+            (1 - w) * a.damping_percent[i] + w * b.damping_percent[i];
+        }
+      return c;
+    }
+  } // namespace
+
+  const EffectResponse &ResponseLibrary::effect(const std::string &name) const
+  {
+    for (const auto &e : effects)
+      if (e.spec.name == name)
+        return e;
+    throw InputError("effect '" + name + "' has no responses in the library "
+                     "of the " + model + " model.");
+  }
+
+  ModelCurve transfer(const ModelCurve &base, const ModelCurve &from,
+                      const ModelCurve &from_baseline)
+  {
+    if (from.modulus.size() != base.modulus.size() ||
+        from_baseline.modulus.size() != base.modulus.size())
+      throw InputError("the amplitudes of the screening and the full case "
+                       "differ ('torsional test/amplitudes' must be equal).");
+    ModelCurve c = base;
+    for (std::size_t i = 0; i < c.modulus.size(); ++i)
+      {
+        c.gamma_percent[i] *= from.gamma_percent[i] / from_baseline.gamma_percent[i];
+        c.modulus[i] *= from.modulus[i] / from_baseline.modulus[i];
+        c.damping_percent[i] += from.damping_percent[i] - from_baseline.damping_percent[i];
+      }
+    return c;
+  }
+
+  ModelCurve emulate(const ResponseLibrary &library,
+                     const EffectSettings &settings)
+  {
+    ModelCurve c = library.baseline;
+    for (const auto &[name, value] : settings)
+      {
+        const auto &r = library.effect(name);
+        c = transfer(c, at_value(r, value), library.baseline);
+      }
+    return c;
+  }
+
+  Gap total_gap(const ModelCurve &model, const std::vector<TargetCurve> &targets,
+                const GapNoise &noise, const StrainBands &bands)
+  {
+    Gap g;
+    for (const auto &t : targets)
+      g.add(gap_between(model, t, noise, bands));
+    return g;
+  }
+
+  double EffectFit::explained(const std::string &band) const
+  {
+    const double b = before.band_chi2(band);
+    return b > 0.0 ? 1.0 - after.band_chi2(band) / b :
+                     std::numeric_limits<double>::quiet_NaN();
+  }
+
+  EffectFit fit_effect(const ResponseLibrary &library,
+                       const EffectSettings &fixed, const std::string &effect,
+                       const std::vector<TargetCurve> &targets,
+                       const GapNoise &noise, const StrainBands &bands)
+  {
+    const auto &r = library.effect(effect);
+    EffectFit f;
+    f.effect = effect;
+    f.before = total_gap(emulate(library, fixed), targets, noise, bands);
+    const unsigned int n = 401;
+    std::vector<double> x(n), chi(n);
+    double best = std::numeric_limits<double>::infinity();
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        x[k] = r.spec.low + (r.spec.high - r.spec.low) * k / (n - 1.0);
+        EffectSettings s = fixed;
+        s[effect] = x[k];
+        chi[k] = total_gap(emulate(library, s), targets, noise, bands).chi2;
+        if (chi[k] < best)
+          {
+            best = chi[k];
+            f.value = x[k];
+          }
+      }
+    f.low = f.high = f.value;
+    for (unsigned int k = 0; k < n; ++k)
+      if (chi[k] <= best + chi2_one_dof_95)
+        {
+          f.low = std::min(f.low, x[k]);
+          f.high = std::max(f.high, x[k]);
+        }
+    EffectSettings s = fixed;
+    s[effect] = f.value;
+    f.after = total_gap(emulate(library, s), targets, noise, bands);
+    f.delta_chi2 = f.before.chi2 - f.after.chi2;
+    f.significant = f.delta_chi2 > chi2_one_dof_95;
+    return f;
+  }
+
+  std::string Diagnosis::found() const
+  {
+    if (!before.significant() || ranking.empty() || !ranking.front().significant)
+      return "none";
+    return ranking.front().effect;
+  }
+
+  Diagnosis diagnose(const ResponseLibrary &library,
+                     const std::vector<std::string> &candidates,
+                     const std::vector<TargetCurve> &targets,
+                     const GapNoise &noise, const StrainBands &bands)
+  {
+    Diagnosis d;
+    d.before = total_gap(library.baseline, targets, noise, bands);
+    for (const auto &c : candidates)
+      d.ranking.push_back(fit_effect(library, {}, c, targets, noise, bands));
+    std::stable_sort(d.ranking.begin(), d.ranking.end(),
+                     [](const EffectFit &a, const EffectFit &b) {
+                       return a.after.chi2 < b.after.chi2;
+                     });
+    if (!d.before.significant())
+      return d;
+    std::vector<std::string> rest = candidates;
+    while (!rest.empty())
+      {
+        std::vector<EffectFit> trial;
+        for (const auto &c : rest)
+          trial.push_back(fit_effect(library, d.attributed, c, targets, noise, bands));
+        const auto best = std::min_element(
+          trial.begin(), trial.end(), [](const EffectFit &a, const EffectFit &b) {
+            return a.after.chi2 < b.after.chi2;
+          });
+        if (!best->significant)
+          break;
+        d.attributed[best->effect] = best->value;
+        d.greedy.push_back(*best);
+        rest.erase(std::find(rest.begin(), rest.end(), best->effect));
+        if (!d.greedy.back().after.significant())
+          break; // what is left is inside the noise
+      }
+    return d;
+  }
+} // namespace torshear::coupling

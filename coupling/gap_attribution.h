@@ -1,0 +1,97 @@
+#ifndef TORSHEAR_COUPLING_GAP_ATTRIBUTION_H
+#define TORSHEAR_COUPLING_GAP_ATTRIBUTION_H
+
+#include "coupling/gap_effects.h"
+#include "coupling/gap_metric.h"
+
+#include <string>
+#include <vector>
+
+namespace torshear::coupling
+{
+  /** @brief A model's curves over one effect's values (sorted). */
+  struct EffectResponse
+  {
+    EffectSpec spec;
+    std::vector<double> values;     ///< includes the baseline value
+    std::vector<ModelCurve> curves; ///< one per value, same amplitudes
+  };
+
+  /** @brief The baseline and every candidate's responses of one model. */
+  struct ResponseLibrary
+  {
+    std::string model; ///< e.g. "screening (640 beads)"
+    ModelCurve baseline;
+    std::vector<EffectResponse> effects;
+    const EffectResponse &effect(const std::string &name) const;
+  };
+
+  /**
+   * @brief The model with `settings`: each effect's change of the baseline,
+   * interpolated linearly between its computed values, added (G as a
+   * factor, D and the strain axis as differences); exact for one effect at
+   * a computed value, first order for combinations
+   * (docs/theory/gap_diagnosis.md).
+   */
+  ModelCurve emulate(const ResponseLibrary &library,
+                     const EffectSettings &settings);
+
+  /**
+   * @brief `base` with the changes of `from` relative to `from_baseline`
+   * (same amplitudes): how a screening model's effect is carried to the
+   * full specimen.
+   */
+  ModelCurve transfer(const ModelCurve &base, const ModelCurve &from,
+                      const ModelCurve &from_baseline);
+
+  /** @brief The gap of `model` against every target. */
+  Gap total_gap(const ModelCurve &model, const std::vector<TargetCurve> &targets,
+                const GapNoise &noise, const StrainBands &bands);
+
+  /** @brief One effect fitted on top of fixed settings. */
+  struct EffectFit
+  {
+    std::string effect;
+    double value = 0.0;             ///< best fit
+    double low = 0.0, high = 0.0;   ///< chi2 <= min + 3.84 (95 %, 1 dof)
+    Gap before, after;
+    double delta_chi2 = 0.0;        ///< before - after
+    bool significant = false;       ///< delta_chi2 > 3.84
+    /** @brief 1 - chi2_after / chi2_before of a band (NaN if no gap). */
+    double explained(const std::string &band) const;
+  };
+
+  /**
+   * @brief Scans the effect's range (401 values) on the emulated model
+   * with `fixed` held, minimising the total chi2 against the targets.
+   */
+  EffectFit fit_effect(const ResponseLibrary &library,
+                       const EffectSettings &fixed, const std::string &effect,
+                       const std::vector<TargetCurve> &targets,
+                       const GapNoise &noise, const StrainBands &bands);
+
+  /** @brief The answer: ranking, greedy combination, attributed settings. */
+  struct Diagnosis
+  {
+    Gap before;
+    std::vector<EffectFit> ranking; ///< one-at-a-time, best first
+    std::vector<EffectFit> greedy;  ///< accepted additions, in order
+    EffectSettings attributed;      ///< the greedy combination
+    /** @brief First of the ranking if the gap and its fit are significant. */
+    std::string found() const;
+  };
+
+  /**
+   * @brief Where the gap is (before), each candidate fitted alone and ranked
+   * by its chi2 after the fit (ties: catalogue order), then greedy addition:
+   * the best significant one is kept and the rest fitted again on top,
+   * until none lowers chi2 by more than 3.84. No effect is preferred: the
+   * order is the runs' chi2 only.
+   */
+  Diagnosis diagnose(const ResponseLibrary &library,
+                     const std::vector<std::string> &candidates,
+                     const std::vector<TargetCurve> &targets,
+                     const GapNoise &noise, const StrainBands &bands);
+} // namespace torshear::coupling
+
+#endif

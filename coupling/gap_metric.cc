@@ -1,0 +1,184 @@
+#include "coupling/gap_metric.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace torshear::coupling
+{
+  namespace
+  {
+    // ln G in the place of G/G0: the pooled spread of curves in log strain
+    // (curve_comparison.h) is then the spread of ln G
+    DegradationCurve log_curve(const std::vector<double> &gamma,
+                               const std::vector<double> &modulus,
+                               const std::vector<double> &damping)
+    {
+      std::vector<std::size_t> order(gamma.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(),
+                [&](auto a, auto b) { return gamma[a] < gamma[b]; });
+      DegradationCurve c;
+      for (const auto k : order)
+        if (gamma[k] > 0.0 && modulus[k] > 0.0 && std::isfinite(damping[k]))
+          {
+            c.gamma_percent.push_back(gamma[k]);
+            c.modulus_ratio.push_back(std::log(modulus[k]));
+            c.damping_percent.push_back(damping[k]);
+          }
+      return c;
+    }
+  } // namespace
+
+  GapNoise gap_noise_floor(const std::vector<TargetCurve> &lab,
+                         const std::vector<ModelCurve> &dem,
+                         const StrainBands &bands,
+                         const double min_log_modulus,
+                         const double min_damping)
+  {
+    std::vector<DegradationCurve> l, d;
+    for (const auto &c : lab)
+      l.push_back(log_curve(c.gamma_percent, c.modulus, c.damping_percent));
+    for (const auto &c : dem)
+      d.push_back(log_curve(c.gamma_percent, c.modulus, c.damping_percent));
+    const auto sl = spread_between(l, bands), sd = spread_between(d, bands);
+    GapNoise n;
+    for (unsigned int b = 0; b < bands.n_bands(); ++b)
+      {
+        n.lab_log_modulus.push_back(sl[b].sd_modulus_ratio);
+        n.lab_damping.push_back(sl[b].sd_damping);
+        n.dem_log_modulus.push_back(sd[b].sd_modulus_ratio);
+        n.dem_damping.push_back(sd[b].sd_damping);
+        n.sd_log_modulus.push_back(std::max(
+          min_log_modulus, std::hypot(sl[b].sd_modulus_ratio, sd[b].sd_modulus_ratio)));
+        n.sd_damping.push_back(
+          std::max(min_damping, std::hypot(sl[b].sd_damping, sd[b].sd_damping)));
+      }
+    return n;
+  }
+
+  double chi2_quantile_95(const unsigned int n)
+  {
+    if (n == 0)
+      return 0.0;
+    // P(n/2, x/2) by its series (regularised lower incomplete gamma),
+    // inverted by bisection
+    const double a = 0.5 * n;
+    const auto cdf = [a](const double x) {
+      const double y = 0.5 * x;
+      if (y <= 0.0)
+        return 0.0;
+      double term = 1.0 / a, sum = term;
+      for (int k = 1; k < 100000 && term > 1e-16 * sum; ++k)
+        {
+          term *= y / (a + k);
+          sum += term;
+        }
+      return std::exp(a * std::log(y) - y - std::lgamma(a)) * sum;
+    };
+    double lo = 0.0, hi = n + 20.0 * std::sqrt(2.0 * n) + 20.0;
+    for (int it = 0; it < 200; ++it)
+      {
+        const double mid = 0.5 * (lo + hi);
+        (cdf(mid) < 0.95 ? lo : hi) = mid;
+      }
+    return 0.5 * (lo + hi);
+  }
+
+  bool Gap::significant() const
+  {
+    return n > 0 && chi2 > chi2_quantile_95(n);
+  }
+
+  double Gap::band_chi2(const std::string &band) const
+  {
+    double s = 0.0;
+    for (const auto &t : terms)
+      if (t.band == band)
+        s += t.chi2;
+    return s;
+  }
+
+  void Gap::add(const Gap &o)
+  {
+    if (terms.empty())
+      {
+        *this = o;
+        return;
+      }
+    for (std::size_t k = 0; k < terms.size() && k < o.terms.size(); ++k)
+      {
+        auto &t = terms[k];
+        const auto &u = o.terms[k];
+        const unsigned int n_all = t.n + u.n;
+        if (n_all > 0)
+          t.mean_residual = (t.mean_residual * t.n + u.mean_residual * u.n) / n_all;
+        t.n = n_all;
+        t.chi2 += u.chi2;
+      }
+    chi2 += o.chi2;
+    n += o.n;
+  }
+
+  void interpolate_model(const ModelCurve &model, const double gamma_percent,
+                         double &modulus, double &damping_percent)
+  {
+    const auto c =
+      log_curve(model.gamma_percent, model.modulus, model.damping_percent);
+    double log_g;
+    interpolate_log_strain(c, gamma_percent, log_g, damping_percent);
+    modulus = std::isnan(log_g) ? log_g : std::exp(log_g);
+  }
+
+  Gap gap_between(const ModelCurve &model, const TargetCurve &target,
+                  const GapNoise &noise, const StrainBands &bands)
+  {
+    Gap g;
+    const unsigned int nb = bands.n_bands();
+    for (const std::string q : {"G", "D"})
+      for (unsigned int b = 0; b < nb; ++b)
+        g.terms.push_back({q, bands.names[b], 0, 0.0, 0.0});
+    const auto c =
+      log_curve(model.gamma_percent, model.modulus, model.damping_percent);
+    for (std::size_t i = 0; i < target.gamma_percent.size(); ++i)
+      {
+        if (!target.use.empty() && !target.use[i])
+          continue;
+        const double x = target.gamma_percent[i];
+        if (!(x > 0.0) || !(target.modulus[i] > 0.0))
+          continue;
+        double log_g, d;
+        // a point a hair outside the model's strains (rounding of the
+        // measured amplitude) takes the end value
+        const double lo = c.gamma_percent.empty() ? 0 : c.gamma_percent.front();
+        const double hi = c.gamma_percent.empty() ? 0 : c.gamma_percent.back();
+        double xx = x;
+        if (x < lo && x > lo / 1.1)
+          xx = lo;
+        if (x > hi && x < hi * 1.1)
+          xx = hi;
+        interpolate_log_strain(c, xx, log_g, d);
+        if (std::isnan(log_g) || std::isnan(d))
+          continue;
+        const unsigned int b = bands.band_of(x);
+        const double rg = log_g - std::log(target.modulus[i]);
+        const double rd = d - target.damping_percent[i];
+        auto &tg = g.terms[b], &td = g.terms[nb + b];
+        tg.mean_residual += rg;
+        td.mean_residual += rd;
+        tg.chi2 += std::pow(rg / noise.sd_log_modulus[b], 2);
+        td.chi2 += std::pow(rd / noise.sd_damping[b], 2);
+        ++tg.n;
+        ++td.n;
+      }
+    for (auto &t : g.terms)
+      {
+        if (t.n > 0)
+          t.mean_residual /= t.n;
+        g.chi2 += t.chi2;
+        g.n += t.n;
+      }
+    return g;
+  }
+} // namespace torshear::coupling

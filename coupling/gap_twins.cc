@@ -1,0 +1,100 @@
+#include "coupling/gap_twins.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace torshear::coupling
+{
+  TargetCurve noisy_truth(const ModelCurve &truth, const GapNoise &noise,
+                          const StrainBands &bands, const unsigned int seed,
+                          const std::string &label)
+  {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    TargetCurve t;
+    t.label = label;
+    for (std::size_t i = 0; i < truth.modulus.size(); ++i)
+      {
+        const unsigned int b = bands.band_of(truth.gamma_percent[i]);
+        t.gamma_percent.push_back(truth.gamma_percent[i]);
+        t.modulus.push_back(truth.modulus[i] *
+                            std::exp(noise.sd_log_modulus[b] * normal(rng)));
+        t.damping_percent.push_back(truth.damping_percent[i] +
+                                    noise.sd_damping[b] * normal(rng));
+      }
+    return t;
+  }
+
+  TwinOutcome run_twin(const ResponseLibrary &library,
+                       const std::vector<std::string> &candidates,
+                       const TwinCase &twin, const GapNoise &noise,
+                       const StrainBands &bands,
+                       const std::vector<bool> &heldout,
+                       const unsigned int seed)
+  {
+    TwinOutcome o;
+    o.planted = twin.planted;
+    o.planted_value = twin.value;
+    TargetCurve fit = noisy_truth(twin.truth, noise, bands, seed,
+                                  "twin " + twin.planted);
+    fit.use.resize(fit.gamma_percent.size());
+    for (std::size_t i = 0; i < fit.use.size(); ++i)
+      fit.use[i] = i >= heldout.size() || !heldout[i];
+    TargetCurve clean = noisy_truth(twin.truth, noise, bands, seed, "clean");
+    clean.modulus = twin.truth.modulus;
+    clean.damping_percent = twin.truth.damping_percent;
+    TargetCurve clean_fit = clean;
+    clean_fit.use = fit.use;
+    clean.use.resize(fit.use.size());
+    for (std::size_t i = 0; i < fit.use.size(); ++i)
+      clean.use[i] = !fit.use[i];
+    o.detectable =
+      gap_between(library.baseline, clean_fit, noise, bands).significant();
+    o.diagnosis = diagnose(library, candidates, {fit}, noise, bands);
+    o.found = o.diagnosis.found();
+    for (const auto &f : o.diagnosis.ranking)
+      if (f.effect == o.found)
+        {
+          o.found_value = f.value;
+          o.low = f.low;
+          o.high = f.high;
+        }
+    o.heldout_before = gap_between(library.baseline, clean, noise, bands).chi2;
+    o.heldout_after =
+      gap_between(emulate(library, o.diagnosis.attributed), clean, noise, bands)
+        .chi2;
+    o.recovered = o.heldout_before > 0.0 ?
+                    1.0 - std::sqrt(o.heldout_after / o.heldout_before) :
+                    0.0;
+    return o;
+  }
+
+  ConfusionMatrix confusion_matrix(const std::vector<std::string> &candidates,
+                                   const std::vector<TwinOutcome> &outcomes)
+  {
+    ConfusionMatrix m;
+    m.labels = candidates;
+    m.labels.push_back("none");
+    const auto index = [&](const std::string &s) {
+      const auto it = std::find(m.labels.begin(), m.labels.end(), s);
+      return static_cast<std::size_t>(it - m.labels.begin());
+    };
+    m.counts.assign(m.labels.size(),
+                    std::vector<unsigned int>(m.labels.size(), 0));
+    for (const auto &o : outcomes)
+      {
+        const std::size_t r = index(o.planted), c = index(o.found);
+        if (r < m.labels.size() && c < m.labels.size())
+          ++m.counts[r][c];
+        if (o.planted == "none")
+          m.null_clean = m.null_clean && o.found == "none";
+        else
+          {
+            ++m.n_twins;
+            m.n_correct += o.found == o.planted;
+          }
+      }
+    return m;
+  }
+} // namespace torshear::coupling

@@ -1,0 +1,66 @@
+#ifndef TORSHEAR_COUPLING_GAP_TWINS_H
+#define TORSHEAR_COUPLING_GAP_TWINS_H
+
+#include "coupling/gap_attribution.h"
+
+#include <string>
+#include <vector>
+
+namespace torshear::coupling
+{
+  /** @brief A synthetic truth: the model with one effect planted. */
+  struct TwinCase
+  {
+    std::string planted = "none"; ///< effect name, "none" for the null twin
+    double value = 0.0;           ///< the planted value (not told)
+    ModelCurve truth;             ///< the model run with it, noise-free
+  };
+
+  /** @brief What the diagnosis answered for one twin. */
+  struct TwinOutcome
+  {
+    std::string planted;
+    double planted_value = 0.0;
+    Diagnosis diagnosis;
+    std::string found;  ///< first of the ranking, or "none"
+    double found_value = 0.0, low = 0.0, high = 0.0;
+    bool detectable = false; ///< the noise-free planted gap is significant
+    double heldout_before = 0.0, heldout_after = 0.0; ///< chi2, clean truth
+    double recovered = 0.0; ///< 1 - sqrt(after / before) on held-out points
+  };
+
+  /**
+   * @brief The truth with noise at the floor: ln G and D of every point
+   * drawn from normal distributions with the band's SDs (seeded).
+   */
+  TargetCurve noisy_truth(const ModelCurve &truth, const GapNoise &noise,
+                          const StrainBands &bands, unsigned int seed,
+                          const std::string &label);
+
+  /**
+   * @brief One twin: the diagnosis fits on the noisy truth at the amplitudes
+   * not held out, with the planted effect one candidate among the others,
+   * and the attributed combination is scored on the held-out amplitudes
+   * against the noise-free truth.
+   * @param heldout one flag per amplitude of the truth
+   */
+  TwinOutcome run_twin(const ResponseLibrary &library,
+                       const std::vector<std::string> &candidates,
+                       const TwinCase &twin, const GapNoise &noise,
+                       const StrainBands &bands,
+                       const std::vector<bool> &heldout, unsigned int seed);
+
+  /** @brief Rows: planted (candidates, then none); columns: found. */
+  struct ConfusionMatrix
+  {
+    std::vector<std::string> labels; ///< candidates then "none"
+    std::vector<std::vector<unsigned int>> counts;
+    unsigned int n_twins = 0, n_correct = 0; ///< effect twins only
+    bool null_clean = true; ///< every null twin answered "none"
+  };
+
+  ConfusionMatrix confusion_matrix(const std::vector<std::string> &candidates,
+                                   const std::vector<TwinOutcome> &outcomes);
+} // namespace torshear::coupling
+
+#endif

@@ -1,0 +1,180 @@
+// The gap metric, the attribution and the twin machinery on an analytic
+// model with known answers: hyperbolic curves whose G0, reference strain
+// and damping floor are the "effects".
+#include "coupling/gap_attribution.h"
+#include "coupling/gap_twins.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace torshear;
+
+namespace
+{
+  const std::vector<double> strains{1e-4, 4e-4, 1e-3, 4e-3, 1e-2, 4e-2};
+
+  // G0 scale a, reference strain b [%], damping floor c [%]
+  coupling::ModelCurve hyperbolic(const double a, const double b, const double c)
+  {
+    coupling::ModelCurve m;
+    m.source = "analytic";
+    for (const double g : strains)
+      {
+        const double ratio = 1.0 / (1.0 + g / b);
+        m.gamma_percent.push_back(g);
+        m.modulus.push_back(100e6 * a * ratio);
+        m.damping_percent.push_back(c + 20.0 * (1.0 - ratio));
+      }
+    return m;
+  }
+
+  coupling::EffectResponse response(const std::string &name, const double base,
+                                    const double lo, const double hi,
+                                    const int which)
+  {
+    coupling::EffectResponse r;
+    r.spec.name = name;
+    r.spec.baseline = base;
+    r.spec.low = lo;
+    r.spec.high = hi;
+    for (int k = 0; k <= 4; ++k)
+      {
+        const double v = lo + (hi - lo) * k / 4.0;
+        r.values.push_back(v);
+        r.curves.push_back(hyperbolic(which == 0 ? v : 1.0, which == 1 ? v : 0.02,
+                                      which == 2 ? v : 1.0));
+      }
+    return r;
+  }
+
+  coupling::ResponseLibrary library()
+  {
+    coupling::ResponseLibrary l;
+    l.model = "analytic";
+    l.baseline = hyperbolic(1.0, 0.02, 1.0);
+    l.effects.push_back(response("stiffness", 1.0, 0.5, 1.0, 0));
+    l.effects.push_back(response("reference strain", 0.02, 0.01, 0.05, 1));
+    l.effects.push_back(response("damping floor", 1.0, 1.0, 5.0, 2));
+    return l;
+  }
+
+  coupling::GapNoise noise(const double sg, const double sd)
+  {
+    coupling::GapNoise n;
+    n.sd_log_modulus.assign(3, sg);
+    n.sd_damping.assign(3, sd);
+    return n;
+  }
+
+  coupling::TargetCurve target(const coupling::ModelCurve &m)
+  {
+    coupling::TargetCurve t;
+    t.gamma_percent = m.gamma_percent;
+    t.modulus = m.modulus;
+    t.damping_percent = m.damping_percent;
+    return t;
+  }
+
+  const std::vector<std::string> names{"stiffness", "reference strain",
+                                       "damping floor"};
+} // namespace
+
+TEST(GapMetric, ChiSquareQuantileMatchesTables)
+{
+  // 95 % quantiles: 3.841 (1), 18.307 (10), 43.773 (30)
+  EXPECT_NEAR(coupling::chi2_quantile_95(1), 3.841, 0.05);
+  EXPECT_NEAR(coupling::chi2_quantile_95(10), 18.307, 0.05);
+  EXPECT_NEAR(coupling::chi2_quantile_95(30), 43.773, 0.05);
+}
+
+TEST(GapMetric, ResidualsNormalisedByTheBandNoise)
+{
+  const coupling::StrainBands bands;
+  const auto m = hyperbolic(1.0, 0.02, 1.0);
+  auto t = target(m);
+  EXPECT_NEAR(coupling::gap_between(m, t, noise(0.05, 0.5), bands).chi2, 0.0, 1e-20);
+  for (auto &g : t.modulus)
+    g *= std::exp(-0.1); // model 10 % (in ln) above the target
+  const auto gap = coupling::gap_between(m, t, noise(0.05, 0.5), bands);
+  EXPECT_EQ(gap.n, 12u);
+  EXPECT_NEAR(gap.chi2, 6 * 4.0, 1e-9);
+  EXPECT_TRUE(gap.significant());
+  EXPECT_NEAR(gap.terms[0].mean_residual, 0.1, 1e-12);
+  // a target point beyond the model's strains does not count
+  t.gamma_percent.push_back(1.0);
+  t.modulus.push_back(1e6);
+  t.damping_percent.push_back(30);
+  EXPECT_EQ(coupling::gap_between(m, t, noise(0.05, 0.5), bands).n, 12u);
+}
+
+TEST(GapAttribution, FindsThePlantedEffectAndItsValue)
+{
+  const coupling::StrainBands bands;
+  const auto lib = library();
+  const auto truth = target(hyperbolic(1.0, 0.02, 3.3));
+  const auto d = coupling::diagnose(lib, names, {truth}, noise(0.03, 0.3), bands);
+  EXPECT_TRUE(d.before.significant());
+  EXPECT_EQ(d.found(), "damping floor");
+  EXPECT_NEAR(d.ranking.front().value, 3.3, 0.02);
+  EXPECT_LE(d.ranking.front().low, 3.3);
+  EXPECT_GE(d.ranking.front().high, 3.3);
+  EXPECT_NEAR(d.ranking.front().explained("large"), 1.0, 1e-3);
+  ASSERT_EQ(d.greedy.size(), 1u); // nothing left to add
+  EXPECT_EQ(d.attributed.count("damping floor"), 1u);
+}
+
+TEST(GapAttribution, GreedyAddsASecondEffectWhenTwoArePlanted)
+{
+  const coupling::StrainBands bands;
+  const auto truth = target(hyperbolic(0.8, 0.02, 3.0));
+  const auto d =
+    coupling::diagnose(library(), names, {truth}, noise(0.03, 0.3), bands);
+  ASSERT_EQ(d.greedy.size(), 2u);
+  EXPECT_NEAR(d.attributed.at("stiffness"), 0.8, 0.01);
+  EXPECT_NEAR(d.attributed.at("damping floor"), 3.0, 0.02);
+  EXPECT_FALSE(d.greedy.back().after.significant());
+}
+
+TEST(GapAttribution, NullTargetHasNoSignificantGap)
+{
+  const coupling::StrainBands bands;
+  coupling::TwinCase null;
+  null.truth = hyperbolic(1.0, 0.02, 1.0);
+  const auto o = coupling::run_twin(library(), names, null, noise(0.03, 0.3),
+                                    bands, {false, true, false, true, false, false}, 7);
+  EXPECT_EQ(o.found, "none");
+  EXPECT_FALSE(o.detectable);
+}
+
+TEST(GapTwins, PlantedEffectsAreFoundAndRecoveredOnHeldOutStrains)
+{
+  const coupling::StrainBands bands;
+  const auto n = noise(0.03, 0.3);
+  std::vector<coupling::TwinOutcome> out;
+  const std::vector<bool> held{false, true, false, true, false, false};
+  const std::vector<std::pair<std::string, coupling::ModelCurve>> plants{
+    {"stiffness", hyperbolic(0.7, 0.02, 1.0)},
+    {"reference strain", hyperbolic(1.0, 0.035, 1.0)},
+    {"damping floor", hyperbolic(1.0, 0.02, 3.5)},
+    {"none", hyperbolic(1.0, 0.02, 1.0)}};
+  unsigned int seed = 1;
+  for (const auto &[name, curve] : plants)
+    {
+      coupling::TwinCase t;
+      t.planted = name;
+      t.truth = curve;
+      out.push_back(coupling::run_twin(library(), names, t, n, bands, held, seed++));
+    }
+  for (std::size_t k = 0; k + 1 < out.size(); ++k)
+    {
+      EXPECT_EQ(out[k].found, out[k].planted);
+      EXPECT_GT(out[k].recovered, 0.7) << out[k].planted;
+    }
+  const auto m = coupling::confusion_matrix(names, out);
+  EXPECT_EQ(m.n_twins, 3u);
+  EXPECT_EQ(m.n_correct, 3u);
+  EXPECT_TRUE(m.null_clean);
+  EXPECT_EQ(m.counts[2][2], 1u);
+  EXPECT_EQ(m.counts[3][3], 1u);
+}
