@@ -10,6 +10,7 @@ add_executable(torshear
   measure_command.cc
   specimen_command.cc
   run_command.cc
+  gap_command.cc
 )
 torshear_setup_target(torshear)
 target_link_libraries(torshear torshear_coupling torshear_fem torshear_dem)

@@ -16,6 +16,7 @@ namespace torshear::apps
   int measure_command(const std::vector<std::string> &args);
   int specimen_command(const std::vector<std::string> &args);
   int run_command(const std::vector<std::string> &args);
+  int gap_command(const std::vector<std::string> &args);
 
   /** @brief Directory part of a path ("." if none). */
   std::string directory_of(const std::string &path);

@@ -1,6 +1,7 @@
 // Shared by the subcommands: .prm file -> validated DEM parameters.
 #include "apps/commands.h"
 #include "coupling/curves_parameters.h"
+#include "coupling/gap_parameters.h"
 #include "dem/specimen_parameters.h"
 #include "dem/torsion_test_parameters.h"
 #include "fem/fem_parameters.h"
@@ -19,6 +20,7 @@ namespace torshear::apps
     dem::SpecimenParameters::declare(prm);
     dem::TorsionTestParameters::declare(prm);
     coupling::CurvesParameters::declare(prm);
+    coupling::GapParameters::declare(prm);
     fem::FemParameters::declare(prm);
   }
 

@@ -28,6 +28,8 @@ namespace
            "case's particles\n"
            "  run CASE.prm [--resume]  the cyclic torsional shear test end "
            "to end\n"
+           "  gap CASE.prm            sim-to-real gap diagnosis: where, "
+           "which effect, how much, twins\n"
            "  specimen CASE.prm [--from-phase N | --resume]\n"
            "                          build the torsional shear specimen "
            "(phases 1-3)\n";
@@ -62,6 +64,8 @@ int main(int argc, char **argv)
         return torshear::apps::measure_command(args);
       if (command == "run")
         return torshear::apps::run_command(args);
+      if (command == "gap")
+        return torshear::apps::gap_command(args);
       if (command == "specimen")
         return torshear::apps::specimen_command(args);
       if (command == "-h" || command == "--help" || command == "help")

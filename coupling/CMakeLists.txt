@@ -19,6 +19,10 @@ add_library(torshear_coupling
   gap_metric.cc
   gap_attribution.cc
   gap_twins.cc
+  gap_parameters.cc
+  gap_model_runner.cc
+  gap_run.cc
+  gap_report.cc
 )
 torshear_setup_target(torshear_coupling)
 target_link_libraries(torshear_coupling torshear_fem torshear_dem)

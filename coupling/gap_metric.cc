@@ -32,26 +32,50 @@ namespace torshear::coupling
   } // namespace
 
   GapNoise gap_noise_floor(const std::vector<TargetCurve> &lab,
-                         const std::vector<ModelCurve> &dem,
-                         const StrainBands &bands,
-                         const double min_log_modulus,
-                         const double min_damping)
+                           const std::vector<ModelCurve> &dem,
+                           const StrainBands &bands, const double min_log,
+                           const double min_damping)
   {
+    // shape curves ln(G/G0) in the place of G/G0 (curve_comparison.h), and
+    // the SD of ln G0 between curves
+    const auto spread = [&](const std::vector<DegradationCurve> &curves,
+                            double &sd_g0) {
+      std::vector<double> g0;
+      std::vector<DegradationCurve> shape;
+      for (auto c : curves)
+        {
+          if (c.gamma_percent.empty())
+            continue;
+          g0.push_back(c.modulus_ratio.front());
+          const double ref = c.modulus_ratio.front();
+          for (auto &v : c.modulus_ratio)
+            v -= ref;
+          shape.push_back(c);
+        }
+      double mean = 0.0, ss = 0.0;
+      for (const double v : g0)
+        mean += v / g0.size();
+      for (const double v : g0)
+        ss += (v - mean) * (v - mean);
+      sd_g0 = g0.size() > 1 ? std::sqrt(ss / (g0.size() - 1.0)) : 0.0;
+      return spread_between(shape, bands);
+    };
     std::vector<DegradationCurve> l, d;
     for (const auto &c : lab)
       l.push_back(log_curve(c.gamma_percent, c.modulus, c.damping_percent));
     for (const auto &c : dem)
       d.push_back(log_curve(c.gamma_percent, c.modulus, c.damping_percent));
-    const auto sl = spread_between(l, bands), sd = spread_between(d, bands);
     GapNoise n;
+    const auto sl = spread(l, n.lab_log_g0), sd = spread(d, n.dem_log_g0);
+    n.sd_log_g0 = std::max(min_log, std::hypot(n.lab_log_g0, n.dem_log_g0));
     for (unsigned int b = 0; b < bands.n_bands(); ++b)
       {
-        n.lab_log_modulus.push_back(sl[b].sd_modulus_ratio);
+        n.lab_shape.push_back(sl[b].sd_modulus_ratio);
         n.lab_damping.push_back(sl[b].sd_damping);
-        n.dem_log_modulus.push_back(sd[b].sd_modulus_ratio);
+        n.dem_shape.push_back(sd[b].sd_modulus_ratio);
         n.dem_damping.push_back(sd[b].sd_damping);
-        n.sd_log_modulus.push_back(std::max(
-          min_log_modulus, std::hypot(sl[b].sd_modulus_ratio, sd[b].sd_modulus_ratio)));
+        n.sd_shape.push_back(
+          std::max(min_log, std::hypot(sl[b].sd_modulus_ratio, sd[b].sd_modulus_ratio)));
         n.sd_damping.push_back(
           std::max(min_damping, std::hypot(sl[b].sd_damping, sd[b].sd_damping)));
       }
@@ -121,6 +145,10 @@ namespace torshear::coupling
     n += o.n;
   }
 
+  Gap internal_gap(const ModelCurve &model, const TargetCurve &target,
+                   const GapNoise &noise, const StrainBands &bands,
+                   bool pointwise);
+
   void interpolate_model(const ModelCurve &model, const double gamma_percent,
                          double &modulus, double &damping_percent)
   {
@@ -134,43 +162,102 @@ namespace torshear::coupling
   Gap gap_between(const ModelCurve &model, const TargetCurve &target,
                   const GapNoise &noise, const StrainBands &bands)
   {
+    return internal_gap(model, target, noise, bands, false);
+  }
+
+  Gap pointwise_gap(const ModelCurve &model, const TargetCurve &target,
+                    const GapNoise &noise, const StrainBands &bands)
+  {
+    return internal_gap(model, target, noise, bands, true);
+  }
+
+  Gap internal_gap(const ModelCurve &model, const TargetCurve &target,
+                   const GapNoise &noise, const StrainBands &bands,
+                   const bool pointwise)
+  {
     Gap g;
     const unsigned int nb = bands.n_bands();
-    for (const std::string q : {"G", "D"})
+    g.terms.push_back({"Gmax", "Gmax", 0, 0.0, 0.0});
+    for (const std::string q : {pointwise ? "G" : "G/G0", "D"})
       for (unsigned int b = 0; b < nb; ++b)
         g.terms.push_back({q, bands.names[b], 0, 0.0, 0.0});
     const auto c =
       log_curve(model.gamma_percent, model.modulus, model.damping_percent);
-    for (std::size_t i = 0; i < target.gamma_percent.size(); ++i)
+    if (c.gamma_percent.empty())
+      return g;
+    const double lo = c.gamma_percent.front(), hi = c.gamma_percent.back();
+    // the target's points the model covers, by increasing strain
+    struct Point
+    {
+      std::size_t i;
+      double log_g_model, d_model;
+    };
+    std::vector<Point> pts;
+    std::vector<std::size_t> order(target.gamma_percent.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) {
+      return target.gamma_percent[a] < target.gamma_percent[b];
+    });
+    for (const auto i : order)
       {
-        if (!target.use.empty() && !target.use[i])
-          continue;
         const double x = target.gamma_percent[i];
         if (!(x > 0.0) || !(target.modulus[i] > 0.0))
           continue;
-        double log_g, d;
         // a point a hair outside the model's strains (rounding of the
         // measured amplitude) takes the end value
-        const double lo = c.gamma_percent.empty() ? 0 : c.gamma_percent.front();
-        const double hi = c.gamma_percent.empty() ? 0 : c.gamma_percent.back();
         double xx = x;
         if (x < lo && x > lo / 1.1)
           xx = lo;
         if (x > hi && x < hi * 1.1)
           xx = hi;
+        double log_g, d;
         interpolate_log_strain(c, xx, log_g, d);
-        if (std::isnan(log_g) || std::isnan(d))
+        if (!std::isnan(log_g) && !std::isnan(d))
+          pts.push_back({i, log_g, d});
+      }
+    if (pts.empty())
+      return g;
+    const auto used = [&](const std::size_t i) {
+      return target.use.empty() || target.use[i];
+    };
+    const Point &p0 = pts.front();
+    const double log_g0_target = std::log(target.modulus[p0.i]);
+    if (used(p0.i) && !pointwise)
+      {
+        const double r = p0.log_g_model - log_g0_target;
+        g.terms[0].n = 1;
+        g.terms[0].mean_residual = r;
+        g.terms[0].chi2 = std::pow(r / noise.sd_log_g0, 2);
+      }
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      {
+        const auto &p = pts[k];
+        if (!used(p.i))
           continue;
-        const unsigned int b = bands.band_of(x);
-        const double rg = log_g - std::log(target.modulus[i]);
-        const double rd = d - target.damping_percent[i];
-        auto &tg = g.terms[b], &td = g.terms[nb + b];
-        tg.mean_residual += rg;
-        td.mean_residual += rd;
-        tg.chi2 += std::pow(rg / noise.sd_log_modulus[b], 2);
-        td.chi2 += std::pow(rd / noise.sd_damping[b], 2);
-        ++tg.n;
-        ++td.n;
+        const unsigned int b = bands.band_of(target.gamma_percent[p.i]);
+        if (pointwise)
+          {
+            const double r = p.log_g_model - std::log(target.modulus[p.i]);
+            auto &t = g.terms[1 + b];
+            t.mean_residual += r;
+            t.chi2 += r * r / (std::pow(noise.sd_log_g0, 2) +
+                               std::pow(noise.sd_shape[b], 2));
+            ++t.n;
+          }
+        else if (k > 0)
+          {
+            const double r = (p.log_g_model - p0.log_g_model) -
+                             (std::log(target.modulus[p.i]) - log_g0_target);
+            auto &t = g.terms[1 + b];
+            t.mean_residual += r;
+            t.chi2 += std::pow(r / noise.sd_shape[b], 2);
+            ++t.n;
+          }
+        const double rd = p.d_model - target.damping_percent[p.i];
+        auto &t = g.terms[1 + nb + b];
+        t.mean_residual += rd;
+        t.chi2 += std::pow(rd / noise.sd_damping[b], 2);
+        ++t.n;
       }
     for (auto &t : g.terms)
       {

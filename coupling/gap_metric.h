@@ -24,45 +24,45 @@ namespace torshear::coupling
   };
 
   /**
-   * @brief The noise floor per strain band (science notes 6.5): pooled SD
-   * of ln G and of D [percentage points] between curves that should agree
-   * (lab replicates and loading frequencies; DEM packings of other seeds),
-   * the two added in quadrature, never below the stated minima.
+   * @brief The noise floor (science notes 6.5) of the three quantities: the
+   * small-strain level ln G0 (SD between curves of ln G at their smallest
+   * strain), the shape ln(G/G0) and D per strain band (pooled SDs in log
+   * strain), between curves that should agree: lab replicates and loading
+   * frequencies; DEM cycles of one run and packings of other seeds. Lab and
+   * DEM add in quadrature, never below the stated minima.
    */
   struct GapNoise
   {
-    std::vector<double> sd_log_modulus; ///< per band [-]
-    std::vector<double> sd_damping;     ///< per band [percentage points]
-    std::vector<double> lab_log_modulus, lab_damping; ///< the lab's share
-    std::vector<double> dem_log_modulus, dem_damping; ///< the DEM's share
+    double sd_log_g0 = 0.0, lab_log_g0 = 0.0, dem_log_g0 = 0.0; ///< [-]
+    std::vector<double> sd_shape, lab_shape, dem_shape; ///< ln(G/G0) per band
+    std::vector<double> sd_damping, lab_damping, dem_damping; ///< [pp]
   };
 
   /** @brief Pooled spreads of `lab` and `dem` curves (each may be one). */
   GapNoise gap_noise_floor(const std::vector<TargetCurve> &lab,
-                         const std::vector<ModelCurve> &dem,
-                         const StrainBands &bands,
-                         double min_log_modulus = 0.02,
-                         double min_damping = 0.1);
+                           const std::vector<ModelCurve> &dem,
+                           const StrainBands &bands, double min_log = 0.01,
+                           double min_damping = 0.1);
 
   /** @brief One quantity in one band: sum of squared normalised residuals. */
   struct GapTerm
   {
-    std::string quantity; ///< "G" (ln G) or "D"
+    std::string quantity; ///< "Gmax" (ln G0), "G/G0" (ln, shape) or "D"
     std::string band;
     unsigned int n = 0;
     double chi2 = 0.0;
-    double mean_residual = 0.0; ///< model - target, unnormalised (ln G or pp)
+    double mean_residual = 0.0; ///< model - target (ln units or pp)
   };
 
   /** @brief The gap of a model against targets, term by term. */
   struct Gap
   {
-    std::vector<GapTerm> terms; ///< G per band, then D per band
+    std::vector<GapTerm> terms; ///< Gmax, then G/G0 per band, D per band
     double chi2 = 0.0;
     unsigned int n = 0;
     /** @brief chi2 above the 95 % quantile of chi2 with n dof. */
     bool significant() const;
-    /** @brief chi2 of the terms of one band (both quantities). */
+    /** @brief chi2 of the terms of one band (Gmax counts as "Gmax"). */
     double band_chi2(const std::string &band) const;
     /** @brief Adds another target's terms (same bands). */
     void add(const Gap &other);
@@ -73,12 +73,23 @@ namespace torshear::coupling
 
   /**
    * @brief Model interpolated onto the target's strains (ln G and D linear
-   * in log gamma, no extrapolation), residuals normalised by the noise of
-   * each point's band: r_G = (ln G_m - ln G_t) / sd_lnG, r_D = (D_m - D_t) /
-   * sd_D (docs/theory/gap_diagnosis.md).
+   * in log gamma, no extrapolation); G0 of both is G at the target's
+   * smallest strain the model covers. Residuals normalised by the noise:
+   * Gmax: (ln G0_m - ln G0_t) / sd_lnG0; shape: (ln(G/G0)_m - ln(G/G0)_t) /
+   * sd_shape of the band; D: (D_m - D_t) / sd_D of the band
+   * (docs/theory/gap_diagnosis.md). Points flagged off in target.use do not
+   * count (the G0 point still normalises).
    */
   Gap gap_between(const ModelCurve &model, const TargetCurve &target,
                   const GapNoise &noise, const StrainBands &bands);
+
+  /**
+   * @brief The same at isolated points (held-out amplitudes of a twin):
+   * absolute ln G against sqrt(sd_lnG0^2 + sd_shape^2) in the place of the
+   * Gmax and shape terms (quantity "G"), D as before.
+   */
+  Gap pointwise_gap(const ModelCurve &model, const TargetCurve &target,
+                    const GapNoise &noise, const StrainBands &bands);
 
   /** @brief Model value at a strain (NaN outside its range). */
   void interpolate_model(const ModelCurve &model, double gamma_percent,

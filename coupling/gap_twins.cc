@@ -14,12 +14,14 @@ namespace torshear::coupling
     std::normal_distribution<double> normal(0.0, 1.0);
     TargetCurve t;
     t.label = label;
+    // the level of the whole curve, then the shape point by point
+    const double level = std::exp(noise.sd_log_g0 * normal(rng));
     for (std::size_t i = 0; i < truth.modulus.size(); ++i)
       {
         const unsigned int b = bands.band_of(truth.gamma_percent[i]);
+        const double shape = i == 0 ? 0.0 : noise.sd_shape[b] * normal(rng);
         t.gamma_percent.push_back(truth.gamma_percent[i]);
-        t.modulus.push_back(truth.modulus[i] *
-                            std::exp(noise.sd_log_modulus[b] * normal(rng)));
+        t.modulus.push_back(truth.modulus[i] * level * std::exp(shape));
         t.damping_percent.push_back(truth.damping_percent[i] +
                                     noise.sd_damping[b] * normal(rng));
       }
@@ -60,9 +62,9 @@ namespace torshear::coupling
           o.low = f.low;
           o.high = f.high;
         }
-    o.heldout_before = gap_between(library.baseline, clean, noise, bands).chi2;
+    o.heldout_before = pointwise_gap(library.baseline, clean, noise, bands).chi2;
     o.heldout_after =
-      gap_between(emulate(library, o.diagnosis.attributed), clean, noise, bands)
+      pointwise_gap(emulate(library, o.diagnosis.attributed), clean, noise, bands)
         .chi2;
     o.recovered = o.heldout_before > 0.0 ?
                     1.0 - std::sqrt(o.heldout_after / o.heldout_before) :

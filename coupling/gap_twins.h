@@ -30,8 +30,9 @@ namespace torshear::coupling
   };
 
   /**
-   * @brief The truth with noise at the floor: ln G and D of every point
-   * drawn from normal distributions with the band's SDs (seeded).
+   * @brief The truth with noise at the floor (seeded normal draws): one
+   * level factor exp(sd_lnG0 z) on the whole curve, a shape factor
+   * exp(sd_shape z) on every point but the first, D + sd_D z.
    */
   TargetCurve noisy_truth(const ModelCurve &truth, const GapNoise &noise,
                           const StrainBands &bands, unsigned int seed,

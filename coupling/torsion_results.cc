@@ -116,6 +116,11 @@ namespace torshear::coupling
             r.damping_percent = 100.0 * mean.damping_ratio;
             r.modulus_first = c.front().secant_modulus;
             r.damping_first_percent = 100.0 * c.front().damping_ratio;
+            for (const auto &cycle : c)
+              {
+                r.cycle_modulus.push_back(cycle.secant_modulus);
+                r.cycle_damping_percent.push_back(100.0 * cycle.damping_ratio);
+              }
           }
         out.push_back(r);
       }

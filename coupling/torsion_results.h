@@ -17,6 +17,7 @@ namespace torshear::coupling
     double modulus = 0.0;           ///< secant G, mean of the cycles [Pa]
     double damping_percent = 0.0;   ///< D, mean of the cycles [%]
     double modulus_first = 0.0, damping_first_percent = 0.0; ///< cycle 1
+    std::vector<double> cycle_modulus, cycle_damping_percent; ///< each cycle
     double base_to_top_torque = 0.0; ///< in-phase torque amplitude ratio [-]
     double period = 0.0, transit_time = 0.0, inertial_number = 0.0;
     unsigned int n_cycles = 0;

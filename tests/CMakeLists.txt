@@ -133,4 +133,17 @@ add_test(NAME cli_run_small_pipeline
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/run_small_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
 set_tests_properties(cli_run_small_pipeline PROPERTIES
-  LABELS verification PROCESSORS 2 TIMEOUT 400)
+  LABELS verification PROCESSORS 2 TIMEOUT 400
+  FIXTURES_SETUP small_twist)
+# The gap diagnosis on that run: planted contact damping found by the twins,
+# the null twin clean, the damping signature (about 80 s); and the
+# signatures of the other DEM-level effects (about 150 s).
+add_test(NAME cli_gap_small_twins
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_small_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+add_test(NAME cli_gap_effect_signatures
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_signatures_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_gap_small_twins cli_gap_effect_signatures PROPERTIES
+  LABELS verification PROCESSORS 2 TIMEOUT 400
+  FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)

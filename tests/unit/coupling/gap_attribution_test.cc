@@ -62,7 +62,8 @@ namespace
   coupling::GapNoise noise(const double sg, const double sd)
   {
     coupling::GapNoise n;
-    n.sd_log_modulus.assign(3, sg);
+    n.sd_log_g0 = sg;
+    n.sd_shape.assign(3, sg);
     n.sd_damping.assign(3, sd);
     return n;
   }
@@ -95,12 +96,19 @@ TEST(GapMetric, ResidualsNormalisedByTheBandNoise)
   auto t = target(m);
   EXPECT_NEAR(coupling::gap_between(m, t, noise(0.05, 0.5), bands).chi2, 0.0, 1e-20);
   for (auto &g : t.modulus)
-    g *= std::exp(-0.1); // model 10 % (in ln) above the target
-  const auto gap = coupling::gap_between(m, t, noise(0.05, 0.5), bands);
-  EXPECT_EQ(gap.n, 12u);
-  EXPECT_NEAR(gap.chi2, 6 * 4.0, 1e-9);
-  EXPECT_TRUE(gap.significant());
+    g *= std::exp(-0.1); // model 10 % (in ln) above the target: level only
+  auto gap = coupling::gap_between(m, t, noise(0.05, 0.5), bands);
+  EXPECT_EQ(gap.n, 12u); // Gmax, 5 shape points, 6 damping points
+  EXPECT_NEAR(gap.chi2, 4.0, 1e-9);
   EXPECT_NEAR(gap.terms[0].mean_residual, 0.1, 1e-12);
+  EXPECT_FALSE(gap.significant());
+  // a shape change at the largest strain only
+  t = target(m);
+  t.modulus.back() *= std::exp(-0.2);
+  gap = coupling::gap_between(m, t, noise(0.05, 0.5), bands);
+  EXPECT_NEAR(gap.chi2, 16.0, 1e-9);
+  EXPECT_NEAR(gap.band_chi2("large"), 16.0, 1e-9);
+  EXPECT_NEAR(gap.terms[0].chi2, 0.0, 1e-20);
   // a target point beyond the model's strains does not count
   t.gamma_percent.push_back(1.0);
   t.modulus.push_back(1e6);

@@ -1,0 +1,57 @@
+// torshear gap CASE.prm: the sim-to-real gap diagnosis
+// (coupling/gap_run.h, docs/theory/gap_diagnosis.md): where the DEM-vs-lab
+// gap lies, which candidate effect explains it, how far it shrinks on
+// held-out tests, and twin experiments proving the answer on planted effects.
+#include "apps/commands.h"
+#include "coupling/gap_report.h"
+#include "coupling/gap_run.h"
+#include "dem/errors.h"
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace torshear::apps
+{
+  namespace
+  {
+    coupling::TorsionCase load_case(const std::string &dir, const std::string &file)
+    {
+      coupling::TorsionCase c;
+      c.file = (std::filesystem::path(dir) / file).lexically_normal().string();
+      if (!std::filesystem::exists(c.file))
+        throw InputError("'gap diagnosis': the case '" + file + "' (" + c.file +
+                         ") does not exist.");
+      dealii::ParameterHandler prm;
+      c.base = load_specimen_case(c.file, prm, c.specimen, c.test);
+      std::ostringstream text;
+      prm.print_parameters(text, dealii::ParameterHandler::PRM);
+      c.parameters_text = text.str();
+      return c;
+    }
+  } // namespace
+
+  int gap_command(const std::vector<std::string> &args)
+  {
+    if (args.size() != 1)
+      throw InputError("usage: torshear gap CASE.prm");
+    dealii::ParameterHandler prm;
+    coupling::GapParameters::declare(prm);
+    dem::read_parameter_file(args[0], prm);
+    coupling::GapParameters p;
+    p.parse(prm);
+    p.input_directory = directory_of(args[0]);
+    // every case is read and checked before anything is written
+    const auto screening = load_case(p.input_directory, p.screening_case);
+    const auto full = load_case(p.input_directory, p.full_case);
+    std::map<std::string, coupling::TorsionCase> others;
+    for (const auto &[test, file] : p.heldout_cases)
+      others[test] = load_case(p.input_directory, file);
+    const auto results =
+      coupling::run_gap_diagnosis(p, screening, full, others, std::cout);
+    std::cout << "report: "
+              << coupling::write_gap_report(results, TORSHEAR_SCRIPT_DIR)
+              << std::endl;
+    return 0;
+  }
+} // namespace torshear::apps

@@ -1,0 +1,158 @@
+#include "coupling/gap_model_runner.h"
+
+#include "dem/specimen_builder.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace torshear::coupling
+{
+  namespace fs = std::filesystem;
+
+  GapModelRunner::GapModelRunner(const TorsionCase &c,
+                                 const std::string &runs_directory,
+                                 const std::string &label, std::ostream &log)
+    : case_(c), runs_directory_(runs_directory), label_(label), log_(log)
+  {
+    const dem::SpecimenBuilder builder(c.base, c.specimen);
+    catalogue_ = effect_catalogue(c.base, c.test, builder.soil_type());
+  }
+
+  const GapModelRunner::Run &GapModelRunner::run_case(const std::string &key,
+                                                      const TorsionCase &c)
+  {
+    const auto found = runs_.find(key);
+    if (found != runs_.end())
+      return found->second;
+    const std::string dir = c.base.output_directory;
+    fs::create_directories(dir);
+    const bool finished = fs::exists(dir + "/twist.h5");
+    std::ofstream run_log(dir + "/gap_run.log", std::ios::app);
+    log_ << "[gap] " << label_ << " " << key << ": "
+         << (finished ? "reusing the finished twist in " : "running into ")
+         << dir << std::endl;
+    const auto t0 = std::chrono::steady_clock::now();
+    Run r;
+    r.twist = run_cyclic_twist(c.base, c.specimen, c.test, c.parameters_text,
+                               finished ? TorsionRunMode::analyse :
+                                          TorsionRunMode::resume,
+                               run_log);
+    r.series = read_twist_series(r.twist.twist_directory + "/series.csv");
+    if (!finished)
+      {
+        const double s = std::chrono::duration<double>(
+                           std::chrono::steady_clock::now() - t0)
+                           .count();
+        seconds_ += s;
+        ++n_runs_;
+        log_ << "[gap] " << label_ << " " << key << ": " << s << " s"
+             << std::endl;
+      }
+    return runs_.emplace(key, std::move(r)).first->second;
+  }
+
+  const GapModelRunner::Run &GapModelRunner::run(const EffectSettings &settings)
+  {
+    const std::string key = dem_key(settings, catalogue_);
+    if (key == "baseline")
+      return run_case(key, case_);
+    TorsionCase c = case_;
+    const dem::SpecimenBuilder builder(c.base, c.specimen);
+    apply_dem_effects(settings, builder.soil_type(), c.base, c.test);
+    c.base.validate();
+    // the baseline's confined specimen, twisted with the changed law
+    c.test.specimen_from = c.test.specimen_from.empty() ?
+                             case_.base.output_directory :
+                             c.test.specimen_from;
+    c.base.output_directory = runs_directory_ + "/" + key;
+    c.parameters_text += "\n# gap diagnosis run: " + key + "\n";
+    return run_case(key, c);
+  }
+
+  bool GapModelRunner::has_run(const EffectSettings &settings) const
+  {
+    const std::string key = dem_key(settings, catalogue_);
+    const std::string dir =
+      key == "baseline" ? case_.base.output_directory : runs_directory_ + "/" + key;
+    return fs::exists(dir + "/twist.h5");
+  }
+
+  const CyclicTwist &GapModelRunner::baseline_twist()
+  {
+    return run({}).twist;
+  }
+
+  double GapModelRunner::reference_modulus()
+  {
+    const auto &b = run({});
+    const auto r = analyse_twist_series(b.series, b.twist.segments,
+                                        case_.test.cycles,
+                                        case_.test.loop_harmonics, "baseline");
+    return r.front().modulus;
+  }
+
+  ModelCurve GapModelRunner::curve(const EffectSettings &settings)
+  {
+    const double g_ref = reference_modulus();
+    const Run &r = run(settings);
+    const auto chain = measurement_chain_of(settings, r.twist.radius,
+                                            case_.test.representative_radius,
+                                            g_ref);
+    const auto results = analyse_twist_series(
+      apply_measurement_chain(r.series, chain), r.twist.segments,
+      case_.test.cycles, case_.test.loop_harmonics, r.twist.twist_directory);
+    ModelCurve c;
+    c.source = label_ + " (" + dem_key(settings, catalogue_) + ")";
+    for (const auto &a : results)
+      {
+        c.gamma_percent.push_back(a.gamma_percent);
+        c.modulus.push_back(a.modulus);
+        c.damping_percent.push_back(a.damping_percent);
+      }
+    return c;
+  }
+
+  std::vector<ModelCurve> GapModelRunner::cycle_curves()
+  {
+    const auto &b = run({});
+    const auto results =
+      analyse_twist_series(b.series, b.twist.segments, case_.test.cycles,
+                           case_.test.loop_harmonics, "baseline");
+    std::vector<ModelCurve> out(case_.test.cycles);
+    for (unsigned int k = 0; k < out.size(); ++k)
+      {
+        out[k].source = label_ + " (cycle " + std::to_string(k + 1) + ")";
+        for (const auto &a : results)
+          if (k < a.cycle_modulus.size())
+            {
+              out[k].gamma_percent.push_back(a.gamma_percent);
+              out[k].modulus.push_back(a.cycle_modulus[k]);
+              out[k].damping_percent.push_back(a.cycle_damping_percent[k]);
+            }
+      }
+    return out;
+  }
+
+  ModelCurve GapModelRunner::seed_curve(const unsigned int seed)
+  {
+    if (seed == case_.base.insertion.seed)
+      return curve({});
+    TorsionCase c = case_;
+    c.base.insertion.seed = seed;
+    c.test.specimen_from.clear(); // its own packing
+    c.base.output_directory = runs_directory_ + "/seed_" + std::to_string(seed);
+    const Run &r = run_case("seed " + std::to_string(seed), c);
+    const auto results =
+      analyse_twist_series(r.series, r.twist.segments, c.test.cycles,
+                           c.test.loop_harmonics, r.twist.twist_directory);
+    ModelCurve m;
+    m.source = label_ + " (seed " + std::to_string(seed) + ")";
+    for (const auto &a : results)
+      {
+        m.gamma_percent.push_back(a.gamma_percent);
+        m.modulus.push_back(a.modulus);
+        m.damping_percent.push_back(a.damping_percent);
+      }
+    return m;
+  }
+} // namespace torshear::coupling

@@ -1,0 +1,82 @@
+#ifndef TORSHEAR_COUPLING_GAP_MODEL_RUNNER_H
+#define TORSHEAR_COUPLING_GAP_MODEL_RUNNER_H
+
+#include "coupling/gap_effects.h"
+#include "coupling/gap_metric.h"
+#include "coupling/torsion_results.h"
+#include "coupling/torsion_run.h"
+#include "dem/specimen_parameters.h"
+
+#include <chrono>
+#include <map>
+#include <ostream>
+#include <string>
+
+namespace torshear::coupling
+{
+  /** @brief A torsional test case as read from its .prm. */
+  struct TorsionCase
+  {
+    std::string file;
+    dem::DemParameters base;
+    dem::SpecimenParameters specimen;
+    dem::TorsionTestParameters test;
+    std::string parameters_text;
+  };
+
+  /**
+   * @brief The curves of one case with effects switched on: the DEM-level
+   * part of the settings is a twist of the case's confined specimen with
+   * the changed law or loading (run once into <runs>/<key>/ and reused by
+   * later calls and later invocations; the baseline is the case's own
+   * output), the measurement part is applied to that run's series.
+   */
+  class GapModelRunner
+  {
+  public:
+    GapModelRunner(const TorsionCase &c, const std::string &runs_directory,
+                   const std::string &label, std::ostream &log);
+
+    /** @brief G, D per amplitude with `settings` (runs if needed). */
+    ModelCurve curve(const EffectSettings &settings);
+
+    /**
+     * @brief The baseline cycle by cycle (one curve per cycle): the
+     * within-run repeatability of the model.
+     */
+    std::vector<ModelCurve> cycle_curves();
+
+    /** @brief Another packing: the case with insertion seed `seed`. */
+    ModelCurve seed_curve(unsigned int seed);
+
+    const std::vector<EffectSpec> &catalogue() const { return catalogue_; }
+    const std::string &label() const { return label_; }
+    /** @brief The baseline's small-strain G (fixes the compliance spring). */
+    double reference_modulus();
+    const CyclicTwist &baseline_twist();
+    /** @brief Seconds spent stepping in this object, runs made. */
+    double seconds() const { return seconds_; }
+    unsigned int n_runs() const { return n_runs_; }
+    /** @brief Whether the DEM part of `settings` has been run. */
+    bool has_run(const EffectSettings &settings) const;
+
+  private:
+    struct Run
+    {
+      CyclicTwist twist;
+      TwistSeries series;
+    };
+    const Run &run(const EffectSettings &settings);
+    const Run &run_case(const std::string &key, const TorsionCase &c);
+
+    TorsionCase case_;
+    std::string runs_directory_, label_;
+    std::ostream &log_;
+    std::vector<EffectSpec> catalogue_;
+    std::map<std::string, Run> runs_;
+    double seconds_ = 0.0;
+    unsigned int n_runs_ = 0;
+  };
+} // namespace torshear::coupling
+
+#endif

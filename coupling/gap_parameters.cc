@@ -1,0 +1,214 @@
+#include "coupling/gap_parameters.h"
+
+#include "coupling/gap_effects.h"
+#include "dem/errors.h"
+
+#include <deal.II/base/utilities.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace torshear::coupling
+{
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+
+  namespace
+  {
+    std::string all_effects()
+    {
+      std::string s;
+      for (const auto &n : effect_names())
+        s += (s.empty() ? "" : ", ") + n;
+      return s;
+    }
+
+    std::vector<LabTestChoice> parse_tests(const std::string &entry,
+                                           const std::string &text)
+    {
+      std::vector<LabTestChoice> out;
+      for (const auto &item : dealii::Utilities::split_string_list(text, ','))
+        {
+          const auto at = item.find('@');
+          LabTestChoice c{item.substr(0, at), NAN};
+          if (at != std::string::npos)
+            {
+              try
+                {
+                  c.frequency_hz = std::stod(item.substr(at + 1));
+                }
+              catch (...)
+                {
+                  throw InputError("'gap diagnosis/" + entry + "': '" + item +
+                                   "' is not ID or ID@FREQUENCY_HZ.");
+                }
+            }
+          out.push_back(c);
+        }
+      return out;
+    }
+  } // namespace
+
+  std::string LabTestChoice::label() const
+  {
+    std::ostringstream s;
+    s << id;
+    if (!std::isnan(frequency_hz))
+      s << " at " << frequency_hz << " Hz";
+    return s.str();
+  }
+
+  void GapParameters::declare(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("gap diagnosis");
+    prm.declare_entry("screening case", "g1_screening.prm", Anything(),
+                      "Torsional test case of the cheap screening model (same "
+                      "material and law, a smaller specimen), relative to this "
+                      "file [-].");
+    prm.declare_entry("full case", "g1_ts_test.prm", Anything(),
+                      "Torsional test case of the full specimen: the baseline "
+                      "model of the lab comparison; run if it has not been "
+                      "[-].");
+    prm.declare_entry("lab data", "../data/lab/lab_tests.csv", Anything(),
+                      "Laboratory table, relative to this file [-].");
+    prm.declare_entry("fit tests", "TS1-100-01@0.1", List(Anything(), 1),
+                      "Lab tests the effects are fitted on: ID or "
+                      "ID@FREQUENCY_HZ (ID alone: every frequency) [-].");
+    prm.declare_entry("held-out tests",
+                      "TS1-100-01@0.2, TS1-100-01@0.5, TS1-100-01@1, "
+                      "TS1-100-01@2, TS1-100-02, TS2-100-01",
+                      List(Anything()),
+                      "Lab tests never used in a fit: the gap on them before "
+                      "and after the attributed effects [-].");
+    prm.declare_entry("noise tests", "TS1-100-01, TS1-100-02",
+                      List(Anything(), 1),
+                      "Tests whose spread between frequencies and replicates "
+                      "is the lab's noise floor [-].");
+    prm.declare_entry("held-out cases", "TS2-100-01: g2_ts_test.prm",
+                      Anything(),
+                      "TEST: CASE pairs (comma separated): the full-specimen "
+                      "baseline of a held-out test of another material; a "
+                      "case not run yet is reported as such [-].");
+    prm.declare_entry("candidates", all_effects(), List(Anything(), 1),
+                      "Candidate effects (docs/theory/gap_diagnosis.md): " +
+                        all_effects() + " [-].");
+    prm.declare_entry("screening seeds", "1", List(Integer(0), 1, 16),
+                      "Packings of the screening specimen: the first entry "
+                      "stands for the screening case's own (its value is not "
+                      "used), each further one is an insertion seed whose "
+                      "specimen is built to measure the DEM's seed-to-seed "
+                      "spread [-].");
+    prm.declare_entry("twins", "true", Bool(),
+                      "Twin experiments: every candidate planted in turn, plus "
+                      "a null twin [-].");
+    prm.declare_entry("twin planted fraction", "0.63", Double(0.05, 1.0),
+                      "Planted value = low + fraction (high - low) of each "
+                      "range (off the computed grid; not told to the "
+                      "diagnosis). Range [0.05, 1] [-].");
+    prm.declare_entry("twin held-out amplitudes", "4e-4, 4e-3",
+                      List(Double(1e-8, 10.0), 1),
+                      "Amplitudes [%] of the twins not used in their fit: "
+                      "where the recovered fraction of the planted gap is "
+                      "measured [-].");
+    prm.declare_entry("twin noise seed", "1", Integer(0),
+                      "Seed of the noise drawn at the noise floor [-].");
+    prm.declare_entry("confirm on full specimen", "1", Integer(0, 3),
+                      "How many of the attributed effects (greedy order) are "
+                      "run on the full specimen to confirm the screening "
+                      "answer [-].");
+    prm.declare_entry("strain band edges", "1e-3, 1e-2",
+                      List(Double(1.0e-8, 10.0), 1, 8),
+                      "Edges between strain bands [%], increasing [-].");
+    prm.declare_entry("output directory", "output/g1_gap", Anything(),
+                      "Where the report, tables and runs are written [-].");
+    for (const auto &n : effect_names())
+      {
+        prm.enter_subsection(n);
+        prm.declare_entry("range", "", List(Double(), 0, 2),
+                          "LOW, HIGH of the effect's parameter (unit: the "
+                          "catalogue's); empty: the catalogue's range [-].");
+        prm.declare_entry("grid points", "0", Integer(0, 20),
+                          "Runs over the range for a DEM-level effect (0: the "
+                          "catalogue's; measurement effects are exact) [-].");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void GapParameters::parse(dealii::ParameterHandler &prm)
+  {
+    const auto list = [](const std::string &s) {
+      return dealii::Utilities::split_string_list(s, ',');
+    };
+    prm.enter_subsection("gap diagnosis");
+    screening_case = prm.get("screening case");
+    full_case = prm.get("full case");
+    lab_data = prm.get("lab data");
+    fit_tests = parse_tests("fit tests", prm.get("fit tests"));
+    heldout_tests = parse_tests("held-out tests", prm.get("held-out tests"));
+    noise_tests = list(prm.get("noise tests"));
+    heldout_cases.clear();
+    for (const auto &pair : list(prm.get("held-out cases")))
+      {
+        const auto colon = pair.find(':');
+        if (colon == std::string::npos)
+          throw InputError("'gap diagnosis/held-out cases': '" + pair +
+                           "' is not TEST: CASE.");
+        heldout_cases[dealii::Utilities::trim(pair.substr(0, colon))] =
+          dealii::Utilities::trim(pair.substr(colon + 1));
+      }
+    candidates = list(prm.get("candidates"));
+    for (const auto &c : candidates)
+      {
+        bool known = false;
+        for (const auto &n : effect_names())
+          known = known || n == c;
+        if (!known)
+          throw InputError("'gap diagnosis/candidates': '" + c +
+                           "' is not an effect of the catalogue (" +
+                           all_effects() + ").");
+      }
+    screening_seeds.clear();
+    for (const auto &s : list(prm.get("screening seeds")))
+      screening_seeds.push_back(std::stoul(s));
+    twins = prm.get_bool("twins");
+    twin_planted_fraction = prm.get_double("twin planted fraction");
+    twin_heldout_amplitudes.clear();
+    for (const auto &s : list(prm.get("twin held-out amplitudes")))
+      twin_heldout_amplitudes.push_back(std::stod(s));
+    twin_noise_seed = prm.get_integer("twin noise seed");
+    confirm_top = prm.get_integer("confirm on full specimen");
+    band_edges.clear();
+    for (const auto &s : list(prm.get("strain band edges")))
+      band_edges.push_back(std::stod(s));
+    for (std::size_t k = 1; k < band_edges.size(); ++k)
+      if (!(band_edges[k] > band_edges[k - 1]))
+        throw InputError("'gap diagnosis/strain band edges' must increase.");
+    output_directory = prm.get("output directory");
+    ranges.clear();
+    for (const auto &n : effect_names())
+      {
+        prm.enter_subsection(n);
+        EffectRange r;
+        const auto v = list(prm.get("range"));
+        if (v.size() == 1)
+          throw InputError("'gap diagnosis/" + n + "/range' = '" +
+                           prm.get("range") + "': give LOW, HIGH or nothing.");
+        if (v.size() == 2)
+          {
+            r.low = std::stod(v[0]);
+            r.high = std::stod(v[1]);
+            if (!(r.high > r.low))
+              throw InputError("'gap diagnosis/" + n + "/range' = '" +
+                               prm.get("range") + "': HIGH must exceed LOW.");
+          }
+        r.grid_points = prm.get_integer("grid points");
+        ranges[n] = r;
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+} // namespace torshear::coupling

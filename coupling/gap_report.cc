@@ -1,0 +1,459 @@
+#include "coupling/gap_report.h"
+
+#include "coupling/report_format.h"
+#include "dem/errors.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace torshear::coupling
+{
+  namespace
+  {
+    namespace fs = std::filesystem;
+
+    std::string f(const double v, const int p = 3) { return format_number(v, p); }
+
+    std::string settings_text(const EffectSettings &s)
+    {
+      if (s.empty())
+        return "none";
+      std::string t;
+      for (const auto &[k, v] : s)
+        t += (t.empty() ? "" : ", ") + k + " = " + f(v, 4);
+      return t;
+    }
+
+    double normalised_rms(const Gap &g)
+    {
+      return g.n > 0 ? std::sqrt(g.chi2 / g.n) : NAN;
+    }
+
+    std::string yes(const bool b) { return b ? "yes" : "no"; }
+
+    void write_curve(std::ofstream &o, const std::string &label,
+                     const std::string &kind, const std::vector<double> &g,
+                     const std::vector<double> &m, const std::vector<double> &d)
+    {
+      for (std::size_t i = 0; i < g.size(); ++i)
+        o << '"' << label << "\"," << kind << ',' << g[i] << ',' << m[i] << ','
+          << d[i] << '\n';
+    }
+
+    // the where-table of one gap: rows per quantity and band
+    void where_rows(std::ostringstream &md, std::ofstream &csv,
+                    const std::string &target, const Gap &g)
+    {
+      for (const auto &t : g.terms)
+        {
+          if (t.n == 0)
+            continue;
+          const bool sig = t.chi2 > chi2_quantile_95(t.n);
+          const std::string mean =
+            t.quantity != "D" ? f(100.0 * (std::exp(t.mean_residual) - 1.0), 3) + " %" :
+                                f(t.mean_residual, 3) + " pp";
+          md << "| " << target << " | " << t.quantity << " | " << t.band << " | "
+             << t.n << " | " << mean << " | " << f(std::sqrt(t.chi2 / t.n), 3)
+             << " | " << yes(sig) << " |\n";
+          csv << '"' << target << "\"," << t.quantity << ',' << t.band << ','
+              << t.n << ',' << t.mean_residual << ',' << t.chi2 << ','
+              << std::sqrt(t.chi2 / t.n) << ',' << sig << '\n';
+        }
+    }
+  } // namespace
+
+  std::string write_gap_report(const GapResults &R,
+                               const std::string &script_directory)
+  {
+    const std::string out = R.parameters.output_directory;
+    fs::create_directories(out);
+    const auto &bands = R.bands;
+    std::ostringstream md;
+    md << "# Sim-to-real gap diagnosis\n\n"
+       << "Models: the **full** specimen (" << R.n_soil_full
+       << " soil spheres) is the baseline of the lab comparison; the "
+          "**screening** model (" << R.n_soil_screening
+       << " soil spheres, same material, law, confinement and loading rule) "
+          "measured every candidate's response. On the full model the "
+          "measurement effects are exact (its own recorded series through the "
+          "measurement chain) and the DEM-level effects are the screening "
+          "model's changes carried over amplitude by amplitude; the "
+          "attributed effects are then run on the full specimen "
+          "(\"confirmed\"). Every number below names its model. Method and "
+          "equations: docs/theory/gap_diagnosis.md.\n\n"
+       << "Cost: " << R.runs_screening << " screening runs ("
+       << f(R.seconds_screening, 4) << " s), " << R.runs_full
+       << " full-specimen runs (" << f(R.seconds_full, 4) << " s), "
+       << f(R.seconds_total, 4) << " s in all in this invocation (runs "
+          "finished before are reused).\n\n";
+
+    // baselines side by side
+    md << "## Baselines\n\n| amplitude | screening gamma [%] | G [MPa] | D [%] | "
+          "full gamma [%] | G [MPa] | D [%] |\n|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < R.full_baseline.modulus.size(); ++i)
+      md << "| " << i + 1 << " | " << f(R.screening_baseline.gamma_percent[i])
+         << " | " << f(1e-6 * R.screening_baseline.modulus[i], 4) << " | "
+         << f(R.screening_baseline.damping_percent[i]) << " | "
+         << f(R.full_baseline.gamma_percent[i]) << " | "
+         << f(1e-6 * R.full_baseline.modulus[i], 4) << " | "
+         << f(R.full_baseline.damping_percent[i]) << " |\n";
+    {
+      // screening against full on the baseline, in units of the noise floor
+      TargetCurve t;
+      t.gamma_percent = R.full_baseline.gamma_percent;
+      t.modulus = R.full_baseline.modulus;
+      t.damping_percent = R.full_baseline.damping_percent;
+      const Gap g = gap_between(R.screening_baseline, t, R.noise, bands);
+      md << "\nScreening against full (noise floor of the real data): "
+            "normalised RMS " << f(normalised_rms(g)) << " over " << g.n
+         << " residuals, " << (g.significant() ? "**outside**" : "inside")
+         << " the noise floor. Per term: ";
+      for (const auto &t2 : g.terms)
+        if (t2.n > 0)
+          md << t2.quantity << " " << t2.band << " "
+             << (t2.quantity != "D" ?
+                   f(100 * (std::exp(t2.mean_residual) - 1), 3) + " %" :
+                   f(t2.mean_residual, 3) + " pp")
+             << "; ";
+      md << "\nThe screening model measures changes, not levels: its "
+            "responses are applied to the full baseline as factors on G and "
+            "differences in D.\n\n";
+    }
+
+    // noise floor
+    {
+      std::ofstream csv(out + "/noise_floor.csv");
+      csv << "# SDs of ln G0, ln(G/G0) per band [-] and D per band "
+             "[percentage points]: lab (frequencies and replicates), DEM "
+             "(cycle to cycle in the baseline run, and packings), used "
+             "(quadrature, floored at 0.01 and 0.1 pp); floor 'real' with the "
+             "full model, 'twin' with the screening model\nfloor,quantity,"
+             "band,lab,dem,used\n";
+      md << "## Noise floor\n\nLab tests: ";
+      for (const auto &t : R.parameters.noise_tests)
+        md << t << " ";
+      md << "(spread between frequencies and replicates). DEM: cycle-to-cycle "
+            "spread of the baseline run (within-specimen repeatability)"
+         << (R.seed_curves.size() > 1 ?
+               " and " + std::to_string(R.seed_curves.size()) + " screening packings" :
+               std::string(" (one packing: seed-to-seed spread not measured)"))
+         << ". Real data use the full model's floor, the twins the screening "
+            "model's. SDs of ln G0 and of ln(G/G0) (about relative SDs) and of "
+            "D in percentage points.\n\n| floor | quantity | band | lab | DEM | "
+            "used |\n|---|---|---|---|---|---|\n";
+      for (const auto &[name, n] :
+           {std::pair<std::string, const GapNoise *>{"real", &R.noise},
+            {"twin", &R.twin_noise}})
+        {
+          md << "| " << name << " | ln G0 | - | " << f(n->lab_log_g0) << " | "
+             << f(n->dem_log_g0) << " | " << f(n->sd_log_g0) << " |\n";
+          csv << name << ",lnG0,-," << n->lab_log_g0 << ',' << n->dem_log_g0
+              << ',' << n->sd_log_g0 << '\n';
+          for (unsigned int b = 0; b < bands.n_bands(); ++b)
+            {
+              md << "| " << name << " | ln(G/G0) | " << bands.names[b] << " | "
+                 << f(n->lab_shape[b]) << " | " << f(n->dem_shape[b]) << " | "
+                 << f(n->sd_shape[b]) << " |\n| " << name << " | D [pp] | "
+                 << bands.names[b] << " | " << f(n->lab_damping[b]) << " | "
+                 << f(n->dem_damping[b]) << " | " << f(n->sd_damping[b]) << " |\n";
+              csv << name << ",ln(G/G0)," << bands.names[b] << ','
+                  << n->lab_shape[b] << ',' << n->dem_shape[b] << ','
+                  << n->sd_shape[b] << '\n'
+                  << name << ",D," << bands.names[b] << ',' << n->lab_damping[b]
+                  << ',' << n->dem_damping[b] << ',' << n->sd_damping[b] << '\n';
+            }
+        }
+      md << "\n";
+    }
+
+    // where
+    {
+      std::ofstream csv(out + "/where.csv");
+      csv << "# full baseline against each lab test: mean residual (model - "
+             "lab; ln G or percentage points), chi2, normalised RMS, "
+             "significant at 95 %\ntarget,quantity,band,n,mean_residual,chi2,"
+             "normalised_rms,significant\n";
+      md << "## 1. Where the gap lies (full baseline)\n\nResiduals model - "
+            "lab at the lab's strains, normalised by the noise floor of the "
+            "band; significant when chi2 exceeds its 95 % quantile.\n\n"
+            "| test | quantity | band | n | mean (model - lab) | normalised "
+            "RMS | significant |\n|---|---|---|---|---|---|---|\n";
+      for (const auto &t : R.fit_targets)
+        where_rows(md, csv, t.label + " (fit)",
+                   gap_between(R.full_baseline, t, R.noise, bands));
+      for (const auto &h : R.heldout)
+        if (h.evaluated)
+          where_rows(md, csv, h.test + " (held out)", h.before);
+      md << "\nGap on the fit tests: chi2 = " << f(R.diagnosis.before.chi2, 4)
+         << " on " << R.diagnosis.before.n << " residuals (95 % quantile "
+         << f(chi2_quantile_95(R.diagnosis.before.n), 4) << "): "
+         << (R.diagnosis.before.significant() ? "**significant**" : "not significant")
+         << ".\nLoop shape is not compared: the lab table holds G and D, not "
+            "loops. Along the height: the full run's profiles.csv and "
+            "report.md compare the DEM strain profile with the continuum "
+            "reference.\n\n";
+    }
+
+    // which
+    {
+      std::ofstream csv(out + "/ranking.csv");
+      csv << "# each candidate fitted alone on the fit tests (full model); "
+             "explained = 1 - chi2_after/chi2_before per band\nrank,effect,"
+             "value,low95,high95,chi2_before,chi2_after,delta_chi2,"
+             "significant";
+      for (const auto &b : bands.names)
+        csv << ",explained_" << b;
+      csv << '\n';
+      md << "## 2. Which effect explains it (fit tests, full model)\n\n"
+            "Each candidate fitted alone over its range; ranked by chi2 after "
+            "the fit; 95 % range where chi2 <= min + 3.84; significant when "
+            "it lowers chi2 by more than 3.84.\n\n| rank | effect | fitted "
+            "value | 95 % range | chi2 before | after | significant |";
+      for (const auto &b : bands.names)
+        md << " explained " << b << " |";
+      md << "\n|---|---|---|---|---|---|---|";
+      for (std::size_t b = 0; b < bands.names.size(); ++b)
+        md << "---|";
+      md << "\n";
+      unsigned int rank = 1;
+      for (const auto &e : R.diagnosis.ranking)
+        {
+          md << "| " << rank << " | " << e.effect << " | " << f(e.value, 4)
+             << " | " << f(e.low, 3) << " - " << f(e.high, 3) << " | "
+             << f(e.before.chi2, 4) << " | " << f(e.after.chi2, 4) << " | "
+             << yes(e.significant) << " |";
+          csv << rank << ",\"" << e.effect << "\"," << e.value << ',' << e.low
+              << ',' << e.high << ',' << e.before.chi2 << ',' << e.after.chi2
+              << ',' << e.delta_chi2 << ',' << e.significant;
+          for (const auto &b : bands.names)
+            {
+              md << " " << f(100 * e.explained(b), 3) << " % |";
+              csv << ',' << e.explained(b);
+            }
+          md << "\n";
+          csv << '\n';
+          ++rank;
+        }
+      md << "\nGreedy combination (the best significant effect kept, the "
+            "rest fitted again on top):\n\n";
+      std::ofstream g(out + "/greedy.csv");
+      g << "step,effect,value,low95,high95,chi2_before,chi2_after,significant_after\n";
+      unsigned int step = 1;
+      for (const auto &e : R.diagnosis.greedy)
+        {
+          md << step << ". " << e.effect << " = " << f(e.value, 4) << " ("
+             << f(e.low, 3) << " - " << f(e.high, 3) << "): chi2 "
+             << f(e.before.chi2, 4) << " -> " << f(e.after.chi2, 4)
+             << (e.after.significant() ? " (still significant)" :
+                                         " (inside the noise)")
+             << "\n";
+          g << step++ << ",\"" << e.effect << "\"," << e.value << ',' << e.low
+            << ',' << e.high << ',' << e.before.chi2 << ',' << e.after.chi2
+            << ',' << e.after.significant() << '\n';
+        }
+      if (R.diagnosis.greedy.empty())
+        md << "none accepted (no significant gap, or no candidate lowers it "
+              "significantly).\n";
+      md << "\nAttributed: " << settings_text(R.diagnosis.attributed) << ".\n\n";
+    }
+
+    // how far
+    {
+      std::ofstream csv(out + "/heldout.csv");
+      csv << "# chi2 of the full baseline, of the full model with the "
+             "attributed effects (emulated) and of the confirmed full run\n"
+             "test,model,n,chi2_before,chi2_after,chi2_confirmed,"
+             "significant_before,significant_after\n";
+      md << "## 3. How far it shrinks\n\nNormalised RMS (1 = at the noise "
+            "floor) before and after the attributed effects; \"confirmed\": "
+            "the full specimen run with "
+         << settings_text(R.confirmed_settings) << ".\n\n| test | role | model "
+            "| n | before | after (emulated) | confirmed |\n|---|---|---|---|---|---|---|\n";
+      for (const auto &t : R.fit_targets)
+        {
+          const Gap b = gap_between(R.full_baseline, t, R.noise, bands);
+          const Gap a = gap_between(emulate(R.full, R.diagnosis.attributed), t,
+                                    R.noise, bands);
+          md << "| " << t.label << " | fit | full | " << b.n << " | "
+             << f(normalised_rms(b)) << " | " << f(normalised_rms(a)) << " | "
+             << (R.has_confirmed ?
+                   f(normalised_rms(gap_between(R.confirmed_curve, t, R.noise, bands))) :
+                   std::string("-"))
+             << " |\n";
+          csv << '"' << t.label << "\",full," << b.n << ',' << b.chi2 << ','
+              << a.chi2 << ','
+              << (R.has_confirmed ?
+                    gap_between(R.confirmed_curve, t, R.noise, bands).chi2 : NAN)
+              << ',' << b.significant() << ',' << a.significant() << '\n';
+        }
+      for (const auto &h : R.heldout)
+        {
+          if (!h.evaluated)
+            {
+              md << "| " << h.test << " | held out | - | - | not evaluated: "
+                 << h.note << " | | |\n";
+              csv << '"' << h.test << "\",none,0,,,,,\n";
+              continue;
+            }
+          md << "| " << h.test << " | held out | " << h.model << " | "
+             << h.before.n << " | " << f(normalised_rms(h.before)) << " | "
+             << f(normalised_rms(h.after)) << " | "
+             << (h.has_confirmed ? f(normalised_rms(h.confirmed)) : std::string("-"))
+             << " |\n";
+          csv << '"' << h.test << "\",\"" << h.model << "\"," << h.before.n
+              << ',' << h.before.chi2 << ',' << h.after.chi2 << ','
+              << (h.has_confirmed ? h.confirmed.chi2 : NAN) << ','
+              << h.before.significant() << ',' << h.after.significant() << '\n';
+        }
+      md << "\n";
+    }
+
+    // responses
+    {
+      std::ofstream csv(out + "/responses.csv");
+      csv << "# every computed value of every candidate: G [Pa], D [%] per "
+             "amplitude, screening model and full model\nmodel,effect,value,"
+             "amplitude_index,gamma_percent,G,D\n";
+      for (const ResponseLibrary *lib : {&R.screening, &R.full})
+        for (const auto &e : lib->effects)
+          for (std::size_t k = 0; k < e.values.size(); ++k)
+            for (std::size_t i = 0; i < e.curves[k].modulus.size(); ++i)
+              csv << lib->model << ",\"" << e.spec.name << "\"," << e.values[k]
+                  << ',' << i << ',' << e.curves[k].gamma_percent[i] << ','
+                  << e.curves[k].modulus[i] << ','
+                  << e.curves[k].damping_percent[i] << '\n';
+      md << "## Candidates\n\n| effect | parameter | level | baseline | range "
+            "| computed values | signature | full model |\n|---|---|---|---|---|---|---|---|\n";
+      for (const auto &e : R.catalogue)
+        {
+          const auto &r = R.screening.effect(e.name);
+          md << "| " << e.name << " | " << e.parameter << " | "
+             << (e.level == EffectLevel::dem ? "DEM run" : "measurement chain")
+             << " | " << f(e.baseline, 4) << " | " << f(e.low, 3) << " - "
+             << f(e.high, 3) << " | " << r.values.size() << " | " << e.signature
+             << " | " << R.full_source.at(e.name) << " |\n";
+        }
+      md << "\n";
+    }
+
+    // twins
+    if (!R.twins.empty())
+      {
+        std::ofstream csv(out + "/twins.csv");
+        csv << "# planted value (not told to the diagnosis) and its answer; "
+               "held-out chi2 against the noise-free truth\nplanted,"
+               "planted_value,found,found_value,low95,high95,detectable,"
+               "heldout_chi2_before,heldout_chi2_after,recovered\n";
+        md << "## 4. Proof on withheld effects (twin experiments, screening "
+              "model)\n\nTruth: the screening model with one effect at "
+           << f(R.parameters.twin_planted_fraction, 3)
+           << " of its range (off the computed grid; DEM-level effects are a "
+              "real run at that value), noise drawn at the noise floor (seed "
+           << R.parameters.twin_noise_seed << " + twin index); the diagnosis "
+              "fits on the amplitudes not held out (held out: ";
+        for (const double a : R.parameters.twin_heldout_amplitudes)
+          md << a << " % ";
+        md << ") with every candidate, and the recovered fraction of the "
+              "planted gap is 1 - sqrt(chi2 after / chi2 before) on the "
+              "held-out amplitudes against the noise-free truth.\n\n"
+              "| planted | value | found | fitted | 95 % range | planted gap "
+              "significant | recovered (held out) |\n|---|---|---|---|---|---|---|\n";
+        for (const auto &o : R.twins)
+          {
+            md << "| " << o.planted << " | "
+               << (o.planted == "none" ? std::string("-") : f(o.planted_value, 4))
+               << " | " << o.found << " | "
+               << (o.found == "none" ? std::string("-") : f(o.found_value, 4))
+               << " | "
+               << (o.found == "none" ? std::string("-") :
+                                       f(o.low, 3) + " - " + f(o.high, 3))
+               << " | " << yes(o.detectable) << " | "
+               << (o.planted == "none" ? std::string("-") :
+                                         f(100 * o.recovered, 3) + " %")
+               << " |\n";
+            csv << '"' << o.planted << "\"," << o.planted_value << ",\""
+                << o.found << "\"," << o.found_value << ',' << o.low << ','
+                << o.high << ',' << o.detectable << ',' << o.heldout_before
+                << ',' << o.heldout_after << ',' << o.recovered << '\n';
+          }
+        const auto &m = R.confusion;
+        std::ofstream cm(out + "/confusion.csv");
+        cm << "planted \\ found";
+        md << "\nConfusion matrix (rows planted, columns found):\n\n| planted "
+              "\\ found |";
+        for (const auto &l : m.labels)
+          {
+            cm << ",\"" << l << '"';
+            md << " " << l << " |";
+          }
+        cm << '\n';
+        md << "\n|---|";
+        for (std::size_t k = 0; k < m.labels.size(); ++k)
+          md << "---|";
+        md << "\n";
+        for (std::size_t r = 0; r < m.labels.size(); ++r)
+          {
+            cm << '"' << m.labels[r] << '"';
+            md << "| " << m.labels[r] << " |";
+            for (const auto c : m.counts[r])
+              {
+                cm << ',' << c;
+                md << " " << c << " |";
+              }
+            cm << '\n';
+            md << "\n";
+          }
+        unsigned int n_rec = 0, n_det = 0;
+        for (const auto &o : R.twins)
+          if (o.planted != "none" && o.found == o.planted)
+            {
+              ++n_det;
+              n_rec += o.recovered >= 0.7;
+            }
+        md << "\nPlanted effect ranked first in " << m.n_correct << " of "
+           << m.n_twins << " twins (" << f(100.0 * m.n_correct / std::max(1u, m.n_twins), 3)
+           << " %, target >= 80 %); null twin "
+           << (m.null_clean ? "reports no significant gap" : "**reports a gap**")
+           << "; recovered >= 70 % on held-out amplitudes in " << n_rec << " of "
+           << n_det << " correctly named twins. `twins.csv` keeps every planted "
+              "value and answer.\n\n";
+      }
+
+    // curves for the figures
+    {
+      std::ofstream csv(out + "/curves.csv");
+      csv << "label,kind,gamma_percent,G,D\n";
+      for (const auto &t : R.fit_targets)
+        write_curve(csv, t.label, "lab_fit", t.gamma_percent, t.modulus,
+                    t.damping_percent);
+      for (const auto &t : R.heldout_targets)
+        write_curve(csv, t.label, "lab_heldout", t.gamma_percent, t.modulus,
+                    t.damping_percent);
+      const auto &b = R.full_baseline;
+      write_curve(csv, "full baseline", "model", b.gamma_percent, b.modulus,
+                  b.damping_percent);
+      const auto a = emulate(R.full, R.diagnosis.attributed);
+      write_curve(csv, "full + " + settings_text(R.diagnosis.attributed) + " (emulated)",
+                  "model", a.gamma_percent, a.modulus, a.damping_percent);
+      if (R.has_confirmed)
+        write_curve(csv, "full + " + settings_text(R.confirmed_settings) + " (run)",
+                    "model", R.confirmed_curve.gamma_percent,
+                    R.confirmed_curve.modulus, R.confirmed_curve.damping_percent);
+    }
+    md << "Figures: `gap_curves.png` (G and D: lab, baseline, attributed), "
+          "`responses.png` (each candidate's change of the screening model), "
+          "`confusion.png`.\n";
+    const std::string report = out + "/report.md";
+    std::ofstream(report) << md.str();
+    const std::string python =
+      fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string command =
+      python + " \"" + script_directory + "/plot_gap.py\" \"" + out + "\"";
+    if (std::system(command.c_str()) != 0)
+      throw InputError("the plot script failed: " + command);
+    return report;
+  }
+} // namespace torshear::coupling

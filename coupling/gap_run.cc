@@ -1,0 +1,309 @@
+#include "coupling/gap_run.h"
+
+#include "coupling/lab_data.h"
+#include "dem/errors.h"
+#include "dem/specimen_builder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace torshear::coupling
+{
+  namespace
+  {
+    namespace fs = std::filesystem;
+
+    std::vector<TargetCurve> lab_targets(const std::vector<LabRecord> &records,
+                                         const LabTestChoice &choice,
+                                         const std::string &entry)
+    {
+      LabSelection s;
+      s.test_id = choice.id;
+      s.frequency_hz = choice.frequency_hz;
+      const auto picked = select(records, s);
+      if (picked.empty())
+        throw InputError("'gap diagnosis/" + entry + "': no lab record of " +
+                         choice.label() + ".");
+      std::vector<TargetCurve> out;
+      for (const auto &curve : split_curves(picked))
+        {
+          TargetCurve t;
+          t.label = curve.front().test_id;
+          if (!std::isnan(curve.front().frequency_hz))
+            {
+              std::ostringstream f;
+              f << " at " << curve.front().frequency_hz << " Hz";
+              t.label += f.str();
+            }
+          for (const auto &r : curve)
+            {
+              t.gamma_percent.push_back(r.gamma_percent);
+              t.modulus.push_back(1e6 * r.modulus_mpa);
+              t.damping_percent.push_back(r.damping_percent);
+            }
+          out.push_back(t);
+        }
+      return out;
+    }
+
+    // the baseline and the grid over the range: DEM-level effects at
+    // n + 1 values over the range, n = grid_points (the baseline is an end
+    // of most ranges: n new runs); measurement effects at 21 values (exact)
+    std::vector<double> effect_values(const EffectSpec &e)
+    {
+      std::vector<double> v{e.baseline};
+      const unsigned int n =
+        e.level == EffectLevel::dem ? std::max(1u, e.grid_points) : 20u;
+      for (unsigned int k = 0; k <= n; ++k)
+        v.push_back(e.low + (e.high - e.low) * k / n);
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end(),
+                          [](double a, double b) {
+                            return std::abs(a - b) <= 1e-12 * (1 + std::abs(a));
+                          }),
+              v.end());
+      return v;
+    }
+  } // namespace
+
+  GapResults run_gap_diagnosis(const GapParameters &gp,
+                               const TorsionCase &screening,
+                               const TorsionCase &full,
+                               const std::map<std::string, TorsionCase> &heldout_cases,
+                               std::ostream &log)
+  {
+    const auto t_start = std::chrono::steady_clock::now();
+    GapResults R;
+    R.parameters = gp;
+    R.bands.edges = gp.band_edges;
+    if (gp.band_edges.size() != 2)
+      {
+        R.bands.names.clear();
+        for (std::size_t k = 0; k <= gp.band_edges.size(); ++k)
+          R.bands.names.push_back("band " + std::to_string(k + 1));
+      }
+    if (screening.test.amplitudes_percent != full.test.amplitudes_percent)
+      throw InputError("'torsional test/amplitudes' of the screening case (" +
+                       screening.file + ") and of the full case (" + full.file +
+                       ") must be equal: the screening model's changes are "
+                       "carried amplitude by amplitude.");
+    const auto records =
+      load_lab_tests((fs::path(gp.input_directory) / gp.lab_data).string());
+    for (const auto &c : gp.fit_tests)
+      for (auto &t : lab_targets(records, c, "fit tests"))
+        R.fit_targets.push_back(t);
+    for (const auto &c : gp.heldout_tests)
+      for (auto &t : lab_targets(records, c, "held-out tests"))
+        R.heldout_targets.push_back(t);
+    for (const auto &id : gp.noise_tests)
+      for (auto &t : lab_targets(records, {id, NAN}, "noise tests"))
+        R.noise_targets.push_back(t);
+
+    const std::string out = gp.output_directory;
+    fs::create_directories(out);
+    GapModelRunner scr(screening, out + "/screening_runs", "screening", log);
+    GapModelRunner ful(full, out + "/full_runs", "full", log);
+    for (const auto &name : gp.candidates)
+      {
+        EffectSpec e = find_effect(scr.catalogue(), name);
+        const auto &r = gp.ranges.at(name);
+        if (r.high > r.low)
+          {
+            e.low = r.low;
+            e.high = r.high;
+          }
+        if (r.grid_points > 0 && e.level == EffectLevel::dem)
+          e.grid_points = r.grid_points;
+        if (!(e.baseline >= e.low && e.baseline <= e.high))
+          throw InputError("'gap diagnosis/" + name + "/range' = " +
+                           std::to_string(e.low) + ", " + std::to_string(e.high) +
+                           " must hold the baseline value " +
+                           std::to_string(e.baseline) + ".");
+        R.catalogue.push_back(e);
+      }
+
+    // 1. baselines, packings, noise
+    log << "[gap] baselines: screening " << screening.file << ", full "
+        << full.file << std::endl;
+    R.screening_baseline = scr.curve({});
+    R.full_baseline = ful.curve({});
+    R.n_soil_screening = scr.baseline_twist().n_soil;
+    R.n_soil_full = ful.baseline_twist().n_soil;
+    // the first seed is the screening case's own packing
+    for (std::size_t k = 0; k < gp.screening_seeds.size(); ++k)
+      R.seed_curves.push_back(k == 0 ? R.screening_baseline :
+                                       scr.seed_curve(gp.screening_seeds[k]));
+    // the DEM's scatter: cycle to cycle within the baseline run (within-
+    // specimen repeatability) and between packings when there are several
+    {
+      auto full_dem = ful.cycle_curves(), screening_dem = scr.cycle_curves();
+      if (R.seed_curves.size() > 1)
+        for (const auto &c : R.seed_curves)
+          {
+            full_dem.push_back(c);
+            screening_dem.push_back(c);
+          }
+      R.noise = gap_noise_floor(R.noise_targets, full_dem, R.bands);
+      R.twin_noise = gap_noise_floor(R.noise_targets, screening_dem, R.bands);
+    }
+
+    // 2. the screening model's responses; the full model's
+    unsigned int n_dem = 0, n_done = 0;
+    for (const auto &e : R.catalogue)
+      if (e.level == EffectLevel::dem)
+        for (const double v : effect_values(e))
+          if (v != e.baseline)
+            {
+              ++n_dem;
+              n_done += scr.has_run({{e.name, v}});
+            }
+    log << "[gap] screening responses: " << n_dem << " DEM runs (" << n_done
+        << " done before)" << std::endl;
+    unsigned int k_run = n_done;
+    R.screening.model = "screening";
+    R.screening.baseline = R.screening_baseline;
+    R.full.model = "full";
+    R.full.baseline = R.full_baseline;
+    for (const auto &e : R.catalogue)
+      {
+        EffectResponse rs{e, {}, {}}, rf{e, {}, {}};
+        for (const double v : effect_values(e))
+          {
+            const bool fresh = e.level == EffectLevel::dem && v != e.baseline &&
+                               !scr.has_run({{e.name, v}});
+            const auto c = scr.curve({{e.name, v}});
+            rs.values.push_back(v);
+            rs.curves.push_back(c);
+            rf.values.push_back(v);
+            rf.curves.push_back(e.level == EffectLevel::dem ?
+                                  transfer(R.full_baseline, c, R.screening_baseline) :
+                                  ful.curve({{e.name, v}}));
+            if (fresh)
+              {
+                ++k_run;
+                const double per = scr.seconds() / std::max(1u, scr.n_runs());
+                log << "[gap] screening run " << k_run << " of " << n_dem
+                    << " done; ETA of the responses "
+                    << static_cast<long>(per * (n_dem - k_run)) << " s"
+                    << std::endl;
+              }
+          }
+        R.full_source[e.name] =
+          e.level == EffectLevel::dem ?
+            "full baseline + change of the screening model" :
+            "full specimen's series through the measurement chain (exact)";
+        R.screening.effects.push_back(rs);
+        R.full.effects.push_back(rf);
+      }
+
+    // 3. the diagnosis of the fit tests on the full model
+    R.diagnosis =
+      diagnose(R.full, gp.candidates, R.fit_targets, R.noise, R.bands);
+    log << "[gap] fit tests: chi2 " << R.diagnosis.before.chi2 << " on "
+        << R.diagnosis.before.n << " residuals; first of the ranking: "
+        << R.diagnosis.found() << std::endl;
+    const ModelCurve attributed = emulate(R.full, R.diagnosis.attributed);
+
+    // 4. the top effects on the full specimen
+    if (gp.confirm_top > 0 && !R.diagnosis.greedy.empty())
+      {
+        for (std::size_t k = 0; k < R.diagnosis.greedy.size() && k < gp.confirm_top; ++k)
+          R.confirmed_settings[R.diagnosis.greedy[k].effect] =
+            R.diagnosis.greedy[k].value;
+        log << "[gap] confirming on the full specimen" << std::endl;
+        R.confirmed_curve = ful.curve(R.confirmed_settings);
+        R.fit_confirmed = total_gap(R.confirmed_curve, R.fit_targets, R.noise, R.bands);
+        R.has_confirmed = true;
+      }
+
+    // 5. held-out tests
+    for (const auto &t : R.heldout_targets)
+      {
+        HeldoutResult h;
+        h.test = t.label;
+        const std::string id = t.label.substr(0, t.label.find(' '));
+        const auto other = heldout_cases.find(id);
+        if (other == heldout_cases.end())
+          {
+            h.evaluated = true;
+            h.model = "full";
+            h.before = gap_between(R.full_baseline, t, R.noise, R.bands);
+            h.after = gap_between(attributed, t, R.noise, R.bands);
+            if (R.has_confirmed)
+              {
+                h.confirmed = gap_between(R.confirmed_curve, t, R.noise, R.bands);
+                h.has_confirmed = true;
+              }
+          }
+        else
+          {
+            GapModelRunner o(other->second, out + "/heldout_runs", id, log);
+            if (!o.has_run({}))
+              h.note = "its full-specimen case " + other->second.file +
+                       " has not been run (torshear run " + other->second.file +
+                       ")";
+            else
+              {
+                h.evaluated = true;
+                h.model = "full specimen of " + other->second.file +
+                          " + the attributed changes of the G1 models";
+                const auto b = o.curve({});
+                h.before = gap_between(b, t, R.noise, R.bands);
+                h.after = gap_between(transfer(b, attributed, R.full_baseline), t,
+                                      R.noise, R.bands);
+              }
+          }
+        R.heldout.push_back(h);
+      }
+
+    // 6. twins on the screening model
+    if (gp.twins)
+      {
+        const auto &amps = screening.test.amplitudes_percent;
+        R.twin_heldout.assign(amps.size(), false);
+        for (const double a : gp.twin_heldout_amplitudes)
+          {
+            bool found = false;
+            for (std::size_t i = 0; i < amps.size(); ++i)
+              if (std::abs(amps[i] - a) <= 1e-6 * a)
+                found = R.twin_heldout[i] = true;
+            if (!found)
+              throw InputError("'gap diagnosis/twin held-out amplitudes': " +
+                               std::to_string(a) +
+                               " % is not an amplitude of the screening case.");
+          }
+        for (const auto &e : R.catalogue)
+          {
+            TwinCase tc;
+            tc.planted = e.name;
+            tc.value = e.low + gp.twin_planted_fraction * (e.high - e.low);
+            log << "[gap] twin: " << e.name << " planted" << std::endl;
+            tc.truth = scr.curve({{e.name, tc.value}});
+            R.twin_cases.push_back(tc);
+          }
+        TwinCase null;
+        null.truth = R.screening_baseline;
+        R.twin_cases.push_back(null);
+        unsigned int seed = gp.twin_noise_seed;
+        for (const auto &tc : R.twin_cases)
+          R.twins.push_back(run_twin(R.screening, gp.candidates, tc, R.twin_noise,
+                                     R.bands, R.twin_heldout, seed++));
+        R.confusion = confusion_matrix(gp.candidates, R.twins);
+        log << "[gap] twins: planted effect first in " << R.confusion.n_correct
+            << " of " << R.confusion.n_twins << "; null twin "
+            << (R.confusion.null_clean ? "clean" : "reports a gap") << std::endl;
+      }
+    R.seconds_screening = scr.seconds();
+    R.seconds_full = ful.seconds();
+    R.runs_screening = scr.n_runs();
+    R.runs_full = ful.n_runs();
+    R.seconds_total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start)
+        .count();
+    return R;
+  }
+
+} // namespace torshear::coupling

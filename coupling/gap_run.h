@@ -1,0 +1,71 @@
+#ifndef TORSHEAR_COUPLING_GAP_RUN_H
+#define TORSHEAR_COUPLING_GAP_RUN_H
+
+#include "coupling/gap_model_runner.h"
+#include "coupling/gap_parameters.h"
+#include "coupling/gap_twins.h"
+
+#include <map>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace torshear::coupling
+{
+  /** @brief The gap on one held-out lab test before and after. */
+  struct HeldoutResult
+  {
+    std::string test;
+    std::string model;   ///< which model produced the numbers
+    bool evaluated = false;
+    std::string note;    ///< why not, if not
+    Gap before, after, confirmed; ///< confirmed: the full-specimen run
+    bool has_confirmed = false;
+  };
+
+  /** @brief Everything `torshear gap` found (written by write_gap_report). */
+  struct GapResults
+  {
+    GapParameters parameters;
+    StrainBands bands;
+    std::vector<EffectSpec> catalogue;          ///< with the ranges used
+    ResponseLibrary screening, full;            ///< responses of both models
+    std::map<std::string, std::string> full_source; ///< effect -> how
+    ModelCurve screening_baseline, full_baseline;
+    std::vector<ModelCurve> seed_curves;        ///< screening packings
+    GapNoise noise;       ///< lab + full model (cycles, packings): real data
+    GapNoise twin_noise;  ///< lab + screening model: the twins
+    std::vector<TargetCurve> fit_targets, heldout_targets, noise_targets;
+    Diagnosis diagnosis;                        ///< real data, full model
+    std::vector<HeldoutResult> heldout;
+    Gap fit_confirmed;                          ///< fit tests, confirmed run
+    bool has_confirmed = false;
+    ModelCurve confirmed_curve;                 ///< full specimen with effects
+    EffectSettings confirmed_settings;
+    std::vector<TwinCase> twin_cases;
+    std::vector<TwinOutcome> twins;
+    std::vector<bool> twin_heldout;
+    ConfusionMatrix confusion;
+    double seconds_screening = 0.0, seconds_full = 0.0, seconds_total = 0.0;
+    unsigned int runs_screening = 0, runs_full = 0;
+    unsigned int n_soil_screening = 0, n_soil_full = 0;
+  };
+
+  /**
+   * @brief `torshear gap` (docs/theory/gap_diagnosis.md): the screening and
+   * full baselines, the noise floor, the screening model's responses to
+   * every candidate, the diagnosis of the fit tests on the full model (its
+   * measurement effects exact, DEM effects carried from the screening
+   * model), held-out tests before and after, the top effects run on the
+   * full specimen, twin experiments on the screening model. Every DEM run
+   * is cached in the output directory: a killed diagnosis resumes.
+   */
+  GapResults run_gap_diagnosis(const GapParameters &gp,
+                               const TorsionCase &screening,
+                               const TorsionCase &full,
+                               const std::map<std::string, TorsionCase> &heldout_cases,
+                               std::ostream &log);
+} // namespace torshear::coupling
+
+#endif
