@@ -23,8 +23,9 @@ namespace torshear::coupling
     std::vector<EffectSpec> c;
     c.push_back({"contact damping", "restitution e [-]", EffectLevel::dem, e,
                  e, std::max(e, 0.95), 3,
-                 "D at every strain (the dashpot's share, rate dependent); "
-                 "G hardly"});
+                 "D where the dashpot's share matters (fast loading: it "
+                 "grows with frequency / contact frequency); at quasi-static "
+                 "rates nearly nothing; G hardly"});
     c.push_back({"rolling resistance", "rolling friction mu_r [-] (epsd)",
                  EffectLevel::dem, soil.rolling_friction, soil.rolling_friction,
                  0.1, 3,

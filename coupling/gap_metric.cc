@@ -145,10 +145,6 @@ namespace torshear::coupling
     n += o.n;
   }
 
-  Gap internal_gap(const ModelCurve &model, const TargetCurve &target,
-                   const GapNoise &noise, const StrainBands &bands,
-                   bool pointwise);
-
   void interpolate_model(const ModelCurve &model, const double gamma_percent,
                          double &modulus, double &damping_percent)
   {
@@ -159,19 +155,9 @@ namespace torshear::coupling
     modulus = std::isnan(log_g) ? log_g : std::exp(log_g);
   }
 
-  Gap gap_between(const ModelCurve &model, const TargetCurve &target,
-                  const GapNoise &noise, const StrainBands &bands)
+  namespace
   {
-    return internal_gap(model, target, noise, bands, false);
-  }
-
-  Gap pointwise_gap(const ModelCurve &model, const TargetCurve &target,
-                    const GapNoise &noise, const StrainBands &bands)
-  {
-    return internal_gap(model, target, noise, bands, true);
-  }
-
-  Gap internal_gap(const ModelCurve &model, const TargetCurve &target,
+    Gap internal_gap(const ModelCurve &model, const TargetCurve &target,
                    const GapNoise &noise, const StrainBands &bands,
                    const bool pointwise)
   {
@@ -268,4 +254,18 @@ namespace torshear::coupling
       }
     return g;
   }
+  } // namespace
+
+  Gap gap_between(const ModelCurve &model, const TargetCurve &target,
+                  const GapNoise &noise, const StrainBands &bands)
+  {
+    return internal_gap(model, target, noise, bands, false);
+  }
+
+  Gap pointwise_gap(const ModelCurve &model, const TargetCurve &target,
+                    const GapNoise &noise, const StrainBands &bands)
+  {
+    return internal_gap(model, target, noise, bands, true);
+  }
+
 } // namespace torshear::coupling

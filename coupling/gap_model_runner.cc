@@ -2,6 +2,7 @@
 
 #include "dem/specimen_builder.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -11,8 +12,10 @@ namespace torshear::coupling
 
   GapModelRunner::GapModelRunner(const TorsionCase &c,
                                  const std::string &runs_directory,
-                                 const std::string &label, std::ostream &log)
-    : case_(c), runs_directory_(runs_directory), label_(label), log_(log)
+                                 const std::string &label, std::ostream &log,
+                                 const double effect_settle_time)
+    : case_(c), runs_directory_(runs_directory), label_(label), log_(log),
+      effect_settle_time_(effect_settle_time)
   {
     const dem::SpecimenBuilder builder(c.base, c.specimen);
     catalogue_ = effect_catalogue(c.base, c.test, builder.soil_type());
@@ -60,6 +63,7 @@ namespace torshear::coupling
     const dem::SpecimenBuilder builder(c.base, c.specimen);
     apply_dem_effects(settings, builder.soil_type(), c.base, c.test);
     c.base.validate();
+    c.test.settle_time = std::max(c.test.settle_time, effect_settle_time_);
     // the baseline's confined specimen, twisted with the changed law
     c.test.specimen_from = c.test.specimen_from.empty() ?
                              case_.base.output_directory :

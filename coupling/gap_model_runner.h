@@ -34,8 +34,11 @@ namespace torshear::coupling
   class GapModelRunner
   {
   public:
+    /** @param effect_settle_time at rest before a DEM-effect twist (at
+     * least the case's own settle time) [s] */
     GapModelRunner(const TorsionCase &c, const std::string &runs_directory,
-                   const std::string &label, std::ostream &log);
+                   const std::string &label, std::ostream &log,
+                   double effect_settle_time = 0.0);
 
     /** @brief G, D per amplitude with `settings` (runs if needed). */
     ModelCurve curve(const EffectSettings &settings);
@@ -72,6 +75,7 @@ namespace torshear::coupling
     TorsionCase case_;
     std::string runs_directory_, label_;
     std::ostream &log_;
+    double effect_settle_time_ = 0.0;
     std::vector<EffectSpec> catalogue_;
     std::map<std::string, Run> runs_;
     double seconds_ = 0.0;

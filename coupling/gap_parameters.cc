@@ -122,6 +122,12 @@ namespace torshear::coupling
     prm.declare_entry("strain band edges", "1e-3, 1e-2",
                       List(Double(1.0e-8, 10.0), 1, 8),
                       "Edges between strain bands [%], increasing [-].");
+    prm.declare_entry("effect settle time", "0.02", Double(0.0, 10.0),
+                      "Time at rest before the first amplitude of a run whose "
+                      "contact law or loading differs from its case's (at "
+                      "least the case's own 'settle time'): the confined "
+                      "specimen re-equilibrates with the changed law [s]. "
+                      "Range [0, 10].");
     prm.declare_entry("output directory", "output/g1_gap", Anything(),
                       "Where the report, tables and runs are written [-].");
     for (const auto &n : effect_names())
@@ -181,6 +187,7 @@ namespace torshear::coupling
       twin_heldout_amplitudes.push_back(std::stod(s));
     twin_noise_seed = prm.get_integer("twin noise seed");
     confirm_top = prm.get_integer("confirm on full specimen");
+    effect_settle_time = prm.get_double("effect settle time");
     band_edges.clear();
     for (const auto &s : list(prm.get("strain band edges")))
       band_edges.push_back(std::stod(s));

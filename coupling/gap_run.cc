@@ -103,9 +103,10 @@ namespace torshear::coupling
         R.noise_targets.push_back(t);
 
     const std::string out = gp.output_directory;
-    fs::create_directories(out);
-    GapModelRunner scr(screening, out + "/screening_runs", "screening", log);
-    GapModelRunner ful(full, out + "/full_runs", "full", log);
+    GapModelRunner scr(screening, out + "/screening_runs", "screening", log,
+                       gp.effect_settle_time);
+    GapModelRunner ful(full, out + "/full_runs", "full", log,
+                       gp.effect_settle_time);
     for (const auto &name : gp.candidates)
       {
         EffectSpec e = find_effect(scr.catalogue(), name);
@@ -125,6 +126,7 @@ namespace torshear::coupling
         R.catalogue.push_back(e);
       }
 
+    fs::create_directories(out); // every input is checked by now
     // 1. baselines, packings, noise
     log << "[gap] baselines: screening " << screening.file << ", full "
         << full.file << std::endl;
