@@ -1,5 +1,6 @@
 #include "coupling/gap_report.h"
 
+#include "coupling/profile_metrics.h"
 #include "coupling/report_format.h"
 #include "dem/errors.h"
 
@@ -192,9 +193,29 @@ namespace torshear::coupling
          << f(chi2_quantile_95(R.diagnosis.before.n), 4) << "): "
          << (R.diagnosis.before.significant() ? "**significant**" : "not significant")
          << ".\nLoop shape is not compared: the lab table holds G and D, not "
-            "loops. Along the height: the full run's profiles.csv and "
-            "report.md compare the DEM strain profile with the continuum "
-            "reference.\n\n";
+            "loops.\n\n";
+      // along the height: the full run's strain profile against the
+      // continuum reference (no lab data there: DEM against continuum)
+      const std::string prof = R.full_twist_directory + "/profiles.csv";
+      if (fs::exists(prof))
+        {
+          const auto c = read_columns(
+            prof, {"amplitude", "r2", "band_over_H", "torque_ratio", "rms_gamma"});
+          md << "Along the height (full baseline, " << prof
+             << "): the DEM strain profile against the continuum reference "
+                "of the same specimen (no lab profile exists).\n\n| amplitude "
+                "[%] | R^2 of the twist line | twist band / H | T(0.8R)/T(R) | "
+                "RMS of gamma/gamma_nominal, DEM - continuum |\n"
+                "|---|---|---|---|---|\n";
+          for (std::size_t i = 0; i < c[0].size(); ++i)
+            md << "| " << f(c[0][i]) << " | " << f(c[1][i]) << " | "
+               << f(c[2][i]) << " | " << f(c[3][i]) << " | " << f(c[4][i])
+               << " |\n";
+          md << "\n";
+        }
+      else
+        md << "Along the height: no profiles.csv in the full baseline's "
+              "output (" << prof << ").\n\n";
     }
 
     // which

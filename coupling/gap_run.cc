@@ -134,6 +134,7 @@ namespace torshear::coupling
     R.full_baseline = ful.curve({});
     R.n_soil_screening = scr.baseline_twist().n_soil;
     R.n_soil_full = ful.baseline_twist().n_soil;
+    R.full_twist_directory = ful.baseline_twist().twist_directory;
     // the first seed is the screening case's own packing
     for (std::size_t k = 0; k < gp.screening_seeds.size(); ++k)
       R.seed_curves.push_back(k == 0 ? R.screening_baseline :

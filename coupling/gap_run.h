@@ -33,6 +33,7 @@ namespace torshear::coupling
     ResponseLibrary screening, full;            ///< responses of both models
     std::map<std::string, std::string> full_source; ///< effect -> how
     ModelCurve screening_baseline, full_baseline;
+    std::string full_twist_directory; ///< its profiles.csv: along the height
     std::vector<ModelCurve> seed_curves;        ///< screening packings
     GapNoise noise;       ///< lab + full model (cycles, packings): real data
     GapNoise twin_noise;  ///< lab + screening model: the twins

@@ -34,6 +34,9 @@ subsection gap diagnosis
   set candidates     = contact stiffness, rolling resistance, loading rate, contact damping
   set twins          = false
   set confirm on full specimen = 0
+  # the case's own rest before the first amplitude (10 ms): runs with a
+  # changed law differ from the baseline only by the law
+  set effect settle time = 0.01
   set output directory = gap_sig_out
   subsection contact stiffness
     set range       = 0.25, 1

@@ -29,6 +29,9 @@ subsection gap diagnosis
   set twin planted fraction    = 0.8
   set twin held-out amplitudes = 1e-2
   set confirm on full specimen = 0
+  # the case's own rest before the first amplitude (10 ms): runs with a
+  # changed law differ from the baseline only by the law
+  set effect settle time = 0.01
   set output directory = gap_small_out
   subsection rolling resistance
     set range       = 0, 0.1
