@@ -115,6 +115,10 @@ namespace torshear::coupling
                       "measured [-].");
     prm.declare_entry("twin noise seed", "1", Integer(0),
                       "Seed of the noise drawn at the noise floor [-].");
+    prm.declare_entry("twin noise draws", "5", Integer(1, 100),
+                      "Noise realisations per planted case (seeds: noise seed "
+                      "+ 1000 draw + case); the confusion matrix counts every "
+                      "draw. Range [1, 100] [-].");
     prm.declare_entry("confirm on full specimen", "1", Integer(0, 3),
                       "How many of the attributed effects (greedy order) are "
                       "run on the full specimen to confirm the screening "
@@ -186,6 +190,7 @@ namespace torshear::coupling
     for (const auto &s : list(prm.get("twin held-out amplitudes")))
       twin_heldout_amplitudes.push_back(std::stod(s));
     twin_noise_seed = prm.get_integer("twin noise seed");
+    twin_noise_draws = prm.get_integer("twin noise draws");
     confirm_top = prm.get_integer("confirm on full specimen");
     effect_settle_time = prm.get_double("effect settle time");
     band_edges.clear();

@@ -40,6 +40,7 @@ namespace torshear::coupling
     double twin_planted_fraction = 0.63;
     std::vector<double> twin_heldout_amplitudes{4e-4, 4e-3}; ///< [%]
     unsigned int twin_noise_seed = 1;
+    unsigned int twin_noise_draws = 5; ///< noise realisations per twin
     unsigned int confirm_top = 1;
     double effect_settle_time = 0.02; ///< at rest before a DEM-effect twist [s]
     std::vector<double> band_edges{1.0e-3, 1.0e-2}; ///< [%]

@@ -366,27 +366,28 @@ namespace torshear::coupling
         std::ofstream csv(out + "/twins.csv");
         csv << "# planted value (not told to the diagnosis) and its answer; "
                "held-out chi2 against the noise-free truth\nplanted,"
-               "planted_value,found,found_value,low95,high95,detectable,"
-               "heldout_chi2_before,heldout_chi2_after,recovered\n";
+               "planted_value,noise_seed,found,found_value,low95,high95,"
+               "detectable,heldout_chi2_before,heldout_chi2_after,recovered\n";
         md << "## 4. Proof on withheld effects (twin experiments, screening "
               "model)\n\nTruth: the screening model with one effect at "
            << f(R.parameters.twin_planted_fraction, 3)
            << " of its range (off the computed grid; DEM-level effects are a "
-              "real run at that value), noise drawn at the noise floor (seed "
-           << R.parameters.twin_noise_seed << " + twin index); the diagnosis "
+              "real run at that value), noise drawn at the noise floor "
+           << R.parameters.twin_noise_draws << " times per case (seed "
+           << R.parameters.twin_noise_seed << " + 1000 draw + case); the diagnosis "
               "fits on the amplitudes not held out (held out: ";
         for (const double a : R.parameters.twin_heldout_amplitudes)
           md << a << " % ";
         md << ") with every candidate, and the recovered fraction of the "
               "planted gap is 1 - sqrt(chi2 after / chi2 before) on the "
               "held-out amplitudes against the noise-free truth.\n\n"
-              "| planted | value | found | fitted | 95 % range | planted gap "
-              "significant | recovered (held out) |\n|---|---|---|---|---|---|---|\n";
+              "| planted | value | noise seed | found | fitted | 95 % range | planted gap "
+              "significant | recovered (held out) |\n|---|---|---|---|---|---|---|---|\n";
         for (const auto &o : R.twins)
           {
             md << "| " << o.planted << " | "
                << (o.planted == "none" ? std::string("-") : f(o.planted_value, 4))
-               << " | " << o.found << " | "
+               << " | " << o.noise_seed << " | " << o.found << " | "
                << (o.found == "none" ? std::string("-") : f(o.found_value, 4))
                << " | "
                << (o.found == "none" ? std::string("-") :
@@ -395,8 +396,8 @@ namespace torshear::coupling
                << (o.planted == "none" ? std::string("-") :
                                          f(100 * o.recovered, 3) + " %")
                << " |\n";
-            csv << '"' << o.planted << "\"," << o.planted_value << ",\""
-                << o.found << "\"," << o.found_value << ',' << o.low << ','
+            csv << '"' << o.planted << "\"," << o.planted_value << ','
+                << o.noise_seed << ",\"" << o.found << "\"," << o.found_value << ',' << o.low << ','
                 << o.high << ',' << o.detectable << ',' << o.heldout_before
                 << ',' << o.heldout_after << ',' << o.recovered << '\n';
           }

@@ -290,10 +290,18 @@ namespace torshear::coupling
         TwinCase null;
         null.truth = R.screening_baseline;
         R.twin_cases.push_back(null);
-        unsigned int seed = gp.twin_noise_seed;
-        for (const auto &tc : R.twin_cases)
-          R.twins.push_back(run_twin(R.screening, gp.candidates, tc, R.twin_noise,
-                                     R.bands, R.twin_heldout, seed++));
+        // every planted case under several noise draws: the confusion
+        // matrix counts draws, so one lucky or unlucky draw does not decide
+        for (unsigned int r = 0; r < gp.twin_noise_draws; ++r)
+          for (std::size_t k = 0; k < R.twin_cases.size(); ++k)
+            {
+              const unsigned int seed =
+                gp.twin_noise_seed + 1000u * r + static_cast<unsigned int>(k);
+              R.twins.push_back(run_twin(R.screening, gp.candidates,
+                                         R.twin_cases[k], R.twin_noise, R.bands,
+                                         R.twin_heldout, seed));
+              R.twins.back().noise_seed = seed;
+            }
         R.confusion = confusion_matrix(gp.candidates, R.twins);
         log << "[gap] twins: planted effect first in " << R.confusion.n_correct
             << " of " << R.confusion.n_twins << "; null twin "

@@ -21,6 +21,7 @@ namespace torshear::coupling
   {
     std::string planted;
     double planted_value = 0.0;
+    unsigned int noise_seed = 0;
     Diagnosis diagnosis;
     std::string found;  ///< first of the ranking, or "none"
     double found_value = 0.0, low = 0.0, high = 0.0;

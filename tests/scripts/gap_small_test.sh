@@ -5,9 +5,9 @@
 # strain radius by the measurement chain), fitted on TS1-100-01 at 0.1 Hz,
 # twins planted at 0.8 of each range (rolling resistance: a run at
 # mu_r = 0.08 between the computed 0 and 0.1) with the 1e-2 % amplitude
-# held out. Checks: the report and tables exist; the planted rolling
-# resistance and apparatus compliance are found first; the null twin
-# reports no gap.
+# held out, five noise draws each. Checks: the report and tables exist; the
+# planted rolling resistance and apparatus compliance are found first in at
+# least 4 of 5 draws; the null twin reports no gap in any.
 # usage: gap_small_test.sh TORSHEAR CASE.prm
 set -u
 exe=$1; case_file=$2
@@ -48,7 +48,10 @@ for f in report.md twins.csv confusion.csv ranking.csv responses.csv noise_floor
   test -s $d/$f || { echo "missing $d/$f"; exit 1; }
 done
 cat $d/twins.csv
-awk -F, '$1 ~ /rolling resistance|apparatus compliance/ {
-    if ($3 != $1) { print "planted", $1, "found as", $3; bad = 1 } }
-  $1 ~ /"none"/ { if ($3 !~ /none/) { print "null twin reports", $3; bad = 1 } }
-  END { exit bad }' $d/twins.csv
+# five noise draws per twin: the planted effect first in at least 4 of 5
+# (the issue's 80 %), the null twin clean in every draw
+awk -F, '$1 ~ /rolling resistance|apparatus compliance/ { n[$1]++; if ($4 == $1) hit[$1]++ }
+  $1 ~ /"none"/ { if ($4 !~ /none/) { print "null twin reports", $4; bad = 1 } }
+  END { for (k in n) { printf "%s found in %d of %d draws\n", k, hit[k], n[k]
+          if (hit[k] < 0.8 * n[k]) bad = 1 }
+        exit bad }' $d/twins.csv
