@@ -1,7 +1,9 @@
 // torshear prm-check CASE.prm: parse and validate every module the file
-// uses (dem, curves); write nothing; exit 0, or 2 with the message.
+// uses (dem, specimen, torsional test, curves, continuum, gap diagnosis with
+// the cases it names); write nothing; exit 0, or 2 with the message.
 #include "apps/commands.h"
 #include "coupling/curves_parameters.h"
+#include "coupling/gap_parameters.h"
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
 #include "dem/specimen_builder.h"
@@ -9,6 +11,7 @@
 #include "dem/errors.h"
 #include "fem/fem_parameters.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <regex>
@@ -84,9 +87,32 @@ namespace torshear::apps
         summary += std::string(summary.empty() ? "" : "; ") + "continuum: " +
                    std::to_string(p.amplitudes.size()) + " amplitudes";
       }
+    if (uses(text.str(), "gap diagnosis"))
+      {
+        coupling::GapParameters p;
+        p.parse(prm);
+        // the cases it names must exist and pass
+        std::vector<std::string> cases{p.screening_case, p.full_case};
+        for (const auto &[test, file] : p.heldout_cases)
+          cases.push_back(file);
+        for (const auto &c : cases)
+          {
+            const auto file = (std::filesystem::path(directory_of(args[0])) / c).string();
+            if (!std::filesystem::exists(file))
+              throw InputError("'gap diagnosis': the case '" + c + "' (" + file +
+                               ") does not exist.");
+            dealii::ParameterHandler case_prm;
+            dem::SpecimenParameters sp;
+            dem::TorsionTestParameters tp;
+            load_specimen_case(file, case_prm, sp, tp);
+          }
+        summary += std::string(summary.empty() ? "" : "; ") + "gap diagnosis: " +
+                   std::to_string(p.candidates.size()) + " candidates, " +
+                   std::to_string(cases.size()) + " cases";
+      }
     if (summary.empty())
       throw InputError(args[0] + " uses no known module (subsection dem, "
-                                 "curves or continuum).");
+                                 "curves, continuum or gap diagnosis).");
     std::cout << args[0] << ": ok (" << summary << ")\n";
     return 0;
   }
