@@ -17,26 +17,13 @@
 # usage: gap_signatures_test.sh TORSHEAR CASE.prm
 set -u
 exe=$1; case_file=$2
-data=$(cd "$(dirname "$case_file")" && pwd)
-test -s run_small_out/twist.h5 || { echo "run_small_out has no finished twist (fixture cli_run_small_pipeline)"; exit 1; }
-sed -e 's|set directory .*|set directory = run_small_out|' \
-    -e "s|set lab data .*|set lab data = $data/../../data/lab/lab_tests.csv|" \
-    "$case_file" > gap_sig_case.prm
+. "$(dirname "$0")/gap_test_common.sh"
+gap_case "$case_file" gap_sig
 rm -rf gap_sig_out
-cat > gap_sig.prm <<PRM
-subsection gap diagnosis
-  set screening case = gap_sig_case.prm
-  set full case      = gap_sig_case.prm
-  set lab data       = $data/../../data/lab/lab_tests.csv
-  set fit tests      = TS1-100-01@0.1
+{ gap_head gap_sig; cat <<PRM
   set held-out tests =
-  set held-out cases =
   set candidates     = contact stiffness, rolling resistance, loading rate, contact damping
   set twins          = false
-  set confirm on full specimen = 0
-  # the case's own rest before the first amplitude (10 ms): runs with a
-  # changed law differ from the baseline only by the law
-  set effect settle time = 0.01
   set output directory = gap_sig_out
   subsection contact stiffness
     set range       = 0.25, 1
@@ -56,6 +43,7 @@ subsection gap diagnosis
   end
 end
 PRM
+} > gap_sig.prm
 "$exe" gap gap_sig.prm > gap_sig.log 2>&1 || { tail -30 gap_sig.log; exit 1; }
 awk -F, '$1 == "screening" { e = $2; gsub(/"/, "", e); G[e, $3, $4] = $6; D[e, $3, $4] = $7
     if ($4 + 0 > n) n = $4 + 0 }

@@ -13,27 +13,14 @@
 # usage: gap_small_test.sh TORSHEAR CASE.prm
 set -u
 exe=$1; case_file=$2
-data=$(cd "$(dirname "$case_file")" && pwd)
-test -s run_small_out/twist.h5 || { echo "run_small_out has no finished twist (fixture cli_run_small_pipeline)"; exit 1; }
-sed -e 's|set directory .*|set directory = run_small_out|' \
-    -e "s|set lab data .*|set lab data = $data/../../data/lab/lab_tests.csv|" \
-    "$case_file" > gap_small_case.prm
+. "$(dirname "$0")/gap_test_common.sh"
+gap_case "$case_file" gap_small
 rm -rf gap_small_out
-cat > gap_small.prm <<PRM
-subsection gap diagnosis
-  set screening case = gap_small_case.prm
-  set full case      = gap_small_case.prm
-  set lab data       = $data/../../data/lab/lab_tests.csv
-  set fit tests      = TS1-100-01@0.1
+{ gap_head gap_small; cat <<PRM
   set held-out tests = TS1-100-01@0.5
-  set held-out cases =
   set candidates     = rolling resistance, apparatus compliance, strain radius
   set twin planted fraction    = 0.8
   set twin held-out amplitudes = 1e-2
-  set confirm on full specimen = 0
-  # the case's own rest before the first amplitude (10 ms): runs with a
-  # changed law differ from the baseline only by the law
-  set effect settle time = 0.01
   set output directory = gap_small_out
   subsection rolling resistance
     set range       = 0, 0.1
@@ -44,6 +31,7 @@ subsection gap diagnosis
   end
 end
 PRM
+} > gap_small.prm
 "$exe" gap gap_small.prm > gap_small.log 2>&1 || { tail -30 gap_small.log; exit 1; }
 d=gap_small_out
 for f in report.md twins.csv confusion.csv ranking.csv responses.csv noise_floor.csv gap_curves.png confusion.png; do

@@ -1,0 +1,27 @@
+# Shared by the gap ctests (sourced): the reduced specimen's finished run
+# (fixture cli_run_small_pipeline) as the case of both models, and the
+# common head of the gap diagnosis input.
+# gap_case CASE.prm NAME: writes NAME_case.prm; exits 1 without the fixture
+gap_case() {
+  data=$(cd "$(dirname "$1")" && pwd)
+  test -s run_small_out/twist.h5 || { echo "run_small_out has no finished twist (fixture cli_run_small_pipeline)"; exit 1; }
+  sed -e 's|set directory .*|set directory = run_small_out|' \
+      -e "s|set lab data .*|set lab data = $data/../../data/lab/lab_tests.csv|" \
+      "$1" > "$2_case.prm"
+}
+# gap_head NAME: the head of the 'gap diagnosis' subsection for NAME_case.prm
+# (fit on TS1-100-01 at 0.1 Hz; no confirmation run; the case's own 10 ms at
+# rest for runs with a changed law, so they differ from the baseline only by
+# the law)
+gap_head() {
+  cat <<PRM
+subsection gap diagnosis
+  set screening case = $1_case.prm
+  set full case      = $1_case.prm
+  set lab data       = $data/../../data/lab/lab_tests.csv
+  set fit tests      = TS1-100-01@0.1
+  set held-out cases =
+  set confirm on full specimen = 0
+  set effect settle time = 0.01
+PRM
+}
