@@ -112,6 +112,7 @@ namespace torshear::dem
     t.z.assign(n, 0.0);
     t.twist.assign(n, 0.0);
     t.n_particles.assign(n, 0);
+    std::vector<double> weight(n, 0.0);
     for (unsigned int i = 0; i < p.n_local; ++i)
       {
         if (p.z[i] < z_min || p.z[i] >= z_max)
@@ -123,15 +124,19 @@ namespace torshear::dem
           n - 1, static_cast<unsigned int>((p.z[i] - z_min) / (z_max - z_min) * n));
         const double angle = std::atan2(xr * p.y[i] - yr * p.x[i],
                                         xr * p.x[i] + yr * p.y[i]);
-        t.z[k] += p.z[i];
-        t.twist[k] += angle;
+        // least-squares rigid rotation of the strip: a particle's angle
+        // weighs with the square of its radius (its arc length per radian)
+        const double w = xr * xr + yr * yr;
+        t.z[k] += w * p.z[i];
+        t.twist[k] += w * angle;
+        weight[k] += w;
         ++t.n_particles[k];
       }
     for (unsigned int k = 0; k < n; ++k)
       if (t.n_particles[k] > 0)
         {
-          t.z[k] /= t.n_particles[k];
-          t.twist[k] /= t.n_particles[k];
+          t.z[k] /= weight[k];
+          t.twist[k] /= weight[k];
         }
     return t;
   }

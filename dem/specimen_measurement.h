@@ -73,16 +73,23 @@ namespace torshear::dem
   /** @brief Mean twist of the particles of each horizontal strip. */
   struct StripTwist
   {
-    std::vector<double> z;      ///< mean height of the strip's particles [m]
-    std::vector<double> twist;  ///< mean rotation about the z axis [rad]
+    std::vector<double> z;      ///< their mean height, same weights [m]
+    std::vector<double> twist;  ///< least-squares rigid rotation about z [rad]
     std::vector<unsigned int> n_particles;
   };
 
   /**
    * @brief Twist of every particle from its reference position (by id),
    * atan2 of the cross and dot products of the horizontal radius vectors,
-   * averaged per strip of [z_min, z_max]; particles closer than r_min to
-   * the axis are skipped (their angle is ill-defined).
+   * and per strip of [z_min, z_max] the least-squares rigid rotation of its
+   * particles: theta_k = sum r_i^2 phi_i / sum r_i^2 (r_i the reference
+   * distance from the axis), which minimises the squared tangential
+   * displacement misfit sum (r_i theta - r_i phi_i)^2; an inner grain's
+   * angle, whose noise grows as 1/r, weighs as little as its arc. The
+   * strip's height is the mean with the same weights (where a twist linear
+   * in z is sampled exactly).
+   * Particles closer than r_min to the axis are skipped (their angle is
+   * ill-defined).
    */
   StripTwist strip_twist(const ParticleArrays &p,
                          const std::vector<double> &x_ref,

@@ -153,9 +153,9 @@ add_test(NAME cli_run_small_pipeline
 set_tests_properties(cli_run_small_pipeline PROPERTIES
   LABELS verification PROCESSORS 2 TIMEOUT 400
   FIXTURES_SETUP small_twist)
-# The gap diagnosis on that run: planted contact damping found by the twins,
-# the null twin clean, the damping signature (about 80 s); and the
-# signatures of the other DEM-level effects (about 150 s).
+# The gap diagnosis on that run: planted rolling resistance and apparatus
+# compliance found by the twins, the null twin clean (about 100 s); and the
+# signatures of the DEM-level effects (about 190 s).
 add_test(NAME cli_gap_small_twins
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_small_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)

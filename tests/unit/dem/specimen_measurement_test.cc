@@ -117,6 +117,30 @@ TEST(SpecimenMeasurement, RigidlyRotatedPackingGivesLinearTwist)
     EXPECT_NEAR(g, 0.02 * k, 1e-12);
 }
 
+// The strip twist is the least-squares rigid rotation: a tangential
+// displacement d of a grain at radius r moves it by d r / sum r^2, so a
+// slip of an inner grain (angle d / r, large) counts as its arc, not as its
+// angle. Two grains, at 2 mm and 20 mm, rotated rigidly by theta; the inner
+// one slips by a further d = 1 um (an unweighted mean would give
+// theta + (d / r_in) / 2 = theta + 2.5e-4 rad).
+TEST(SpecimenMeasurement, StripTwistIsTheLeastSquaresRigidRotation)
+{
+  const double theta = 1e-5, d = 1e-6, r_in = 2e-3, r_out = 20e-3;
+  dem::ParticleArrays p;
+  p.add(0, r_in * std::cos(theta + d / r_in), r_in * std::sin(theta + d / r_in),
+        0.05, 1e-3, 1.0, 0);
+  p.add(1, r_out * std::cos(theta), r_out * std::sin(theta), 0.05, 1e-3, 1.0, 0);
+  const std::vector<double> xr{r_in, r_out}, yr{0.0, 0.0};
+  const auto tw = dem::strip_twist(p, xr, yr, 0.0, 0.1, 1, 1e-3);
+  ASSERT_EQ(tw.n_particles[0], 2u);
+  const double expected = theta + d * r_in / (r_in * r_in + r_out * r_out);
+  EXPECT_NEAR(tw.twist[0], expected, 1e-12);
+  // a grain inside r_min is left out
+  const auto outer = dem::strip_twist(p, xr, yr, 0.0, 0.1, 1, 5e-3);
+  ASSERT_EQ(outer.n_particles[0], 1u);
+  EXPECT_NEAR(outer.twist[0], theta, 1e-12);
+}
+
 // Band torque and cumulative torque through a plane, on contacts with a
 // known moment: (c x f)_z = 1 N m at r = 5 mm and 2 N m at r = 15 mm.
 TEST(SpecimenMeasurement, BandAndCumulativeTorqueSumMomentsAtContactPoints)
