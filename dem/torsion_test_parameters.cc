@@ -21,12 +21,13 @@ namespace torshear::dem
     prm.declare_entry("cycles", "2", Integer(1, 100),
                       "Cycles per amplitude; the study analysed the first "
                       "two [-]. Range [1, 100].");
-    prm.declare_entry("settle time", "5e-3", Double(0.0, 10.0),
+    prm.declare_entry("settle time", "0.015", Double(0.0, 10.0),
                       "The cap is held still this long before the first "
-                      "amplitude: the specimen re-settles after the stage "
-                      "change (tangential contact history and tether "
-                      "references are not carried over) [s]. Range "
-                      "[0, 10].");
+                      "amplitude: the confined specimen still relaxes (on "
+                      "the G1 specimen its strips turned by up to 4e-5 rad, "
+                      "eight times the top twist of 1e-4 %, within 15 ms "
+                      "of the end of confinement, and then stopped) [s]. "
+                      "Range [0, 10].");
     prm.declare_entry("loading", "quasi-static",
                       Selection("quasi-static|study rate"),
                       "quasi-static: period = period factor x the shear-wave "
