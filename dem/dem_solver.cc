@@ -298,24 +298,18 @@ namespace torshear::dem
       },
       tables_);
 
-    const double gx = parameters_.gravity[0], gy = parameters_.gravity[1],
-                 gz = parameters_.gravity[2];
-    const unsigned int n_local = particles_.n_local;
-    double *fx = particles_.fx.data(), *fy = particles_.fy.data(),
-           *fz = particles_.fz.data();
-    const double *mass = particles_.mass.data();
+    const auto &g = parameters_.gravity;
     bool finite = true;
-#pragma omp parallel for num_threads(n_threads_) schedule(static) \
-  reduction(&& : finite)
-    for (unsigned int i = 0; i < n_local; ++i)
+    for (unsigned int i = 0; i < particles_.n_local; ++i)
       {
-        fx[i] += mass[i] * gx;
-        fy[i] += mass[i] * gy;
-        fz[i] += mass[i] * gz;
-        finite = finite && std::isfinite(fx[i] + fy[i] + fz[i]);
+        particles_.fx[i] += particles_.mass[i] * g[0];
+        particles_.fy[i] += particles_.mass[i] * g[1];
+        particles_.fz[i] += particles_.mass[i] * g[2];
+        finite = finite && std::isfinite(particles_.fx[i] + particles_.fy[i] +
+                                         particles_.fz[i]);
       }
     for (auto &g : motion_groups_)
-      g.add_forces(particles_, index_of_id_, dt_, n_threads_);
+      g.add_forces(particles_, index_of_id_, dt_);
     if (!finite)
       throw PhysicsError("non-finite force at step " +
                          std::to_string(n_steps_) + " (t = " +

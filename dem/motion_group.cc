@@ -2,11 +2,8 @@
 
 #include "dem/particle_arrays.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace torshear::dem
 {
@@ -117,36 +114,23 @@ namespace torshear::dem
 
   void MotionGroup::add_forces(ParticleArrays &p,
                                const std::vector<unsigned int> &index_of_id,
-                               const double dt, const unsigned int n_threads)
+                               const double dt)
   {
     if (kind != Kind::tethered)
       return;
-    const long n_members = static_cast<long>(member_ids.size());
-    // |h| of a reference radius (about 25 mm): sqrt, no need of hypot's
-    // overflow guard
     if (target_contact_force > 0.0)
       {
         // eq. (10): outward contact force on the members, relaxed towards
         // the target over servo_time
-        // partial sums per thread, added in thread order (reproducible)
-        std::vector<double> partial(std::max(1u, n_threads), 0.0);
-#pragma omp parallel num_threads(n_threads)
-        {
-          double local = 0.0;
-#pragma omp for schedule(static)
-          for (long m = 0; m < n_members; ++m)
-            {
-              const unsigned int i = index_of_id[member_ids[m]];
-              const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
-              const double h = std::sqrt(hx * hx + hy * hy);
-              if (h > 0.0)
-                local += std::max(0.0, (p.fx[i] * hx + p.fy[i] * hy) / h);
-            }
-          partial[static_cast<unsigned int>(omp_get_thread_num())] = local;
-        }
         double c = 0.0;
-        for (const double v : partial)
-          c += v;
+        for (std::size_t m = 0; m < member_ids.size(); ++m)
+          {
+            const unsigned int i = index_of_id[member_ids[m]];
+            const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
+            const double h = std::hypot(hx, hy);
+            if (h > 0.0)
+              c += std::max(0.0, (p.fx[i] * hx + p.fy[i] * hy) / h);
+          }
         last_contact_force = c;
         const double ratio =
           target_contact_force / std::max(c, 1.0e-3 * target_contact_force);
@@ -155,12 +139,11 @@ namespace torshear::dem
                                  0.2, 5.0);
       }
     const double f_radial = radial_force * servo_scale;
-#pragma omp parallel for num_threads(n_threads) schedule(static)
-    for (long m = 0; m < n_members; ++m)
+    for (std::size_t m = 0; m < member_ids.size(); ++m)
       {
         const unsigned int i = index_of_id[member_ids[m]];
         const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
-        const double h = std::sqrt(hx * hx + hy * hy);
+        const double h = std::hypot(hx, hy);
         // eq. (9): tether spring, drag and inward radial force
         const double ex = h > 0.0 ? hx / h : 0.0, ey = h > 0.0 ? hy / h : 0.0;
         double sx = -tether_stiffness * (p.x[i] - x_ref[m]);

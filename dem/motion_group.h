@@ -114,11 +114,9 @@ namespace torshear::dem
      * @brief tethered: adds tether, drag and radial forces to the members;
      * call with the contact forces (and gravity) accumulated. With a
      * target contact force, first updates the servo over the step dt [s].
-     * The member loops run on n_threads OpenMP threads.
      */
     void add_forces(ParticleArrays &p,
-                    const std::vector<unsigned int> &index_of_id, double dt,
-                    unsigned int n_threads = 1);
+                    const std::vector<unsigned int> &index_of_id, double dt);
 
     /// reference positions of the members at t = 0, by global id [m]
     std::vector<std::uint64_t> member_ids;

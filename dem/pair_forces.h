@@ -15,35 +15,6 @@
 namespace torshear::dem
 {
   /**
-   * @brief First particle of part `part` of `n_parts` when [0, n) is split
-   * so that every part holds about the same number of neighbour-list
-   * entries plus particles: the smallest i with
-   * first[i] + i >= part (first[n] + n) / n_parts.
-   */
-  inline unsigned int balanced_bound(const std::uint32_t *first,
-                                     const unsigned int n,
-                                     const unsigned int part,
-                                     const unsigned int n_parts)
-  {
-    if (part == 0)
-      return 0;
-    if (part >= n_parts)
-      return n;
-    const std::uint64_t target =
-      (static_cast<std::uint64_t>(first[n]) + n) * part / n_parts;
-    unsigned int a = 0, b = n;
-    while (a < b)
-      {
-        const unsigned int m = a + (b - a) / 2;
-        if (static_cast<std::uint64_t>(first[m]) + m < target)
-          a = m + 1;
-        else
-          b = m;
-      }
-    return a;
-  }
-
-  /**
    * @brief The particle-particle contact loop for one law, chosen at compile
    * time (no virtual call or model branch per contact). Forces go to the
    * accumulator slice of the calling thread.
@@ -75,17 +46,10 @@ namespace torshear::dem
 #pragma omp parallel num_threads(n_threads)
     {
       const unsigned int t = static_cast<unsigned int>(omp_get_thread_num());
-      const unsigned int n_team =
-        static_cast<unsigned int>(omp_get_num_threads());
       const ForceSlice s = acc.slice(t);
       ContactTally local;
-      // each thread takes an equal share of the neighbour-list entries (plus
-      // one per particle), not of the particles: the half list's length
-      // varies along the cell order (membrane, cap, soil), and equal
-      // particle counts left one thread waiting
-      const unsigned int lo = balanced_bound(first, n, t, n_team);
-      const unsigned int hi = balanced_bound(first, n, t + 1, n_team);
-      for (unsigned int i = lo; i < hi; ++i)
+#pragma omp for schedule(static)
+      for (unsigned int i = 0; i < n; ++i)
         {
           const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
           const typename Law::Params *row = &table[type[i] * n_types];
