@@ -70,7 +70,7 @@ namespace torshear::dem
   double coordination_number(const std::vector<ContactRecord> &contacts,
                              unsigned int n_particles);
 
-  /** @brief Mean twist of the particles of each horizontal strip. */
+  /** @brief Twist of each horizontal strip (its least-squares rigid rotation). */
   struct StripTwist
   {
     std::vector<double> z;      ///< their mean height, same weights [m]

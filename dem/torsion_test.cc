@@ -118,7 +118,7 @@ namespace torshear::dem
     for (unsigned int j = 1; j <= 20; ++j)
       torque_radii_.push_back(radius * j / 20.0);
     std::ostringstream strips_header, torque_header;
-    strips_header << "# mean twist of the soil spheres (r > 0.2 R) of each of "
+    strips_header << "# twist (least-squares rigid rotation) of the soil spheres (r > 0.2 R) of each of "
                   << t.profile_strips << " horizontal strips over H = " << height
                   << " m, from the start of the test [rad]; strip j spans "
                      "[j, j + 1] H / n\ntime";
