@@ -13,6 +13,10 @@ namespace torshear::coupling
   {
     std::string source; ///< which model produced it
     std::vector<double> gamma_percent, modulus, damping_percent; ///< G [Pa]
+    /// the run's own scatter of G [Pa] and D [%]: |cycle 1 - mean of the
+    /// cycles| per amplitude, the sigma of a two-cycle mean (empty when
+    /// the curve is not a run's)
+    std::vector<double> modulus_scatter, damping_scatter;
   };
 
   /** @brief What a model is compared with: a lab test or a twin's truth. */

@@ -3,6 +3,7 @@
 #include "dem/specimen_builder.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -112,6 +113,9 @@ namespace torshear::coupling
         c.gamma_percent.push_back(a.gamma_percent);
         c.modulus.push_back(a.modulus);
         c.damping_percent.push_back(a.damping_percent);
+        c.modulus_scatter.push_back(std::abs(a.modulus_first - a.modulus));
+        c.damping_scatter.push_back(
+          std::abs(a.damping_first_percent - a.damping_percent));
       }
     return c;
   }

@@ -336,8 +336,10 @@ namespace torshear::coupling
     {
       std::ofstream csv(out + "/responses.csv");
       csv << "# every computed value of every candidate: G [Pa], D [%] per "
-             "amplitude, screening model and full model\nmodel,effect,value,"
-             "amplitude_index,gamma_percent,G,D\n";
+             "amplitude, screening model and full model; G_scatter [Pa] and "
+             "D_scatter [%]: the run's |cycle 1 - mean of the cycles| (empty: "
+             "not a run)\nmodel,effect,value,"
+             "amplitude_index,gamma_percent,G,D,G_scatter,D_scatter\n";
       for (const ResponseLibrary *lib : {&R.screening, &R.full})
         for (const auto &e : lib->effects)
           for (std::size_t k = 0; k < e.values.size(); ++k)
@@ -345,7 +347,15 @@ namespace torshear::coupling
               csv << lib->model << ",\"" << e.spec.name << "\"," << e.values[k]
                   << ',' << i << ',' << e.curves[k].gamma_percent[i] << ','
                   << e.curves[k].modulus[i] << ','
-                  << e.curves[k].damping_percent[i] << '\n';
+                  << e.curves[k].damping_percent[i] << ','
+                  << (i < e.curves[k].modulus_scatter.size() ?
+                        std::to_string(e.curves[k].modulus_scatter[i]) :
+                        std::string())
+                  << ','
+                  << (i < e.curves[k].damping_scatter.size() ?
+                        std::to_string(e.curves[k].damping_scatter[i]) :
+                        std::string())
+                  << '\n';
       md << "## Candidates\n\n| effect | parameter | level | baseline | range "
             "| computed values | signature | full model |\n|---|---|---|---|---|---|---|---|\n";
       for (const auto &e : R.catalogue)

@@ -231,7 +231,12 @@ namespace torshear::coupling
     md << "# Cyclic torsional shear test: DEM report\n\n"
        << specimen_summary << "\n\n"
        << "Loading: " << t.loading << ", " << t.cycles
-       << " cycles per amplitude; tau = r T / J_p from the torque of the "
+       << " cycles per amplitude"
+       << (t.conditioning_cycles > 0 ?
+             " (after " + std::to_string(t.conditioning_cycles) +
+               " unanalysed conditioning cycles at the first)" :
+             std::string())
+       << "; tau = r T / J_p from the torque of the "
           "contacts between the cap's glued band and the soil, gamma = "
           "theta r / H, both at r = "
        << t.representative_radius

@@ -78,7 +78,10 @@ namespace torshear::coupling
     auto segments = dem::twist_schedule(tp, H, R, rho, d_sum / n_soil,
                                         sp.confining_pressure);
     for (auto &s : segments)
-      s.t_start += t_confined;
+      {
+        s.t_start += t_confined;
+        s.drive_start += t_confined;
+      }
     const double end =
       segments.back().t_start + tp.cycles * segments.back().period;
     log << "cyclic twist: H = " << H << " m, bulk density " << rho

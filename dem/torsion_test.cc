@@ -58,7 +58,6 @@ namespace torshear::dem
     for (const double a : t.amplitudes_percent)
       {
         TwistSegment s;
-        s.t_start = t0;
         s.amplitude_percent = a;
         // eq. (1): gamma at r = 0.8 R from the top twist
         s.theta0 = 1e-2 * a * height / (t.representative_radius * radius);
@@ -71,7 +70,12 @@ namespace torshear::dem
         // eq. (2): peak strain rate 2 pi gamma_a / T, grains of 2500 kg/m^3
         s.inertial_number = 2.0 * M_PI * 1e-2 * a / s.period * mean_diameter /
                             std::sqrt(pressure / 2500.0);
-        t0 += t.cycles * s.period;
+        // whole periods: the drive runs on without a jump into the first
+        // analysed cycle
+        s.drive_start = t0;
+        s.t_start =
+          t0 + (out.empty() ? t.conditioning_cycles : 0u) * s.period;
+        t0 = s.t_start + t.cycles * s.period;
         out.push_back(s);
       }
     return out;
@@ -82,7 +86,7 @@ namespace torshear::dem
   {
     std::vector<std::array<double, 3>> m;
     for (const auto &k : s)
-      m.push_back({{k.t_start, k.theta0, 1.0 / k.period}});
+      m.push_back({{k.drive_start, k.theta0, 1.0 / k.period}});
     return m;
   }
 

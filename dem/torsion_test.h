@@ -18,7 +18,10 @@ namespace torshear::dem
   /** @brief One amplitude of the test (docs/theory/torsion_test.md). */
   struct TwistSegment
   {
-    double t_start = 0.0;          ///< [s]
+    double t_start = 0.0;          ///< first analysed cycle [s]
+    double drive_start = 0.0;      ///< the drive at this amplitude begins:
+                                   ///< t_start minus its conditioning
+                                   ///< cycles [s]
     double amplitude_percent = 0.0; ///< gamma_a at r = 0.8 R [%]
     double theta0 = 0.0;           ///< top twist amplitude [rad]
     double period = 0.0;           ///< [s]
@@ -28,7 +31,9 @@ namespace torshear::dem
 
   /**
    * @brief The amplitude schedule: periods from the loading rule, segments
-   * back to back, each `cycles` periods long.
+   * back to back, each `cycles` periods long; the first one starts its
+   * drive at the settle time and its analysed cycles `conditioning cycles`
+   * periods later.
    * @param height specimen height H [m]; radius R [m]; bulk_density
    * rho = M_soil / (pi R^2 H) [kg/m^3]; mean_diameter [m]; pressure p [Pa]
    */

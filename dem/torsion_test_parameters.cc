@@ -28,6 +28,13 @@ namespace torshear::dem
                       "eight times the top twist of 1e-4 %, within 15 ms "
                       "of the end of confinement, and then stopped) [s]. "
                       "Range [0, 10].");
+    prm.declare_entry("conditioning cycles", "0", Integer(0, 100),
+                      "Cycles at the first amplitude, after the settle time "
+                      "and before the analysed ones, that are run but not "
+                      "analysed (the seating cycles of lab practice): they "
+                      "shake down what is left of the relaxation after the "
+                      "confinement. 0: the first analysed cycle is the "
+                      "first one, as in the study [-]. Range [0, 100].");
     prm.declare_entry("loading", "quasi-static",
                       Selection("quasi-static|study rate"),
                       "quasi-static: period = period factor x the shear-wave "
@@ -109,6 +116,7 @@ namespace torshear::dem
                          " is not in increasing order.");
     cycles = prm.get_integer("cycles");
     settle_time = prm.get_double("settle time");
+    conditioning_cycles = prm.get_integer("conditioning cycles");
     loading = prm.get("loading");
     period_factor = prm.get_double("period factor");
     g0_estimate = prm.get_double("G0 estimate");

@@ -16,7 +16,8 @@ namespace torshear::dem
   {
     std::vector<double> amplitudes_percent{1e-4, 4e-4, 1e-3, 4e-3, 1e-2, 4e-2};
     unsigned int cycles = 2;          ///< per amplitude [-]
-    double settle_time = 5.0e-3;      ///< at rest before the first [s]
+    double settle_time = 0.015;       ///< at rest before the first [s]
+    unsigned int conditioning_cycles = 0; ///< unanalysed, before the first [-]
     std::string loading = "quasi-static"; ///< quasi-static | study rate
     double period_factor = 20.0;      ///< period / shear-wave transit time [-]
     double g0_estimate = 150e6;       ///< for the transit time [Pa]
