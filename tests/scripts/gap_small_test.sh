@@ -7,10 +7,10 @@
 # mu_r = 0.08 between the computed 0 and 0.1) with the 1e-2 % amplitude
 # held out, five noise draws each. Checks: the report and tables exist; the
 # planted rolling resistance and apparatus compliance are found first in a
-# majority of the draws (measured, compliance and rolling resistance: 4 and
-# 5 of 5 on seed 3, 4 and 5 on seed 4, 5 and 5 on seed 5; the 80 % is the
-# full diagnosis's target, reported in docs/gap_diagnosis.md); the null
-# twin reports no gap in any.
+# majority of the draws (measured, compliance and rolling resistance: 4
+# and 5 of 5 on seed 3, 4 and 5 on seed 4, 5 and 5 on seed 5; the issue's
+# 80 % is the full diagnosis's target, reported in docs/gap_diagnosis.md);
+# the null twin reports no gap in any.
 # usage: gap_small_test.sh TORSHEAR CASE.prm
 set -u
 exe=$1; case_file=$2
