@@ -19,6 +19,7 @@ add_library(torshear_coupling
   gap_metric.cc
   gap_attribution.cc
   gap_twins.cc
+  gap_identifiability.cc
   gap_parameters.cc
   gap_model_runner.cc
   gap_run.cc

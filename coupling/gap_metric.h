@@ -72,7 +72,11 @@ namespace torshear::coupling
     void add(const Gap &other);
   };
 
-  /** @brief 95 % quantile of chi2 with n dof (series of the incomplete gamma). */
+  /** @brief CDF of chi2 with `dof` degrees of freedom at x (series of the
+   * regularised lower incomplete gamma; 1 at x >= 0 for dof = 0). */
+  double chi2_cdf(double dof, double x);
+
+  /** @brief 95 % quantile of chi2 with n dof (chi2_cdf inverted). */
   double chi2_quantile_95(unsigned int n);
 
   /**

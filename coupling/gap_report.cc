@@ -35,6 +35,61 @@ namespace torshear::coupling
 
     std::string yes(const bool b) { return b ? "yes" : "no"; }
 
+    // what the fitting amplitudes can tell apart, before noise, beside what
+    // the twins found under noise
+    void write_identifiability(const GapResults &R, const std::string &out,
+                               std::ostringstream &md)
+    {
+      std::ofstream csv(out + "/identifiability.csv");
+      csv << "# noise-free chi2 on the twins' fitting amplitudes; p_detect: "
+             "P(noisy baseline chi2 > threshold); p_beaten: P(the planted "
+             "effect's fit beats the rival's)\nplanted,planted_value,n,"
+             "chi2_baseline,threshold,p_detect,chi2_self,rival,rival_value,"
+             "rival_chi2,delta_chi2,p_beaten\n";
+      md << "### What the data can tell apart (noise-free)\n\nFor each "
+            "twin case, on the fitting amplitudes and in the diagnosis's own "
+            "chi2: the baseline against the noise-free truth (its noncentrality; "
+            "P(detect) is the chance that the noisy baseline's chi2 exceeds the "
+            "95 % threshold) and every other candidate fitted alone to that "
+            "truth (delta chi2 above the planted effect's own fit; the planted "
+            "fit wins a pair with probability Phi(sqrt(delta) / 2)). A rival "
+            "within a few units of delta chi2 is one these data cannot tell "
+            "from the planted effect: no ranking can, whatever the draws.\n\n"
+            "| planted | value | chi2 baseline (n, threshold) | P(detect) | "
+            "nearest rival (fitted) | delta chi2 | P(planted beats it) | "
+            "found first under noise |\n|---|---|---|---|---|---|---|---|\n";
+      for (const auto &id : R.identifiability)
+        {
+          unsigned int k = 0, n = 0;
+          for (const auto &o : R.twins)
+            if (o.planted == id.planted)
+              {
+                ++n;
+                k += o.found == o.planted;
+              }
+          const RivalFit r = id.nearest();
+          md << "| " << id.planted << " | "
+             << (id.planted == "none" ? std::string("-") : f(id.value, 4)) << " | "
+             << f(id.chi2_baseline, 3) << " (" << id.n << ", " << f(id.threshold, 3)
+             << ") | " << f(id.p_detect, 2) << " | "
+             << (r.effect.empty() ? std::string("-") : r.effect + " " + f(r.value, 3))
+             << " | " << (r.effect.empty() ? std::string("-") : f(r.delta, 3))
+             << " | " << (r.effect.empty() ? std::string("-") : f(r.p_beaten, 2))
+             << " | " << k << " of " << n << " |\n";
+          if (id.rivals.empty())
+            csv << '"' << id.planted << "\"," << id.value << ',' << id.n << ','
+                << id.chi2_baseline << ',' << id.threshold << ',' << id.p_detect
+                << ",0,\"\",0,0,0,0\n";
+          for (const auto &rv : id.rivals)
+            csv << '"' << id.planted << "\"," << id.value << ',' << id.n << ','
+                << id.chi2_baseline << ',' << id.threshold << ',' << id.p_detect
+                << ',' << id.chi2_self << ",\"" << rv.effect << "\"," << rv.value
+                << ',' << rv.chi2 << ',' << rv.delta << ',' << rv.p_beaten << '\n';
+        }
+      md << "\n(For \"none\", P(detect) is the false-alarm rate. "
+            "`identifiability.csv` has every rival.)\n\n";
+    }
+
     void write_curve(std::ofstream &o, const std::string &label,
                      const std::string &kind, const std::vector<double> &g,
                      const std::vector<double> &m, const std::vector<double> &d)
@@ -452,6 +507,7 @@ namespace torshear::coupling
            << "; recovered >= 70 % on held-out amplitudes in " << n_rec << " of "
            << n_det << " correctly named twins. `twins.csv` keeps every planted "
               "value and answer.\n\n";
+        write_identifiability(R, out, md);
       }
 
     // curves for the figures

@@ -290,6 +290,20 @@ namespace torshear::coupling
         TwinCase null;
         null.truth = R.screening_baseline;
         R.twin_cases.push_back(null);
+        // what the fitting amplitudes can tell, before any noise is drawn
+        for (const auto &tc : R.twin_cases)
+          {
+            R.identifiability.push_back(
+              identifiability(R.screening, gp.candidates, tc, R.twin_noise,
+                              R.bands, R.twin_heldout));
+            const auto &id = R.identifiability.back();
+            log << "[gap] identifiability: " << tc.planted << " detected with p "
+                << id.p_detect;
+            if (!id.rivals.empty())
+              log << ", nearest rival " << id.nearest().effect << " (delta chi2 "
+                  << id.nearest().delta << ")";
+            log << std::endl;
+          }
         // every planted case under several noise draws: the confusion
         // matrix counts draws, so one lucky or unlucky draw does not decide
         for (unsigned int r = 0; r < gp.twin_noise_draws; ++r)

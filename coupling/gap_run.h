@@ -1,6 +1,7 @@
 #ifndef TORSHEAR_COUPLING_GAP_RUN_H
 #define TORSHEAR_COUPLING_GAP_RUN_H
 
+#include "coupling/gap_identifiability.h"
 #include "coupling/gap_model_runner.h"
 #include "coupling/gap_parameters.h"
 #include "coupling/gap_twins.h"
@@ -47,6 +48,7 @@ namespace torshear::coupling
     std::vector<TwinCase> twin_cases;
     std::vector<TwinOutcome> twins;
     std::vector<bool> twin_heldout;
+    std::vector<Identifiability> identifiability; ///< one per twin case
     ConfusionMatrix confusion;
     double seconds_screening = 0.0, seconds_full = 0.0, seconds_total = 0.0;
     unsigned int runs_screening = 0, runs_full = 0;

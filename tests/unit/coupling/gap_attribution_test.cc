@@ -3,6 +3,7 @@
 // and damping floor are the "effects".
 #include "coupling/gap_attribution.h"
 #include "coupling/gap_twins.h"
+#include "analytic_gap_library.h"
 
 #include <gtest/gtest.h>
 
@@ -10,76 +11,7 @@
 
 using namespace torshear;
 
-namespace
-{
-  const std::vector<double> strains{1e-4, 4e-4, 1e-3, 4e-3, 1e-2, 4e-2};
-
-  // G0 scale a, reference strain b [%], damping floor c [%]
-  coupling::ModelCurve hyperbolic(const double a, const double b, const double c)
-  {
-    coupling::ModelCurve m;
-    m.source = "analytic";
-    for (const double g : strains)
-      {
-        const double ratio = 1.0 / (1.0 + g / b);
-        m.gamma_percent.push_back(g);
-        m.modulus.push_back(100e6 * a * ratio);
-        m.damping_percent.push_back(c + 20.0 * (1.0 - ratio));
-      }
-    return m;
-  }
-
-  coupling::EffectResponse response(const std::string &name, const double base,
-                                    const double lo, const double hi,
-                                    const int which)
-  {
-    coupling::EffectResponse r;
-    r.spec.name = name;
-    r.spec.baseline = base;
-    r.spec.low = lo;
-    r.spec.high = hi;
-    for (int k = 0; k <= 4; ++k)
-      {
-        const double v = lo + (hi - lo) * k / 4.0;
-        r.values.push_back(v);
-        r.curves.push_back(hyperbolic(which == 0 ? v : 1.0, which == 1 ? v : 0.02,
-                                      which == 2 ? v : 1.0));
-      }
-    return r;
-  }
-
-  coupling::ResponseLibrary library()
-  {
-    coupling::ResponseLibrary l;
-    l.model = "analytic";
-    l.baseline = hyperbolic(1.0, 0.02, 1.0);
-    l.effects.push_back(response("stiffness", 1.0, 0.5, 1.0, 0));
-    l.effects.push_back(response("reference strain", 0.02, 0.01, 0.05, 1));
-    l.effects.push_back(response("damping floor", 1.0, 1.0, 5.0, 2));
-    return l;
-  }
-
-  coupling::GapNoise noise(const double sg, const double sd)
-  {
-    coupling::GapNoise n;
-    n.sd_log_g0 = sg;
-    n.sd_shape.assign(3, sg);
-    n.sd_damping.assign(3, sd);
-    return n;
-  }
-
-  coupling::TargetCurve target(const coupling::ModelCurve &m)
-  {
-    coupling::TargetCurve t;
-    t.gamma_percent = m.gamma_percent;
-    t.modulus = m.modulus;
-    t.damping_percent = m.damping_percent;
-    return t;
-  }
-
-  const std::vector<std::string> names{"stiffness", "reference strain",
-                                       "damping floor"};
-} // namespace
+using namespace analytic_gap;
 
 TEST(GapMetric, ChiSquareQuantileMatchesTables)
 {

@@ -1,0 +1,96 @@
+#include "coupling/gap_identifiability.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace torshear::coupling
+{
+  double noncentral_chi2_sf(const double dof, const double lambda, const double x)
+  {
+    if (lambda <= 0.0)
+      return 1.0 - chi2_cdf(dof, x);
+    // Poisson weights from the mode outwards, so large lambda do not underflow
+    const double mu = 0.5 * lambda;
+    const long mode = static_cast<long>(std::floor(mu));
+    const auto weight = [mu](const long j) {
+      return std::exp(j * std::log(mu) - mu - std::lgamma(j + 1.0));
+    };
+    double sf = 0.0, mass = 0.0;
+    for (long j = mode; j >= 0; --j)
+      {
+        const double w = weight(j);
+        sf += w * (1.0 - chi2_cdf(dof + 2.0 * j, x));
+        mass += w;
+        if (w < 1e-16 && j < mode)
+          break;
+      }
+    for (long j = mode + 1; 1.0 - mass > 1e-14 && j < mode + 100000; ++j)
+      {
+        const double w = weight(j);
+        sf += w * (1.0 - chi2_cdf(dof + 2.0 * j, x));
+        mass += w;
+        if (w < 1e-16)
+          break;
+      }
+    return std::clamp(sf, 0.0, 1.0);
+  }
+
+  RivalFit Identifiability::nearest() const
+  {
+    return rivals.empty() ? RivalFit{} : rivals.front();
+  }
+
+  Identifiability identifiability(const ResponseLibrary &library,
+                                  const std::vector<std::string> &candidates,
+                                  const TwinCase &twin, const GapNoise &noise,
+                                  const StrainBands &bands,
+                                  const std::vector<bool> &heldout)
+  {
+    Identifiability id;
+    id.planted = twin.planted;
+    id.value = twin.value;
+    TargetCurve truth;
+    truth.label = "noise-free truth " + twin.planted;
+    truth.gamma_percent = twin.truth.gamma_percent;
+    truth.modulus = twin.truth.modulus;
+    truth.damping_percent = twin.truth.damping_percent;
+    truth.use.resize(truth.gamma_percent.size());
+    for (std::size_t i = 0; i < truth.use.size(); ++i)
+      truth.use[i] = i >= heldout.size() || !heldout[i];
+
+    const Gap before = gap_between(library.baseline, truth, noise, bands);
+    id.n = before.n;
+    id.chi2_baseline = before.chi2;
+    id.threshold = chi2_quantile_95(before.n);
+    // every normalised residual carries unit noise (noisy_truth draws at
+    // the same floor the metric divides by): the baseline's chi2 against
+    // the noisy truth is noncentral chi2 with n dof and this noncentrality
+    id.p_detect = noncentral_chi2_sf(id.n, id.chi2_baseline, id.threshold);
+    if (twin.planted == "none")
+      return id;
+
+    id.chi2_self =
+      fit_effect(library, {}, twin.planted, {truth}, noise, bands).after.chi2;
+    for (const auto &c : candidates)
+      {
+        if (c == twin.planted)
+          continue;
+        const EffectFit f = fit_effect(library, {}, c, {truth}, noise, bands);
+        RivalFit r;
+        r.effect = c;
+        r.value = f.value;
+        r.chi2 = f.after.chi2;
+        r.delta = r.chi2 - id.chi2_self;
+        // chi2_B - chi2_A on noisy data = delta - 2 eps.(m_B - m_A), whose
+        // SD is 2 sqrt(delta) to first order
+        r.p_beaten =
+          0.5 * std::erfc(-0.5 * std::sqrt(std::max(r.delta, 0.0)) / std::sqrt(2.0));
+        id.rivals.push_back(r);
+      }
+    std::stable_sort(id.rivals.begin(), id.rivals.end(),
+                     [](const RivalFit &a, const RivalFit &b) {
+                       return a.delta < b.delta;
+                     });
+    return id;
+  }
+} // namespace torshear::coupling

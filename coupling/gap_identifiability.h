@@ -1,0 +1,64 @@
+#ifndef TORSHEAR_COUPLING_GAP_IDENTIFIABILITY_H
+#define TORSHEAR_COUPLING_GAP_IDENTIFIABILITY_H
+
+#include "coupling/gap_twins.h"
+
+#include <string>
+#include <vector>
+
+namespace torshear::coupling
+{
+  /**
+   * @brief Survival function of the noncentral chi2 (dof k, noncentrality
+   * lambda) at x: the Poisson(lambda / 2) mixture of central chi2 with
+   * k + 2 j dof, summed until the Poisson tail is below 1e-14.
+   */
+  double noncentral_chi2_sf(double dof, double lambda, double x);
+
+  /** @brief A rival effect fitted alone to a twin's noise-free truth. */
+  struct RivalFit
+  {
+    std::string effect;
+    double value = 0.0;  ///< its best fit
+    double chi2 = 0.0;   ///< noise-free, on the fitting amplitudes
+    double delta = 0.0;  ///< chi2 - the planted effect's own chi2
+    /// probability that the planted effect's fit beats this one under
+    /// noise at the floor: Phi(sqrt(delta) / 2) (docs/theory/gap_diagnosis.md)
+    double p_beaten = 0.0;
+  };
+
+  /**
+   * @brief What the fitting data can tell about one planted case, before
+   * any noise is drawn: how far its truth lies from the baseline
+   * (detection) and from the best fit of every other candidate
+   * (separation), in the chi2 units of the diagnosis.
+   */
+  struct Identifiability
+  {
+    std::string planted;
+    double value = 0.0;
+    unsigned int n = 0;       ///< residuals on the fitting amplitudes
+    double chi2_baseline = 0.0; ///< the noncentrality of the baseline's chi2
+    double threshold = 0.0;   ///< chi2_quantile_95(n): the gap's significance
+    double p_detect = 0.0;    ///< P(noisy baseline chi2 > threshold)
+    double chi2_self = 0.0;   ///< the planted effect's own best fit (emulation error)
+    std::vector<RivalFit> rivals; ///< every other candidate, nearest first
+    /** @brief The nearest rival (empty effect name when there is none). */
+    RivalFit nearest() const;
+  };
+
+  /**
+   * @brief The identifiability of a twin case on the amplitudes not held
+   * out: noise-free chi2 of the baseline and of each candidate's best fit
+   * against the truth, each fitted alone with fit_effect on `library`.
+   * For the null case (planted "none") the rivals are empty and p_detect
+   * is the false-alarm rate, 0.05 by construction.
+   */
+  Identifiability identifiability(const ResponseLibrary &library,
+                                  const std::vector<std::string> &candidates,
+                                  const TwinCase &twin, const GapNoise &noise,
+                                  const StrainBands &bands,
+                                  const std::vector<bool> &heldout);
+} // namespace torshear::coupling
+
+#endif

@@ -1,0 +1,166 @@
+// Identifiability of planted effects: the noncentral chi2 against closed
+// forms and sampling, and the noise-free separation of effects against the
+// twins' own answers under noise on the analytic model.
+#include "coupling/gap_identifiability.h"
+#include "analytic_gap_library.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace torshear;
+using namespace analytic_gap;
+
+namespace
+{
+  double normal_cdf(const double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+  // the stiffness effect with a small change of the reference strain tied
+  // to it: the same G0, a slightly different shape
+  coupling::EffectResponse tied_rival(const double coupling_strength)
+  {
+    coupling::EffectResponse r;
+    r.spec.name = "tied";
+    r.spec.baseline = 1.0;
+    r.spec.low = 0.5;
+    r.spec.high = 1.0;
+    for (int k = 0; k <= 20; ++k)
+      {
+        const double v = 0.5 + 0.5 * k / 20.0;
+        r.values.push_back(v);
+        r.curves.push_back(
+          hyperbolic(v, 0.02 * (1.0 + coupling_strength * (1.0 - v)), 1.0));
+      }
+    return r;
+  }
+} // namespace
+
+TEST(NoncentralChi2, CentralCaseIsTheQuantile)
+{
+  for (const unsigned int k : {1u, 10u, 30u})
+    EXPECT_NEAR(coupling::noncentral_chi2_sf(k, 0.0, coupling::chi2_quantile_95(k)),
+                0.05, 1e-6);
+}
+
+TEST(NoncentralChi2, OneDofMatchesTheShiftedNormal)
+{
+  // (Z + sqrt(lambda))^2 > x  <=>  Z > sqrt(x) - sqrt(lambda) or Z < -sqrt(x) - sqrt(lambda)
+  for (const double lambda : {0.5, 4.0, 9.0, 25.0, 200.0})
+    {
+      const double x = 3.841458820694124;
+      const double exact = normal_cdf(std::sqrt(lambda) - std::sqrt(x)) +
+                           normal_cdf(-std::sqrt(lambda) - std::sqrt(x));
+      EXPECT_NEAR(coupling::noncentral_chi2_sf(1.0, lambda, x), exact, 1e-9)
+        << "lambda " << lambda;
+    }
+}
+
+TEST(NoncentralChi2, TwelveDofMatchesSampling)
+{
+  // lambda spread over the dof as a mean shift; 200000 draws: SE < 0.0012
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> z(0.0, 1.0);
+  const unsigned int k = 12;
+  const double lambda = 20.0, x = coupling::chi2_quantile_95(k);
+  const double shift = std::sqrt(lambda / k);
+  unsigned int above = 0;
+  const unsigned int draws = 200000;
+  for (unsigned int d = 0; d < draws; ++d)
+    {
+      double s = 0.0;
+      for (unsigned int i = 0; i < k; ++i)
+        s += std::pow(z(rng) + shift, 2);
+      above += s > x;
+    }
+  EXPECT_NEAR(coupling::noncentral_chi2_sf(k, lambda, x),
+              static_cast<double>(above) / draws, 0.005);
+}
+
+TEST(GapIdentifiability, SeparableEffectAndNullCase)
+{
+  const coupling::StrainBands bands;
+  const auto n = noise(0.03, 0.3);
+  const std::vector<bool> held{false, true, false, true, false, false};
+  coupling::TwinCase stiff;
+  stiff.planted = "stiffness";
+  stiff.value = 0.7;
+  stiff.truth = hyperbolic(0.7, 0.02, 1.0);
+  const auto id = coupling::identifiability(library(), names, stiff, n, bands, held);
+  // only the level moves: chi2 = (ln 0.7 / 0.03)^2 in the Gmax term
+  EXPECT_NEAR(id.chi2_baseline, std::pow(std::log(0.7) / 0.03, 2), 1e-6);
+  EXPECT_EQ(id.n, 8u); // Gmax, 3 shape and 4 damping points not held out
+  EXPECT_GT(id.p_detect, 0.999);
+  EXPECT_LT(id.chi2_self, 1e-3); // 0.7 is off the grid: interpolation only
+  ASSERT_EQ(id.rivals.size(), 2u);
+  EXPECT_GT(id.nearest().delta, 100.0); // neither rival moves G0
+  EXPECT_GT(id.nearest().p_beaten, 0.999);
+
+  coupling::TwinCase null;
+  null.truth = library().baseline;
+  const auto idn = coupling::identifiability(library(), names, null, n, bands, held);
+  EXPECT_NEAR(idn.chi2_baseline, 0.0, 1e-20);
+  EXPECT_NEAR(idn.p_detect, 0.05, 1e-6); // the false-alarm rate
+  EXPECT_TRUE(idn.rivals.empty());
+
+  // a change far below the floor is detected hardly more often than nothing
+  stiff.value = 0.99;
+  stiff.truth = hyperbolic(0.99, 0.02, 1.0);
+  const auto weak = coupling::identifiability(library(), names, stiff, n, bands, held);
+  EXPECT_LT(weak.p_detect, 0.08);
+}
+
+TEST(GapIdentifiability, IndistinguishableRivalsScoreAHalf)
+{
+  // a copy of the planted effect under another name cannot be told apart
+  auto lib = library();
+  auto copy = lib.effect("stiffness");
+  copy.spec.name = "stiffness copy";
+  lib.effects.push_back(copy);
+  const std::vector<std::string> cands{"stiffness", "reference strain",
+                                       "damping floor", "stiffness copy"};
+  coupling::TwinCase t;
+  t.planted = "stiffness";
+  t.value = 0.7;
+  t.truth = hyperbolic(0.7, 0.02, 1.0);
+  const auto id = coupling::identifiability(lib, cands, t, noise(0.03, 0.3),
+                                            coupling::StrainBands(), {});
+  EXPECT_EQ(id.nearest().effect, "stiffness copy");
+  EXPECT_NEAR(id.nearest().delta, 0.0, 1e-12);
+  EXPECT_NEAR(id.nearest().p_beaten, 0.5, 1e-12);
+}
+
+TEST(GapIdentifiability, PredictedPairRateMatchesTwinsUnderNoise)
+{
+  // planted stiffness against a rival with the same G0 and a slightly
+  // different shape, at three strengths of the difference: the predicted
+  // rate at which the twins rank the planted effect first against 600
+  // twins with noise each (SE about 0.015; the prediction is first order
+  // in the noise, tolerance 0.06, 3 SE; measured: 440, 541, 585 of 600
+  // against 0.726, 0.887, 0.968 predicted at delta chi2 1.4, 5.9, 13.7)
+  const coupling::StrainBands bands;
+  const auto n = noise(0.03, 0.3);
+  coupling::TwinCase t;
+  t.planted = "stiffness";
+  t.value = 0.7;
+  t.truth = hyperbolic(0.7, 0.02, 1.0);
+  const std::vector<std::string> cands{"stiffness", "tied"};
+  for (const double strength : {0.12, 0.25, 0.4})
+    {
+      auto lib = library();
+      lib.effects.push_back(tied_rival(strength));
+      const auto id = coupling::identifiability(lib, cands, t, n, bands, {});
+      ASSERT_EQ(id.rivals.size(), 1u);
+      const double delta = id.nearest().delta;
+      EXPECT_GT(delta, 0.5);
+      EXPECT_LT(delta, 20.0); // informative: neither certain nor a coin toss
+      unsigned int first = 0;
+      const unsigned int draws = 600;
+      for (unsigned int s = 0; s < draws; ++s)
+        first += coupling::run_twin(lib, cands, t, n, bands, {}, 100 + s).found ==
+                 "stiffness";
+      EXPECT_NEAR(static_cast<double>(first) / draws,
+                  id.p_detect * id.nearest().p_beaten, 0.06)
+        << "delta chi2 " << delta << ", twins " << first << " of " << draws;
+    }
+}
