@@ -35,7 +35,7 @@ PRM
 } > gap_small.prm
 "$exe" gap gap_small.prm > gap_small.log 2>&1 || { tail -30 gap_small.log; exit 1; }
 d=gap_small_out
-for f in report.md twins.csv confusion.csv ranking.csv responses.csv noise_floor.csv gap_curves.png confusion.png; do
+for f in report.md twins.csv confusion.csv identifiability.csv ranking.csv responses.csv noise_floor.csv gap_curves.png confusion.png; do
   test -s $d/$f || { echo "missing $d/$f"; exit 1; }
 done
 cat $d/twins.csv
@@ -45,4 +45,12 @@ awk -F, '$1 ~ /rolling resistance|apparatus compliance/ { n[$1]++; if ($4 == $1)
   $1 ~ /"none"/ { if ($4 !~ /none/) { print "null twin reports", $4; bad = 1 } }
   END { for (k in n) { printf "%s found in %d of %d draws\n", k, hit[k], n[k]
           if (!(hit[k] > 0.5 * n[k])) bad = 1 }
-        exit bad }' $d/twins.csv
+        exit bad }' $d/twins.csv || exit 1
+# identifiability: the null case's P(detect) is the false-alarm rate, every
+# planted case is scored against its two rivals
+cat $d/identifiability.csv
+grep -q "What the data can tell apart" $d/report.md || { echo "no identifiability table"; exit 1; }
+awk -F, '!/^#/ && NR > 2 { if ($1 ~ /"none"/) { if ($6 < 0.049 || $6 > 0.051) { print "null P(detect)", $6; bad = 1 } }
+    else { n[$1]++; if ($12 < 0 || $12 > 1) bad = 1 } }
+  END { for (k in n) if (n[k] != 2) { print k, "has", n[k], "rivals"; bad = 1 }
+        exit bad }' $d/identifiability.csv
