@@ -121,6 +121,13 @@ add_test(NAME cli_sigkill_restart_is_bitwise_identical
     cmp full/particle_0.csv killed/particle_0.csv"
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/restart_case.prm)
 set_tests_properties(cli_sigkill_restart_is_bitwise_identical PROPERTIES LABELS verification)
+# The same run's state packed, moved to another directory and resumed there
+# (scripts/run_state.sh: how a long run is carried between machines).
+add_test(NAME cli_run_state_moved_resumes_bitwise
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/run_state_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/restart_case.prm
+    ${PROJECT_SOURCE_DIR}/scripts/run_state.sh)
+set_tests_properties(cli_run_state_moved_resumes_bitwise PROPERTIES LABELS verification)
 # The reduced specimen through the three phases (physics of the end state,
 # byte-identical resume of phase 3 after SIGKILL), and its bad inputs.
 add_test(NAME cli_specimen_small_three_phases
