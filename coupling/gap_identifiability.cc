@@ -82,9 +82,11 @@ namespace torshear::coupling
         r.chi2 = f.after.chi2;
         r.delta = r.chi2 - id.chi2_self;
         // chi2_B - chi2_A on noisy data = delta - 2 eps.(m_B - m_A), whose
-        // SD is 2 sqrt(delta) to first order
-        r.p_beaten =
-          0.5 * std::erfc(-0.5 * std::sqrt(std::max(r.delta, 0.0)) / std::sqrt(2.0));
+        // SD is 2 sqrt(delta) to first order; a negative delta (the rival
+        // fits the truth better than the planted effect's emulation) keeps
+        // its sign
+        const double z = std::copysign(0.5 * std::sqrt(std::abs(r.delta)), r.delta);
+        r.p_beaten = 0.5 * std::erfc(-z / std::sqrt(2.0));
         id.rivals.push_back(r);
       }
     std::stable_sort(id.rivals.begin(), id.rivals.end(),

@@ -23,7 +23,8 @@ namespace torshear::coupling
     double chi2 = 0.0;   ///< noise-free, on the fitting amplitudes
     double delta = 0.0;  ///< chi2 - the planted effect's own chi2
     /// probability that the planted effect's fit beats this one under
-    /// noise at the floor: Phi(sqrt(delta) / 2) (docs/theory/gap_diagnosis.md)
+    /// noise at the floor: Phi(sign(delta) sqrt(|delta|) / 2)
+    /// (docs/theory/gap_diagnosis.md)
     double p_beaten = 0.0;
   };
 

@@ -128,6 +128,15 @@ TEST(GapIdentifiability, IndistinguishableRivalsScoreAHalf)
   EXPECT_EQ(id.nearest().effect, "stiffness copy");
   EXPECT_NEAR(id.nearest().delta, 0.0, 1e-12);
   EXPECT_NEAR(id.nearest().p_beaten, 0.5, 1e-12);
+
+  // a truth the planted effect cannot reach but a rival can: negative delta,
+  // the planted effect loses the pair
+  t.planted = "damping floor";
+  t.value = 3.0;
+  const auto lost = coupling::identifiability(lib, cands, t, noise(0.03, 0.3),
+                                              coupling::StrainBands(), {});
+  EXPECT_LT(lost.nearest().delta, -100.0);
+  EXPECT_LT(lost.nearest().p_beaten, 1e-6);
 }
 
 TEST(GapIdentifiability, PredictedPairRateMatchesTwinsUnderNoise)
