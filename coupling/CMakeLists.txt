@@ -20,6 +20,7 @@ add_library(torshear_coupling
   gap_attribution.cc
   gap_twins.cc
   gap_identifiability.cc
+  response_quality.cc
   gap_parameters.cc
   gap_model_runner.cc
   gap_run.cc

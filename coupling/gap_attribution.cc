@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace torshear::coupling
 {
@@ -12,20 +13,37 @@ namespace torshear::coupling
   {
     constexpr double chi2_one_dof_95 = 3.841458820694124;
 
-    // the curve at `value`, linear between the computed values
+    // the curve at `value`, linear between the computed values, amplitude
+    // by amplitude over the values whose point is there (a point the
+    // quality gate dropped is NaN: its neighbours bracket instead)
     ModelCurve at_value(const EffectResponse &r, const double value)
     {
       const auto &v = r.values;
       if (v.size() == 1)
         return r.curves.front();
-      std::size_t k = 0;
-      while (k + 2 < v.size() && value > v[k + 1])
-        ++k;
-      const double w = std::clamp((value - v[k]) / (v[k + 1] - v[k]), 0.0, 1.0);
-      const auto &a = r.curves[k], &b = r.curves[k + 1];
-      ModelCurve c = a;
+      ModelCurve c = r.curves.front();
       for (std::size_t i = 0; i < c.modulus.size(); ++i)
         {
+          std::vector<std::size_t> ok;
+          for (std::size_t k = 0; k < v.size(); ++k)
+            if (std::isfinite(r.curves[k].modulus[i]) &&
+                std::isfinite(r.curves[k].damping_percent[i]))
+              ok.push_back(k);
+          if (ok.empty())
+            {
+              c.modulus[i] = c.damping_percent[i] = NAN;
+              continue;
+            }
+          std::size_t j = 0;
+          while (j + 2 < ok.size() && value > v[ok[j + 1]])
+            ++j;
+          const auto &a = r.curves[ok[j]];
+          const auto &b = r.curves[ok[std::min(j + 1, ok.size() - 1)]];
+          const double w =
+            ok.size() == 1 ? 0.0 :
+                             std::clamp((value - v[ok[j]]) /
+                                          (v[ok[j + 1]] - v[ok[j]]),
+                                        0.0, 1.0);
           c.gamma_percent[i] = std::exp((1 - w) * std::log(a.gamma_percent[i]) +
                                         w * std::log(b.gamma_percent[i]));
           c.modulus[i] = std::exp((1 - w) * std::log(a.modulus[i]) +

@@ -14,9 +14,11 @@ namespace torshear::coupling
   GapModelRunner::GapModelRunner(const TorsionCase &c,
                                  const std::string &runs_directory,
                                  const std::string &label, std::ostream &log,
-                                 const double effect_settle_time)
+                                 const double effect_settle_time,
+                                 const double unsteadiness_limit)
     : case_(c), runs_directory_(runs_directory), label_(label), log_(log),
-      effect_settle_time_(effect_settle_time)
+      effect_settle_time_(effect_settle_time),
+      unsteadiness_limit_(unsteadiness_limit)
   {
     const dem::SpecimenBuilder builder(c.base, c.specimen);
     catalogue_ = effect_catalogue(c.base, c.test, builder.soil_type());
@@ -82,6 +84,34 @@ namespace torshear::coupling
     return fs::exists(dir + "/twist.h5");
   }
 
+  std::vector<bool>
+  GapModelRunner::gate(const std::string &key,
+                       const std::vector<AmplitudeResult> &results)
+  {
+    // baselines and other packings are never dropped (they are the
+    // reference and the noise floor): their readings are reported
+    const bool droppable = key != "baseline" && key.rfind("seed ", 0) != 0;
+    std::vector<bool> drop(results.size(), false);
+    bool seen = false;
+    for (const auto &q : quality_)
+      seen = seen || q.run == key;
+    for (std::size_t i = 0; i < results.size(); ++i)
+      {
+        const double u = results[i].torque_unsteadiness;
+        drop[i] = droppable && std::isfinite(u) && u > unsteadiness_limit_;
+        if (!seen)
+          {
+            quality_.push_back({key, results[i].amplitude_percent, u, drop[i]});
+            if (drop[i])
+              log_ << "[gap] " << label_ << " " << key << ": "
+                   << results[i].amplitude_percent
+                   << " % dropped by the quality gate (torque unsteadiness "
+                   << u << " > " << unsteadiness_limit_ << ")" << std::endl;
+          }
+      }
+    return drop;
+  }
+
   const CyclicTwist &GapModelRunner::baseline_twist()
   {
     return run({}).twist;
@@ -106,13 +136,16 @@ namespace torshear::coupling
     const auto results = analyse_twist_series(
       apply_measurement_chain(r.series, chain), r.twist.segments,
       case_.test.cycles, case_.test.loop_harmonics, r.twist.twist_directory);
+    const std::string key = dem_key(settings, catalogue_);
+    const auto drop = gate(key, results);
     ModelCurve c;
-    c.source = label_ + " (" + dem_key(settings, catalogue_) + ")";
-    for (const auto &a : results)
+    c.source = label_ + " (" + key + ")";
+    for (std::size_t i = 0; i < results.size(); ++i)
       {
+        const auto &a = results[i];
         c.gamma_percent.push_back(a.gamma_percent);
-        c.modulus.push_back(a.modulus);
-        c.damping_percent.push_back(a.damping_percent);
+        c.modulus.push_back(drop[i] ? NAN : a.modulus);
+        c.damping_percent.push_back(drop[i] ? NAN : a.damping_percent);
         c.modulus_scatter.push_back(std::abs(a.modulus_first - a.modulus));
         c.damping_scatter.push_back(
           std::abs(a.damping_first_percent - a.damping_percent));
@@ -153,6 +186,7 @@ namespace torshear::coupling
     const auto results =
       analyse_twist_series(r.series, r.twist.segments, c.test.cycles,
                            c.test.loop_harmonics, r.twist.twist_directory);
+    gate("seed " + std::to_string(seed), results);
     ModelCurve m;
     m.source = label_ + " (seed " + std::to_string(seed) + ")";
     for (const auto &a : results)

@@ -8,6 +8,7 @@
 #include "dem/specimen_parameters.h"
 
 #include <chrono>
+#include <limits>
 #include <map>
 #include <ostream>
 #include <string>
@@ -24,6 +25,15 @@ namespace torshear::coupling
     std::string parameters_text;
   };
 
+  /** @brief The quality gate's reading of one amplitude of one run. */
+  struct RunQuality
+  {
+    std::string run;               ///< the run's key ("baseline", "seed 2", ...)
+    double amplitude_percent = 0.0;
+    double unsteadiness = 0.0;     ///< AmplitudeResult::torque_unsteadiness
+    bool dropped = false;          ///< left out of the response library
+  };
+
   /**
    * @brief The curves of one case with effects switched on: the DEM-level
    * part of the settings is a twist of the case's confined specimen with
@@ -35,10 +45,15 @@ namespace torshear::coupling
   {
   public:
     /** @param effect_settle_time at rest before a DEM-effect twist (at
-     * least the case's own settle time) [s] */
+     * least the case's own settle time) [s]
+     * @param unsteadiness_limit an amplitude of an effect run whose torque
+     * unsteadiness exceeds it is dropped from curve() (G and D NaN: the
+     * packing rearranged, the point is not the effect's response) [-] */
     GapModelRunner(const TorsionCase &c, const std::string &runs_directory,
                    const std::string &label, std::ostream &log,
-                   double effect_settle_time = 0.0);
+                   double effect_settle_time = 0.0,
+                   double unsteadiness_limit =
+                     std::numeric_limits<double>::infinity());
 
     /** @brief G, D per amplitude with `settings` (runs if needed). */
     ModelCurve curve(const EffectSettings &settings);
@@ -60,6 +75,8 @@ namespace torshear::coupling
     /** @brief Seconds spent stepping in this object, runs made. */
     double seconds() const { return seconds_; }
     unsigned int n_runs() const { return n_runs_; }
+    /** @brief The gate's reading of every amplitude of every run read. */
+    const std::vector<RunQuality> &quality() const { return quality_; }
     /** @brief Whether the DEM part of `settings` has been run. */
     bool has_run(const EffectSettings &settings) const;
 
@@ -75,7 +92,11 @@ namespace torshear::coupling
     TorsionCase case_;
     std::string runs_directory_, label_;
     std::ostream &log_;
-    double effect_settle_time_ = 0.0;
+    double effect_settle_time_ = 0.0, unsteadiness_limit_;
+    std::vector<RunQuality> quality_;
+    /// records the run's amplitudes once; true where the gate drops them
+    std::vector<bool> gate(const std::string &key,
+                           const std::vector<AmplitudeResult> &results);
     std::vector<EffectSpec> catalogue_;
     std::map<std::string, Run> runs_;
     double seconds_ = 0.0;

@@ -132,6 +132,16 @@ namespace torshear::coupling
                       "least the case's own 'settle time'): the confined "
                       "specimen re-equilibrates with the changed law [s]. "
                       "Range [0, 10].");
+    prm.declare_entry("response unsteadiness limit", "0.5", Double(0.0),
+                      "Quality gate on effect runs: an amplitude whose "
+                      "torque, over the analysed cycles, departs from a "
+                      "steady periodic loop (least-squares offset, drift and "
+                      "7 harmonics) by an RMS above this fraction of the "
+                      "fundamental's amplitude is dropped from the response "
+                      "library (the packing rearranged; the emulator "
+                      "brackets the value with its neighbours) and listed "
+                      "in the report [-]. Range [0, inf); a large value "
+                      "turns the gate off.");
     prm.declare_entry("output directory", "output/g1_gap", Anything(),
                       "Where the report, tables and runs are written [-].");
     for (const auto &n : effect_names())
@@ -193,6 +203,7 @@ namespace torshear::coupling
     twin_noise_draws = prm.get_integer("twin noise draws");
     confirm_top = prm.get_integer("confirm on full specimen");
     effect_settle_time = prm.get_double("effect settle time");
+    unsteadiness_limit = prm.get_double("response unsteadiness limit");
     band_edges.clear();
     for (const auto &s : list(prm.get("strain band edges")))
       band_edges.push_back(std::stod(s));

@@ -43,6 +43,7 @@ namespace torshear::coupling
     unsigned int twin_noise_draws = 5; ///< noise realisations per twin
     unsigned int confirm_top = 1;
     double effect_settle_time = 0.02; ///< at rest before a DEM-effect twist [s]
+    double unsteadiness_limit = 0.5; ///< quality gate of effect runs [-]
     std::vector<double> band_edges{1.0e-3, 1.0e-2}; ///< [%]
     std::string output_directory = "output/g1_gap";
     std::string input_directory = ".";

@@ -4,6 +4,7 @@
 #include "coupling/report_format.h"
 #include "dem/errors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -88,6 +89,62 @@ namespace torshear::coupling
         }
       md << "\n(For \"none\", P(detect) is the false-alarm rate. "
             "`identifiability.csv` has every rival.)\n\n";
+    }
+
+    // the quality gate: every run's worst amplitude, and what was dropped
+    void write_quality(const GapResults &R, const std::string &out,
+                       std::ostringstream &md)
+    {
+      if (R.quality.empty())
+        return;
+      std::ofstream csv(out + "/quality.csv");
+      csv << "# torque unsteadiness per amplitude of every run: RMS off a "
+             "steady periodic loop over the fundamental's amplitude [-]; "
+             "dropped = left out of the response library\nrun,"
+             "amplitude_percent,unsteadiness,dropped\n";
+      std::vector<std::string> runs;
+      for (const auto &q : R.quality)
+        {
+          csv << q.run << ',' << q.amplitude_percent << ',' << q.unsteadiness
+              << ',' << (q.dropped ? 1 : 0) << '\n';
+          if (std::find(runs.begin(), runs.end(), q.run) == runs.end())
+            runs.push_back(q.run);
+        }
+      md << "## Quality gate on the runs\n\nTorque unsteadiness: the RMS of "
+            "the torque off a steady periodic loop (offset, drift, 7 "
+            "harmonics) over the analysed cycles, over the fundamental's "
+            "amplitude. An effect run's amplitude above "
+         << f(R.parameters.unsteadiness_limit, 3)
+         << " is dropped from the response library (the packing rearranged "
+            "during it; the emulator brackets that value with its "
+            "neighbours); baselines and other packings are kept and shown. "
+            "Every reading: quality.csv.\n\n| run | worst amplitude [%] | "
+            "unsteadiness | dropped amplitudes [%] |\n|---|---|---|---|\n";
+      unsigned int n_dropped = 0;
+      for (const auto &run : runs)
+        {
+          double worst = -1.0, at = NAN;
+          std::string dropped;
+          for (const auto &q : R.quality)
+            if (q.run == run)
+              {
+                if (std::isfinite(q.unsteadiness) && q.unsteadiness > worst)
+                  {
+                    worst = q.unsteadiness;
+                    at = q.amplitude_percent;
+                  }
+                if (q.dropped)
+                  {
+                    dropped += (dropped.empty() ? "" : ", ") +
+                               f(q.amplitude_percent, 2);
+                    ++n_dropped;
+                  }
+              }
+          md << "| " << run << " | " << f(at, 2) << " | " << f(worst, 3)
+             << " | " << (dropped.empty() ? "-" : "**" + dropped + "**")
+             << " |\n";
+        }
+      md << "\n" << n_dropped << " point(s) dropped.\n\n";
     }
 
     void write_curve(std::ofstream &o, const std::string &label,
@@ -424,6 +481,8 @@ namespace torshear::coupling
         }
       md << "\n";
     }
+
+    write_quality(R, out, md);
 
     // twins
     if (!R.twins.empty())

@@ -104,9 +104,9 @@ namespace torshear::coupling
 
     const std::string out = gp.output_directory;
     GapModelRunner scr(screening, out + "/screening_runs", "screening", log,
-                       gp.effect_settle_time);
+                       gp.effect_settle_time, gp.unsteadiness_limit);
     GapModelRunner ful(full, out + "/full_runs", "full", log,
-                       gp.effect_settle_time);
+                       gp.effect_settle_time, gp.unsteadiness_limit);
     for (const auto &name : gp.candidates)
       {
         EffectSpec e = find_effect(scr.catalogue(), name);
@@ -321,6 +321,12 @@ namespace torshear::coupling
             << " of " << R.confusion.n_twins << "; null twin "
             << (R.confusion.null_clean ? "clean" : "reports a gap") << std::endl;
       }
+    for (const auto *m : {&scr, &ful})
+      for (auto q : m->quality())
+        {
+          q.run = m->label() + " " + q.run;
+          R.quality.push_back(q);
+        }
     R.seconds_screening = scr.seconds();
     R.seconds_full = ful.seconds();
     R.runs_screening = scr.n_runs();

@@ -50,6 +50,9 @@ namespace torshear::coupling
     std::vector<bool> twin_heldout;
     std::vector<Identifiability> identifiability; ///< one per twin case
     ConfusionMatrix confusion;
+    /// the quality gate's readings: screening runs, then full runs (their
+    /// `run` prefixed with the model)
+    std::vector<RunQuality> quality;
     double seconds_screening = 0.0, seconds_full = 0.0, seconds_total = 0.0;
     unsigned int runs_screening = 0, runs_full = 0;
     unsigned int n_soil_screening = 0, n_soil_full = 0;

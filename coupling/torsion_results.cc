@@ -1,6 +1,7 @@
 #include "coupling/torsion_results.h"
 
 #include "coupling/profile_lockin.h"
+#include "coupling/response_quality.h"
 #include "coupling/report_format.h"
 
 #include "coupling/hysteresis_loops.h"
@@ -95,6 +96,10 @@ namespace torshear::coupling
                                                seg.period, cycles);
         // the soil's torque balance: T_base = -T_top when quasi-static
         r.base_to_top_torque = top != 0.0 ? -base / top : NAN;
+        // at least 7 harmonics: the odd ones of a strongly nonlinear loop
+        // are its steady shape, not unsteadiness
+        r.torque_unsteadiness = unsteadiness(ls.time, ls.tau, t0, seg.period,
+                                             cycles, std::max(harmonics, 7u));
         r.gamma_percent = r.modulus = r.damping_percent = NAN;
         r.modulus_first = r.damping_first_percent = NAN;
         if (ls.time.size() > 8 && ls.time.back() >= t1 - 2 * seg.period / 100)

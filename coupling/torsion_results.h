@@ -19,6 +19,9 @@ namespace torshear::coupling
     double modulus_first = 0.0, damping_first_percent = 0.0; ///< cycle 1
     std::vector<double> cycle_modulus, cycle_damping_percent; ///< each cycle
     double base_to_top_torque = 0.0; ///< in-phase torque amplitude ratio [-]
+    /// RMS of the torque off a steady periodic loop over the analysed
+    /// cycles, over the fundamental's amplitude (response_quality.h) [-]
+    double torque_unsteadiness = 0.0;
     double period = 0.0, transit_time = 0.0, inertial_number = 0.0;
     unsigned int n_cycles = 0;
   };

@@ -6,5 +6,6 @@ torshear_add_gtest(coupling_unit_tests unit
   measurement_chain_test.cc
   gap_attribution_test.cc
   gap_identifiability_test.cc
+  response_quality_test.cc
 )
 target_link_libraries(coupling_unit_tests torshear_coupling)

@@ -118,3 +118,28 @@ TEST(GapTwins, PlantedEffectsAreFoundAndRecoveredOnHeldOutStrains)
   EXPECT_EQ(m.counts[2][2], 1u);
   EXPECT_EQ(m.counts[3][3], 1u);
 }
+
+TEST(GapAttribution, DroppedPointIsBracketedByItsNeighbours)
+{
+  // the quality gate dropped the stiffness 0.75 run's smallest amplitude:
+  // the emulator there interpolates between 0.625 and 0.875 (ln G linear in
+  // the value), elsewhere it still uses the 0.75 run itself
+  auto l = library();
+  auto &r = l.effects[0];
+  ASSERT_NEAR(r.values[2], 0.75, 1e-12);
+  r.curves[2].modulus[0] = NAN;
+  r.curves[2].damping_percent[0] = NAN;
+  const auto e = coupling::emulate(l, {{"stiffness", 0.75}});
+  const double g_lo = 100e6 * 0.625 / (1.0 + 1e-4 / 0.02),
+               g_hi = 100e6 * 0.875 / (1.0 + 1e-4 / 0.02);
+  EXPECT_NEAR(e.modulus[0], std::sqrt(g_lo * g_hi), 1e-6 * g_lo);
+  EXPECT_TRUE(std::isfinite(e.damping_percent[0]));
+  EXPECT_NEAR(e.modulus[1], 100e6 * 0.75 / (1.0 + 4e-4 / 0.02), 1e-3);
+  // at a computed value the dropped point does not come back
+  const auto lo = coupling::emulate(l, {{"stiffness", 0.625}});
+  EXPECT_NEAR(lo.modulus[0], g_lo, 1e-6 * g_lo);
+  // every value dropped at an amplitude: that amplitude is NaN, not zero
+  for (auto &c : r.curves)
+    c.modulus[0] = NAN;
+  EXPECT_TRUE(std::isnan(coupling::emulate(l, {{"stiffness", 0.7}}).modulus[0]));
+}
