@@ -7,6 +7,7 @@
 #include "coupling/gap_run.h"
 #include "dem/errors.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -33,7 +34,10 @@ namespace torshear::apps
 
   int gap_command(const std::vector<std::string> &args)
   {
-    if (args.size() != 1)
+    // torshear gap CASE.prm --one-run MODEL EFFECT VALUE: one DEM run of
+    // the diagnosis into its cache (what 'parallel runs' starts as children)
+    const bool one_run = args.size() == 5 && args[1] == "--one-run";
+    if (args.size() != 1 && !one_run)
       throw InputError("usage: torshear gap CASE.prm");
     dealii::ParameterHandler prm;
     coupling::GapParameters::declare(prm);
@@ -47,8 +51,35 @@ namespace torshear::apps
     std::map<std::string, coupling::TorsionCase> others;
     for (const auto &[test, file] : p.heldout_cases)
       others[test] = load_case(p.input_directory, file);
+    if (one_run)
+      {
+        double value = 0.0;
+        try
+          {
+            value = std::stod(args[4]);
+          }
+        catch (const std::exception &)
+          {
+            throw InputError("--one-run: value '" + args[4] +
+                             "' is not a number.");
+          }
+        coupling::run_one_gap_run(p, screening, full, args[2], args[3], value,
+                                  std::cout);
+        return 0;
+      }
+    const std::string self =
+      std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string prm_file = args[0];
+    const coupling::GapChildCommand child =
+      [self, prm_file](const std::string &model, const std::string &effect,
+                       const double value) {
+        char v[32];
+        std::snprintf(v, sizeof v, "%.17g", value);
+        return std::vector<std::string>{self, "gap", prm_file, "--one-run",
+                                        model, effect, v};
+      };
     const auto results =
-      coupling::run_gap_diagnosis(p, screening, full, others, std::cout);
+      coupling::run_gap_diagnosis(p, screening, full, others, std::cout, child);
     std::cout << "report: "
               << coupling::write_gap_report(results, TORSHEAR_SCRIPT_DIR)
               << std::endl;

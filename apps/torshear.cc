@@ -5,6 +5,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cstdlib>
 #include <iostream>
 
 namespace
@@ -38,6 +39,11 @@ namespace
 
 int main(int argc, char **argv)
 {
+  // every file is written under a temporary name and renamed when complete,
+  // and reading opens files read-write (deal.II's HDF5::File): HDF5's file
+  // lock would make two processes reading one specimen (runs side by side)
+  // refuse each other. Unless the user decided otherwise, it is off.
+  setenv("HDF5_USE_FILE_LOCKING", "FALSE", 0);
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   if (argc < 2)
     {

@@ -21,6 +21,7 @@ add_library(torshear_coupling
   gap_twins.cc
   gap_identifiability.cc
   response_quality.cc
+  process_pool.cc
   gap_parameters.cc
   gap_model_runner.cc
   gap_run.cc

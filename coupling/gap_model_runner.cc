@@ -76,12 +76,23 @@ namespace torshear::coupling
     return run_case(key, c);
   }
 
-  bool GapModelRunner::has_run(const EffectSettings &settings) const
+  std::string GapModelRunner::directory(const EffectSettings &settings) const
   {
     const std::string key = dem_key(settings, catalogue_);
-    const std::string dir =
-      key == "baseline" ? case_.base.output_directory : runs_directory_ + "/" + key;
-    return fs::exists(dir + "/twist.h5");
+    return key == "baseline" ? case_.base.output_directory :
+                               runs_directory_ + "/" + key;
+  }
+
+  std::string GapModelRunner::seed_directory(const unsigned int seed) const
+  {
+    return seed == case_.base.insertion.seed ?
+             case_.base.output_directory :
+             runs_directory_ + "/seed_" + std::to_string(seed);
+  }
+
+  bool GapModelRunner::has_run(const EffectSettings &settings) const
+  {
+    return fs::exists(directory(settings) + "/twist.h5");
   }
 
   std::vector<bool>
@@ -181,7 +192,7 @@ namespace torshear::coupling
     TorsionCase c = case_;
     c.base.insertion.seed = seed;
     c.test.specimen_from.clear(); // its own packing
-    c.base.output_directory = runs_directory_ + "/seed_" + std::to_string(seed);
+    c.base.output_directory = seed_directory(seed);
     const Run &r = run_case("seed " + std::to_string(seed), c);
     const auto results =
       analyse_twist_series(r.series, r.twist.segments, c.test.cycles,

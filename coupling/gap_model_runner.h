@@ -79,6 +79,12 @@ namespace torshear::coupling
     const std::vector<RunQuality> &quality() const { return quality_; }
     /** @brief Whether the DEM part of `settings` has been run. */
     bool has_run(const EffectSettings &settings) const;
+    /** @brief Where the DEM part of `settings` is run. */
+    std::string directory(const EffectSettings &settings) const;
+    /** @brief Where the packing of insertion seed `seed` is run. */
+    std::string seed_directory(unsigned int seed) const;
+    /** @brief The case's own insertion seed (its baseline's packing). */
+    unsigned int case_seed() const { return case_.base.insertion.seed; }
 
   private:
     struct Run

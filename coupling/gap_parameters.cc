@@ -142,6 +142,17 @@ namespace torshear::coupling
                       "brackets the value with its neighbours) and listed "
                       "in the report [-]. Range [0, inf); a large value "
                       "turns the gate off.");
+    prm.declare_entry("parallel runs", "2", Integer(1, 64),
+                      "How many DEM runs of the diagnosis are made at the "
+                      "same time, each as its own process with one thread "
+                      "(the full baseline if missing, the screening "
+                      "responses, the twins' truths and other packings; the "
+                      "confirmation on the full specimen runs alone with "
+                      "the case's threads). The 640-bead screening model "
+                      "gains little from a second thread (measured 118 s "
+                      "against 132 s for one run): two runs side by side "
+                      "use both cores. 1: every run one after the other "
+                      "[-]. Range [1, 64].");
     prm.declare_entry("output directory", "output/g1_gap", Anything(),
                       "Where the report, tables and runs are written [-].");
     for (const auto &n : effect_names())
@@ -204,6 +215,7 @@ namespace torshear::coupling
     confirm_top = prm.get_integer("confirm on full specimen");
     effect_settle_time = prm.get_double("effect settle time");
     unsteadiness_limit = prm.get_double("response unsteadiness limit");
+    parallel_runs = prm.get_integer("parallel runs");
     band_edges.clear();
     for (const auto &s : list(prm.get("strain band edges")))
       band_edges.push_back(std::stod(s));

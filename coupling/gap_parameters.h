@@ -44,6 +44,7 @@ namespace torshear::coupling
     unsigned int confirm_top = 1;
     double effect_settle_time = 0.02; ///< at rest before a DEM-effect twist [s]
     double unsteadiness_limit = 0.5; ///< quality gate of effect runs [-]
+    unsigned int parallel_runs = 2;  ///< DEM runs side by side (processes)
     std::vector<double> band_edges{1.0e-3, 1.0e-2}; ///< [%]
     std::string output_directory = "output/g1_gap";
     std::string input_directory = ".";

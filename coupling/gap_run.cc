@@ -1,6 +1,7 @@
 #include "coupling/gap_run.h"
 
 #include "coupling/lab_data.h"
+#include "coupling/process_pool.h"
 #include "dem/errors.h"
 #include "dem/specimen_builder.h"
 
@@ -67,13 +68,113 @@ namespace torshear::coupling
               v.end());
       return v;
     }
+    // every DEM run the diagnosis will need before its first fit (the full
+    // baseline if missing, the screening responses, the twins' truths, the
+    // other packings) made at the same time by child processes of one
+    // thread each into the runs' cache; the sequential code below then
+    // finds them done (a failed child's run is retried there, in-process)
+    void prefetch_runs(const GapParameters &gp,
+                       const std::vector<EffectSpec> &catalogue,
+                       const GapModelRunner &scr, const GapModelRunner &ful,
+                       const GapChildCommand &child, std::ostream &log)
+    {
+      struct Request
+      {
+        std::string model, effect;
+        double value;
+        std::string directory;
+        double weight; // relative cost: the longest first
+      };
+      std::vector<Request> req;
+      if (!ful.has_run({}))
+        req.push_back({"full", "none", 0.0, ful.directory({}), 1e9});
+      const auto add = [&](const EffectSpec &e, const double v) {
+        const EffectSettings s{{e.name, v}};
+        if (e.level != EffectLevel::dem || scr.has_run(s))
+          return;
+        for (const auto &r : req)
+          if (r.directory == scr.directory(s))
+            return;
+        // scheduling only: a larger period factor simulates longer
+        const double w = e.name == "loading rate" ? v / e.baseline : 1.0;
+        req.push_back({"screening", e.name, v, scr.directory(s), w});
+      };
+      for (const auto &e : catalogue)
+        for (const double v : effect_values(e))
+          if (v != e.baseline)
+            add(e, v);
+      if (gp.twins)
+        for (const auto &e : catalogue)
+          add(e, e.low + gp.twin_planted_fraction * (e.high - e.low));
+      for (std::size_t k = 1; k < gp.screening_seeds.size(); ++k)
+        {
+          const unsigned int seed = gp.screening_seeds[k];
+          const std::string dir = scr.seed_directory(seed);
+          if (seed != scr.case_seed() && !fs::exists(dir + "/twist.h5"))
+            req.push_back({"screening", "seed", double(seed), dir, 3.0});
+        }
+      if (req.empty())
+        return;
+      std::stable_sort(req.begin(), req.end(),
+                       [](const Request &a, const Request &b) {
+                         return a.weight > b.weight;
+                       });
+      std::vector<ChildJob> jobs;
+      for (const auto &r : req)
+        {
+          fs::create_directories(r.directory);
+          std::ostringstream label;
+          label << r.model << " " << r.effect;
+          if (r.effect != "none")
+            label << " = " << r.value;
+          jobs.push_back({label.str(), child(r.model, r.effect, r.value),
+                          r.directory + "/process.log"});
+        }
+      log << "[gap] " << jobs.size() << " DEM runs in " << gp.parallel_runs
+          << " processes of one thread each ('parallel runs')" << std::endl;
+      const auto status =
+        run_process_pool(jobs, gp.parallel_runs, {{"OMP_NUM_THREADS", "1"}}, log);
+      for (std::size_t k = 0; k < status.size(); ++k)
+        if (status[k] != 0)
+          log << "[gap] " << jobs[k].label << " failed in its process; it is "
+              << "retried here (its log: " << jobs[k].log_file << ")"
+              << std::endl;
+    }
   } // namespace
+
+  void run_one_gap_run(const GapParameters &gp, const TorsionCase &screening,
+                       const TorsionCase &full, const std::string &model,
+                       const std::string &effect, const double value,
+                       std::ostream &log)
+  {
+    if (model != "screening" && model != "full")
+      throw InputError("--one-run: model '" + model +
+                       "' must be 'screening' or 'full'.");
+    TorsionCase c = model == "screening" ? screening : full;
+    c.base.n_threads = 1;
+    GapModelRunner r(c, gp.output_directory + "/" + model + "_runs", model, log,
+                     gp.effect_settle_time, gp.unsteadiness_limit);
+    if (effect == "none")
+      r.curve({});
+    else if (effect == "seed")
+      {
+        if (!(value >= 1.0 && value == std::floor(value)))
+          throw InputError("--one-run: seed " + std::to_string(value) +
+                           " must be a positive integer.");
+        r.seed_curve(static_cast<unsigned int>(value));
+      }
+    else
+      {
+        find_effect(r.catalogue(), effect); // InputError if unknown
+        r.curve({{effect, value}});
+      }
+  }
 
   GapResults run_gap_diagnosis(const GapParameters &gp,
                                const TorsionCase &screening,
                                const TorsionCase &full,
                                const std::map<std::string, TorsionCase> &heldout_cases,
-                               std::ostream &log)
+                               std::ostream &log, const GapChildCommand &child)
   {
     const auto t_start = std::chrono::steady_clock::now();
     GapResults R;
@@ -131,6 +232,8 @@ namespace torshear::coupling
     log << "[gap] baselines: screening " << screening.file << ", full "
         << full.file << std::endl;
     R.screening_baseline = scr.curve({});
+    if (gp.parallel_runs > 1 && child)
+      prefetch_runs(gp, R.catalogue, scr, ful, child, log);
     R.full_baseline = ful.curve({});
     R.n_soil_screening = scr.baseline_twist().n_soil;
     R.n_soil_full = ful.baseline_twist().n_soil;

@@ -6,6 +6,7 @@
 #include "coupling/gap_parameters.h"
 #include "coupling/gap_twins.h"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -67,11 +68,31 @@ namespace torshear::coupling
    * full specimen, twin experiments on the screening model. Every DEM run
    * is cached in the output directory: a killed diagnosis resumes.
    */
+  /**
+   * @brief The command line of a child process that makes one DEM run of
+   * the diagnosis into its cache and exits (run_one_gap_run): model
+   * "screening" or "full", effect name ("none": the baseline, "seed": the
+   * packing of insertion seed `value`), value. Empty: no child processes.
+   */
+  using GapChildCommand = std::function<std::vector<std::string>(
+    const std::string &model, const std::string &effect, double value)>;
+
   GapResults run_gap_diagnosis(const GapParameters &gp,
                                const TorsionCase &screening,
                                const TorsionCase &full,
                                const std::map<std::string, TorsionCase> &heldout_cases,
-                               std::ostream &log);
+                               std::ostream &log,
+                               const GapChildCommand &child = {});
+
+  /**
+   * @brief One DEM run of the diagnosis, into the same cache directory
+   * run_gap_diagnosis uses (the child side of `parallel runs`), with one
+   * thread. InputError for an unknown model or effect.
+   */
+  void run_one_gap_run(const GapParameters &gp, const TorsionCase &screening,
+                       const TorsionCase &full, const std::string &model,
+                       const std::string &effect, double value,
+                       std::ostream &log);
 } // namespace torshear::coupling
 
 #endif

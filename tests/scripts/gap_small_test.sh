@@ -35,9 +35,16 @@ PRM
 } > gap_small.prm
 "$exe" gap gap_small.prm > gap_small.log 2>&1 || { tail -30 gap_small.log; exit 1; }
 d=gap_small_out
-for f in report.md twins.csv confusion.csv identifiability.csv ranking.csv responses.csv noise_floor.csv gap_curves.png confusion.png; do
+for f in report.md twins.csv confusion.csv identifiability.csv ranking.csv responses.csv noise_floor.csv quality.csv gap_curves.png confusion.png; do
   test -s $d/$f || { echo "missing $d/$f"; exit 1; }
 done
+# the two DEM runs (mu_r = 0.1 and the twin's 0.08) side by side, each in
+# its own process, and both read by the quality gate (three amplitudes)
+grep "DEM runs in\|\[pool\]" gap_small.log
+grep -q "2 DEM runs in 2 processes" gap_small.log || { echo "runs not side by side"; exit 1; }
+test "$(grep -c '\[pool\].*: done in' gap_small.log)" -eq 2 || { echo "a side-by-side run failed"; exit 1; }
+grep -q "## Quality gate on the runs" $d/report.md || { echo "no quality gate table"; exit 1; }
+test "$(grep -c '^screening rolling_resistance=' $d/quality.csv)" -eq 6 || { echo "quality.csv lacks the runs"; exit 1; }
 cat $d/twins.csv
 # five noise draws per twin: the planted effect first in a majority, the
 # null twin clean in every draw

@@ -7,5 +7,6 @@ torshear_add_gtest(coupling_unit_tests unit
   gap_attribution_test.cc
   gap_identifiability_test.cc
   response_quality_test.cc
+  process_pool_test.cc
 )
 target_link_libraries(coupling_unit_tests torshear_coupling)
