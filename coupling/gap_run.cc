@@ -68,11 +68,13 @@ namespace torshear::coupling
               v.end());
       return v;
     }
-    // every DEM run the diagnosis will need before its first fit (the full
-    // baseline if missing, the screening responses, the twins' truths, the
+    // every DEM run the diagnosis will need before its first fit (the
+    // baselines if missing, the screening responses, the twins' truths, the
     // other packings) made at the same time by child processes of one
     // thread each into the runs' cache; the sequential code below then
-    // finds them done (a failed child's run is retried there, in-process)
+    // finds them done (a failed child's run is retried there, in-process).
+    // The screening responses start from the screening baseline's specimen:
+    // they wait for it, the full baseline and other packings do not.
     void prefetch_runs(const GapParameters &gp,
                        const std::vector<EffectSpec> &catalogue,
                        const GapModelRunner &scr, const GapModelRunner &ful,
@@ -88,6 +90,8 @@ namespace torshear::coupling
       std::vector<Request> req;
       if (!ful.has_run({}))
         req.push_back({"full", "none", 0.0, ful.directory({}), 1e9});
+      if (!scr.has_run({}))
+        req.push_back({"screening", "none", 0.0, scr.directory({}), 1e8});
       const auto add = [&](const EffectSpec &e, const double v) {
         const EffectSettings s{{e.name, v}};
         if (e.level != EffectLevel::dem || scr.has_run(s))
@@ -120,6 +124,7 @@ namespace torshear::coupling
                          return a.weight > b.weight;
                        });
       std::vector<ChildJob> jobs;
+      int screening_baseline = -1;
       for (const auto &r : req)
         {
           fs::create_directories(r.directory);
@@ -127,8 +132,13 @@ namespace torshear::coupling
           label << r.model << " " << r.effect;
           if (r.effect != "none")
             label << " = " << r.value;
+          const bool needs_baseline = r.model == "screening" &&
+                                      r.effect != "none" && r.effect != "seed";
           jobs.push_back({label.str(), child(r.model, r.effect, r.value),
-                          r.directory + "/process.log"});
+                          r.directory + "/process.log",
+                          needs_baseline ? screening_baseline : -1});
+          if (r.model == "screening" && r.effect == "none")
+            screening_baseline = static_cast<int>(jobs.size()) - 1;
         }
       log << "[gap] " << jobs.size() << " DEM runs in " << gp.parallel_runs
           << " processes of one thread each ('parallel runs')" << std::endl;
@@ -231,9 +241,9 @@ namespace torshear::coupling
     // 1. baselines, packings, noise
     log << "[gap] baselines: screening " << screening.file << ", full "
         << full.file << std::endl;
-    R.screening_baseline = scr.curve({});
     if (gp.parallel_runs > 1 && child)
       prefetch_runs(gp, R.catalogue, scr, ful, child, log);
+    R.screening_baseline = scr.curve({});
     R.full_baseline = ful.curve({});
     R.n_soil_screening = scr.baseline_twist().n_soil;
     R.n_soil_full = ful.baseline_twist().n_soil;

@@ -73,26 +73,65 @@ namespace torshear::coupling
     std::vector<int> status(jobs.size(), -1);
     std::map<pid_t, std::pair<std::size_t, clock::time_point>> running;
     const auto t0 = clock::now();
-    std::size_t next = 0, done = 0;
+    std::vector<bool> started(jobs.size(), false), finished(jobs.size(), false);
+    std::size_t done = 0;
     const unsigned int width = parallel == 0 ? 1 : parallel;
+    // a job can start when its `after` finished well; it never can if that
+    // failed (it is then counted as not started)
+    const auto ready = [&](const std::size_t k) {
+      const int a = jobs[k].after;
+      return a < 0 || (finished[a] && status[a] == 0);
+    };
+    const auto blocked = [&](const std::size_t k) {
+      const int a = jobs[k].after;
+      return a >= 0 && static_cast<std::size_t>(a) < jobs.size() &&
+             finished[a] && status[a] != 0;
+    };
     while (done < jobs.size())
       {
-        while (next < jobs.size() && running.size() < width)
+        for (std::size_t k = 0; k < jobs.size() && running.size() < width; ++k)
           {
-            const pid_t pid = spawn(jobs[next], env);
+            if (started[k])
+              continue;
+            if (blocked(k) || (jobs[k].after >= 0 &&
+                               static_cast<std::size_t>(jobs[k].after) >= jobs.size()))
+              {
+                started[k] = finished[k] = true;
+                ++done;
+                log << "[pool] " << jobs[k].label
+                    << ": not started (the run it needs failed)" << std::endl;
+                continue;
+              }
+            if (!ready(k))
+              continue;
+            started[k] = true;
+            const pid_t pid = spawn(jobs[k], env);
             if (pid < 0)
               {
-                log << "[pool] " << jobs[next].label
+                log << "[pool] " << jobs[k].label
                     << ": could not be started (" << std::strerror(errno)
                     << ")" << std::endl;
+                finished[k] = true;
                 ++done;
               }
             else
-              running[pid] = {next, clock::now()};
-            ++next;
+              running[pid] = {k, clock::now()};
           }
         if (running.empty())
-          continue;
+          {
+            // nothing runs and nothing could start: what is left waits for
+            // a job that never comes (an `after` of its own or a later one)
+            for (std::size_t k = 0; k < jobs.size(); ++k)
+              if (!started[k])
+                {
+                  started[k] = finished[k] = true;
+                  ++done;
+                  log << "[pool] " << jobs[k].label
+                      << ": not started (waits for a job that cannot run "
+                         "before it)" << std::endl;
+                }
+            break;
+          }
         int ws = 0;
         const pid_t pid = waitpid(-1, &ws, 0);
         const auto it = running.find(pid);
@@ -107,6 +146,7 @@ namespace torshear::coupling
           std::chrono::duration<double>(clock::now() - it->second.second).count();
         running.erase(it);
         status[k] = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
+        finished[k] = true;
         ++done;
         const double elapsed =
           std::chrono::duration<double>(clock::now() - t0).count();

@@ -50,3 +50,30 @@ TEST(ProcessPool, StatusEnvironmentAndLogs)
   EXPECT_NE(log.str().find("FAILED (exit 3"), std::string::npos) << log.str();
   std::filesystem::remove_all(dir);
 }
+
+TEST(ProcessPool, JobsWaitForTheRunTheyNeed)
+{
+  // b needs a (a screening run needs its baseline's specimen): it starts
+  // only after a has written its file, although two slots are free; d needs
+  // the failing c and is not started; e waits for itself and is not started
+  const auto dir = std::filesystem::temp_directory_path() / "torshear_pool_after";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string flag = (dir / "a_done").string();
+  std::vector<ChildJob> jobs{
+    {"a", {"/bin/sh", "-c", "sleep 0.3; touch " + flag}, (dir / "a.log").string()},
+    {"b", {"/bin/sh", "-c", "test -e " + flag}, (dir / "b.log").string(), 0},
+    {"c", {"/bin/sh", "-c", "exit 1"}, (dir / "c.log").string()},
+    {"d", {"/bin/sh", "-c", "exit 0"}, (dir / "d.log").string(), 2},
+    {"e", {"/bin/sh", "-c", "exit 0"}, (dir / "e.log").string(), 4}};
+  std::ostringstream log;
+  const auto status = run_process_pool(jobs, 2, {}, log);
+  EXPECT_EQ(status[0], 0);
+  EXPECT_EQ(status[1], 0) << "b started before a finished";
+  EXPECT_EQ(status[2], 1);
+  EXPECT_EQ(status[3], -1);
+  EXPECT_EQ(status[4], -1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "d.log"));
+  EXPECT_NE(log.str().find("d: not started"), std::string::npos) << log.str();
+  std::filesystem::remove_all(dir);
+}
