@@ -144,15 +144,15 @@ namespace torshear::coupling
                       "turns the gate off.");
     prm.declare_entry("parallel runs", "2", Integer(1, 64),
                       "How many DEM runs of the diagnosis are made at the "
-                      "same time, each as its own process with one thread "
-                      "(the full baseline if missing, the screening "
+                      "same time, each as its own process with the case's "
+                      "threads (the baselines if missing, the screening "
                       "responses, the twins' truths and other packings; the "
-                      "confirmation on the full specimen runs alone with "
-                      "the case's threads). The 640-bead screening model "
-                      "gains little from a second thread (measured 118 s "
-                      "against 132 s for one run): two runs side by side "
-                      "use both cores. 1: every run one after the other "
-                      "[-]. Range [1, 64].");
+                      "confirmation on the full specimen runs alone). A "
+                      "run's numbers are those of the same run made alone. "
+                      "The 640-bead screening model gains little from a "
+                      "second thread: two runs side by side took 131 and "
+                      "146 s together against 118 s each alone (measured). "
+                      "1: every run one after the other [-]. Range [1, 64].");
     prm.declare_entry("output directory", "output/g1_gap", Anything(),
                       "Where the report, tables and runs are written [-].");
     for (const auto &n : effect_names())

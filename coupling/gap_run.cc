@@ -70,8 +70,8 @@ namespace torshear::coupling
     }
     // every DEM run the diagnosis will need before its first fit (the
     // baselines if missing, the screening responses, the twins' truths, the
-    // other packings) made at the same time by child processes of one
-    // thread each into the runs' cache; the sequential code below then
+    // other packings) made at the same time by child processes, each with
+    // the case's threads (the same numbers as a run alone), into the cache; the sequential code below then
     // finds them done (a failed child's run is retried there, in-process).
     // The screening responses start from the screening baseline's specimen:
     // they wait for it, the full baseline and other packings do not.
@@ -140,10 +140,9 @@ namespace torshear::coupling
           if (r.model == "screening" && r.effect == "none")
             screening_baseline = static_cast<int>(jobs.size()) - 1;
         }
-      log << "[gap] " << jobs.size() << " DEM runs in " << gp.parallel_runs
-          << " processes of one thread each ('parallel runs')" << std::endl;
-      const auto status =
-        run_process_pool(jobs, gp.parallel_runs, {{"OMP_NUM_THREADS", "1"}}, log);
+      log << "[gap] " << jobs.size() << " DEM runs, " << gp.parallel_runs
+          << " side by side ('parallel runs')" << std::endl;
+      const auto status = run_process_pool(jobs, gp.parallel_runs, {}, log);
       for (std::size_t k = 0; k < status.size(); ++k)
         if (status[k] != 0)
           log << "[gap] " << jobs[k].label << " failed in its process; it is "
@@ -160,8 +159,9 @@ namespace torshear::coupling
     if (model != "screening" && model != "full")
       throw InputError("--one-run: model '" + model +
                        "' must be 'screening' or 'full'.");
-    TorsionCase c = model == "screening" ? screening : full;
-    c.base.n_threads = 1;
+    // the case's own threads: a run's numbers depend on its thread count
+    // (ForceAccumulator), not on what runs beside it
+    const TorsionCase &c = model == "screening" ? screening : full;
     GapModelRunner r(c, gp.output_directory + "/" + model + "_runs", model, log,
                      gp.effect_settle_time, gp.unsteadiness_limit);
     if (effect == "none")

@@ -40,8 +40,8 @@ for f in report.md twins.csv confusion.csv identifiability.csv ranking.csv respo
 done
 # the two DEM runs (mu_r = 0.1 and the twin's 0.08) side by side, each in
 # its own process, and both read by the quality gate (three amplitudes)
-grep "DEM runs in\|\[pool\]" gap_small.log
-grep -q "2 DEM runs in 2 processes" gap_small.log || { echo "runs not side by side"; exit 1; }
+grep "DEM runs,\|\[pool\]" gap_small.log
+grep -q "2 DEM runs, 2 side by side" gap_small.log || { echo "runs not side by side"; exit 1; }
 test "$(grep -c '\[pool\].*: done in' gap_small.log)" -eq 2 || { echo "a side-by-side run failed"; exit 1; }
 grep -q "## Quality gate on the runs" $d/report.md || { echo "no quality gate table"; exit 1; }
 test "$(grep -c '^screening rolling_resistance=' $d/quality.csv)" -eq 6 || { echo "quality.csv lacks the runs"; exit 1; }
