@@ -144,15 +144,18 @@ namespace torshear::coupling
                       "turns the gate off.");
     prm.declare_entry("parallel runs", "2", Integer(1, 64),
                       "How many DEM runs of the diagnosis are made at the "
-                      "same time, each as its own process with the case's "
-                      "threads (the baselines if missing, the screening "
+                      "same time, each as its own process with one thread "
+                      "(the full baseline if missing, the screening "
                       "responses, the twins' truths and other packings; the "
-                      "confirmation on the full specimen runs alone). A "
-                      "run's numbers are those of the same run made alone. "
-                      "The 640-bead screening model gains little from a "
-                      "second thread: two runs side by side took 131 and "
-                      "146 s together against 118 s each alone (measured). "
-                      "1: every run one after the other [-]. Range [1, 64].");
+                      "screening baseline before them and the confirmation "
+                      "on the full specimen after them run alone with the "
+                      "case's threads). A run's numbers depend on its thread "
+                      "count at round-off (measured on the screening "
+                      "responses: 0.2 % in G, 0.03 points in D), and a full "
+                      "baseline built with one thread is another packing "
+                      "realisation than the two-thread main job's. 1: every "
+                      "run one after the other with the case's threads [-]. "
+                      "Range [1, 64].");
     prm.declare_entry("output directory", "output/g1_gap", Anything(),
                       "Where the report, tables and runs are written [-].");
     for (const auto &n : effect_names())

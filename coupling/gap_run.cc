@@ -70,11 +70,11 @@ namespace torshear::coupling
     }
     // every DEM run the diagnosis will need before its first fit (the
     // baselines if missing, the screening responses, the twins' truths, the
-    // other packings) made at the same time by child processes, each with
-    // the case's threads (the same numbers as a run alone), into the cache; the sequential code below then
+    // other packings) made at the same time by child processes of one
+    // thread each, into the cache; the sequential code below then
     // finds them done (a failed child's run is retried there, in-process).
-    // The screening responses start from the screening baseline's specimen:
-    // they wait for it, the full baseline and other packings do not.
+    // Called once the screening baseline (whose confined specimen the
+    // responses twist) exists.
     void prefetch_runs(const GapParameters &gp,
                        const std::vector<EffectSpec> &catalogue,
                        const GapModelRunner &scr, const GapModelRunner &ful,
@@ -90,8 +90,6 @@ namespace torshear::coupling
       std::vector<Request> req;
       if (!ful.has_run({}))
         req.push_back({"full", "none", 0.0, ful.directory({}), 1e9});
-      if (!scr.has_run({}))
-        req.push_back({"screening", "none", 0.0, scr.directory({}), 1e8});
       const auto add = [&](const EffectSpec &e, const double v) {
         const EffectSettings s{{e.name, v}};
         if (e.level != EffectLevel::dem || scr.has_run(s))
@@ -124,7 +122,6 @@ namespace torshear::coupling
                          return a.weight > b.weight;
                        });
       std::vector<ChildJob> jobs;
-      int screening_baseline = -1;
       for (const auto &r : req)
         {
           fs::create_directories(r.directory);
@@ -132,16 +129,11 @@ namespace torshear::coupling
           label << r.model << " " << r.effect;
           if (r.effect != "none")
             label << " = " << r.value;
-          const bool needs_baseline = r.model == "screening" &&
-                                      r.effect != "none" && r.effect != "seed";
           jobs.push_back({label.str(), child(r.model, r.effect, r.value),
-                          r.directory + "/process.log",
-                          needs_baseline ? screening_baseline : -1});
-          if (r.model == "screening" && r.effect == "none")
-            screening_baseline = static_cast<int>(jobs.size()) - 1;
+                          r.directory + "/process.log"});
         }
       log << "[gap] " << jobs.size() << " DEM runs, " << gp.parallel_runs
-          << " side by side ('parallel runs')" << std::endl;
+          << " side by side of one thread each ('parallel runs')" << std::endl;
       const auto status = run_process_pool(jobs, gp.parallel_runs, {}, log);
       for (std::size_t k = 0; k < status.size(); ++k)
         if (status[k] != 0)
@@ -159,9 +151,12 @@ namespace torshear::coupling
     if (model != "screening" && model != "full")
       throw InputError("--one-run: model '" + model +
                        "' must be 'screening' or 'full'.");
-    // the case's own threads: a run's numbers depend on its thread count
-    // (ForceAccumulator), not on what runs beside it
-    const TorsionCase &c = model == "screening" ? screening : full;
+    // one thread: side by side, two-thread runs would share two cores and
+    // spin in each other's barriers (measured 3x slower each). A run's
+    // numbers depend on its thread count (ForceAccumulator): a child's run
+    // is the run of `threads = 1`, not the case's two-thread run.
+    TorsionCase c = model == "screening" ? screening : full;
+    c.base.n_threads = 1;
     GapModelRunner r(c, gp.output_directory + "/" + model + "_runs", model, log,
                      gp.effect_settle_time, gp.unsteadiness_limit);
     if (effect == "none")
@@ -241,9 +236,9 @@ namespace torshear::coupling
     // 1. baselines, packings, noise
     log << "[gap] baselines: screening " << screening.file << ", full "
         << full.file << std::endl;
+    R.screening_baseline = scr.curve({});
     if (gp.parallel_runs > 1 && child)
       prefetch_runs(gp, R.catalogue, scr, ful, child, log);
-    R.screening_baseline = scr.curve({});
     R.full_baseline = ful.curve({});
     R.n_soil_screening = scr.baseline_twist().n_soil;
     R.n_soil_full = ful.baseline_twist().n_soil;

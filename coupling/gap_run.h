@@ -86,8 +86,8 @@ namespace torshear::coupling
 
   /**
    * @brief One DEM run of the diagnosis, into the same cache directory
-   * run_gap_diagnosis uses (the child side of `parallel runs`), with the
-   * case's threads. InputError for an unknown model or effect.
+   * run_gap_diagnosis uses (the child side of `parallel runs`), with one
+   * thread. InputError for an unknown model or effect.
    */
   void run_one_gap_run(const GapParameters &gp, const TorsionCase &screening,
                        const TorsionCase &full, const std::string &model,

@@ -41,7 +41,7 @@ done
 # the two DEM runs (mu_r = 0.1 and the twin's 0.08) side by side, each in
 # its own process, and both read by the quality gate (three amplitudes)
 grep "DEM runs,\|\[pool\]" gap_small.log
-grep -q "2 DEM runs, 2 side by side" gap_small.log || { echo "runs not side by side"; exit 1; }
+grep -q "2 DEM runs, 2 side by side of one thread each" gap_small.log || { echo "runs not side by side"; exit 1; }
 test "$(grep -c '\[pool\].*: done in' gap_small.log)" -eq 2 || { echo "a side-by-side run failed"; exit 1; }
 grep -q "## Quality gate on the runs" $d/report.md || { echo "no quality gate table"; exit 1; }
 test "$(grep -c '^screening rolling_resistance=' $d/quality.csv)" -eq 6 || { echo "quality.csv lacks the runs"; exit 1; }
