@@ -145,16 +145,14 @@ namespace torshear::coupling
     prm.declare_entry("parallel runs", "2", Integer(1, 64),
                       "How many DEM runs of the diagnosis are made at the "
                       "same time, each as its own process with one thread "
-                      "(the full baseline if missing, the screening "
-                      "responses, the twins' truths and other packings; the "
-                      "screening baseline before them and the confirmation "
-                      "on the full specimen after them run alone with the "
-                      "case's threads). A run's numbers depend on its thread "
-                      "count at round-off (measured on the screening "
-                      "responses: 0.2 % in G, 0.03 points in D), and a full "
-                      "baseline built with one thread is another packing "
-                      "realisation than the two-thread main job's. 1: every "
-                      "run one after the other with the case's threads [-]. "
+                      "(the baselines if missing, the screening responses, "
+                      "the twins' truths and other packings; the "
+                      "confirmation on the full specimen after them runs "
+                      "alone with the case's threads). A run's numbers do "
+                      "not depend on its thread count ('dem/simulation/force "
+                      "partitions'), so this changes the time taken, not "
+                      "the answer. 1: every run one after the other with "
+                      "the case's threads [-]. "
                       "Range [1, 64].");
     prm.declare_entry("output directory", "output/g1_gap", Anything(),
                       "Where the report, tables and runs are written [-].");

@@ -73,8 +73,9 @@ namespace torshear::coupling
     // other packings) made at the same time by child processes of one
     // thread each, into the cache; the sequential code below then
     // finds them done (a failed child's run is retried there, in-process).
-    // Called once the screening baseline (whose confined specimen the
-    // responses twist) exists.
+    // The screening responses twist the screening baseline's confined
+    // specimen, so they start after it ('after'); the full baseline and
+    // the other packings need nothing and start at once.
     void prefetch_runs(const GapParameters &gp,
                        const std::vector<EffectSpec> &catalogue,
                        const GapModelRunner &scr, const GapModelRunner &ful,
@@ -86,10 +87,14 @@ namespace torshear::coupling
         double value;
         std::string directory;
         double weight; // relative cost: the longest first
+        bool needs_screening_baseline;
       };
       std::vector<Request> req;
       if (!ful.has_run({}))
-        req.push_back({"full", "none", 0.0, ful.directory({}), 1e9});
+        req.push_back({"full", "none", 0.0, ful.directory({}), 1e9, false});
+      if (!scr.has_run({}))
+        req.push_back(
+          {"screening", "none", 0.0, scr.directory({}), 1e8, false});
       const auto add = [&](const EffectSpec &e, const double v) {
         const EffectSettings s{{e.name, v}};
         if (e.level != EffectLevel::dem || scr.has_run(s))
@@ -99,7 +104,7 @@ namespace torshear::coupling
             return;
         // scheduling only: a larger period factor simulates longer
         const double w = e.name == "loading rate" ? v / e.baseline : 1.0;
-        req.push_back({"screening", e.name, v, scr.directory(s), w});
+        req.push_back({"screening", e.name, v, scr.directory(s), w, true});
       };
       for (const auto &e : catalogue)
         for (const double v : effect_values(e))
@@ -113,7 +118,7 @@ namespace torshear::coupling
           const unsigned int seed = gp.screening_seeds[k];
           const std::string dir = scr.seed_directory(seed);
           if (seed != scr.case_seed() && !fs::exists(dir + "/twist.h5"))
-            req.push_back({"screening", "seed", double(seed), dir, 3.0});
+            req.push_back({"screening", "seed", double(seed), dir, 3.0, false});
         }
       if (req.empty())
         return;
@@ -121,6 +126,10 @@ namespace torshear::coupling
                        [](const Request &a, const Request &b) {
                          return a.weight > b.weight;
                        });
+      int baseline_job = -1;
+      for (std::size_t k = 0; k < req.size(); ++k)
+        if (req[k].model == "screening" && req[k].effect == "none")
+          baseline_job = static_cast<int>(k);
       std::vector<ChildJob> jobs;
       for (const auto &r : req)
         {
@@ -130,7 +139,8 @@ namespace torshear::coupling
           if (r.effect != "none")
             label << " = " << r.value;
           jobs.push_back({label.str(), child(r.model, r.effect, r.value),
-                          r.directory + "/process.log"});
+                          r.directory + "/process.log",
+                          r.needs_screening_baseline ? baseline_job : -1});
         }
       log << "[gap] " << jobs.size() << " DEM runs, " << gp.parallel_runs
           << " side by side of one thread each ('parallel runs')" << std::endl;
@@ -152,9 +162,9 @@ namespace torshear::coupling
       throw InputError("--one-run: model '" + model +
                        "' must be 'screening' or 'full'.");
     // one thread: side by side, two-thread runs would share two cores and
-    // spin in each other's barriers (measured 3x slower each). A run's
-    // numbers depend on its thread count (ForceAccumulator): a child's run
-    // is the run of `threads = 1`, not the case's two-thread run.
+    // spin in each other's barriers (measured 3x slower each). The numbers
+    // do not depend on the thread count ('force partitions'), so a child's
+    // run is bitwise the run the case's threads would make.
     TorsionCase c = model == "screening" ? screening : full;
     c.base.n_threads = 1;
     GapModelRunner r(c, gp.output_directory + "/" + model + "_runs", model, log,
@@ -236,9 +246,9 @@ namespace torshear::coupling
     // 1. baselines, packings, noise
     log << "[gap] baselines: screening " << screening.file << ", full "
         << full.file << std::endl;
-    R.screening_baseline = scr.curve({});
     if (gp.parallel_runs > 1 && child)
       prefetch_runs(gp, R.catalogue, scr, ful, child, log);
+    R.screening_baseline = scr.curve({});
     R.full_baseline = ful.curve({});
     R.n_soil_screening = scr.baseline_twist().n_soil;
     R.n_soil_full = ful.baseline_twist().n_soil;

@@ -73,7 +73,16 @@ namespace torshear::dem
                         "[-]. Range [1e-4, 0.3].");
       prm.declare_entry("threads", "0", Integer(0, 256),
                         "Number of threads; 0 uses all cores [-]. Range "
-                        "[0, 256].");
+                        "[0, 256]. The results do not depend on it (see "
+                        "'force partitions').");
+      prm.declare_entry("force partitions", "2", Integer(1, 256),
+                        "Blocks of particles whose contact forces are summed "
+                        "separately and then in block order [-]. The results "
+                        "are bitwise the same for any number of threads at "
+                        "a given value; another value sums in another order "
+                        "(another realisation of the same run, round-off "
+                        "apart at first). At most this many threads share "
+                        "the contact loops. Range [1, 256].");
       prm.declare_entry("gravity", "0, 0, -9.81", internal::vector_pattern,
                         "Gravitational acceleration g_x, g_y, g_z [m/s^2].");
       prm.declare_entry("neighbor skin", "4e-4", Double(0.0, 1.0),
@@ -314,6 +323,8 @@ namespace torshear::dem
       time_step = prm.get_double("time step");
       time_step_fraction = prm.get_double("time step fraction");
       n_threads = static_cast<unsigned int>(prm.get_integer("threads"));
+      n_force_partitions =
+        static_cast<unsigned int>(prm.get_integer("force partitions"));
       gravity = internal::vector3(prm.get("gravity"));
       skin = prm.get_double("neighbor skin");
       prm.leave_subsection();

@@ -34,6 +34,7 @@ namespace torshear::dem
     double time_step = 0.0;             ///< [s], 0: fraction x Rayleigh
     double time_step_fraction = 0.1;    ///< of the Rayleigh step [-]
     unsigned int n_threads = 0;         ///< 0: all cores
+    unsigned int n_force_partitions = 2;///< blocks of the force sums
     std::array<double, 3> gravity{{0.0, 0.0, -9.81}}; ///< [m/s^2]
     double skin = 4.0e-4;               ///< neighbour list skin [m]
 

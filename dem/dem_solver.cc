@@ -269,7 +269,7 @@ namespace torshear::dem
   void DemSolver::compute_forces()
   {
     particles_.clear_forces();
-    accumulator_.prepare(particles_, n_threads_);
+    accumulator_.prepare(particles_, parameters_.n_force_partitions);
     tally_ = ContactTally();
     std::visit(
       [&](const auto &tables) {
@@ -277,14 +277,15 @@ namespace torshear::dem
           typename std::decay_t<decltype(tables)>::LawType;
         accumulate_pair_forces<Law>(tables.pairs, materials_.n_types(),
                                     particles_, neighbors_, dt_,
-                                    accumulator_, tally_);
+                                    accumulator_, n_threads_, tally_);
         accumulator_.reduce(particles_);
         for (unsigned int k = 0; k < planes_.size(); ++k)
           {
             plane_forces_[k] = {{0.0, 0.0, 0.0}};
             accumulate_wall_forces<Law>(tables.walls[k], planes_[k],
                                         particles_, wall_histories_[k], dt_,
-                                        n_threads_, tally_,
+                                        n_threads_,
+                                        parameters_.n_force_partitions, tally_,
                                         plane_forces_[k].data());
           }
         for (unsigned int k = 0; k < cylinders_.size(); ++k)
@@ -293,7 +294,9 @@ namespace torshear::dem
             const unsigned int w = static_cast<unsigned int>(planes_.size()) + k;
             accumulate_wall_forces<Law>(tables.walls[w], cylinders_[k],
                                         particles_, wall_histories_[w], dt_,
-                                        n_threads_, tally_, force);
+                                        n_threads_,
+                                        parameters_.n_force_partitions, tally_,
+                                        force);
           }
       },
       tables_);
@@ -498,7 +501,8 @@ namespace torshear::dem
     h << "  time step: " << dt_ << " s (" << dt_ / dt_rayleigh_
       << " x Rayleigh " << dt_rayleigh_ << " s; Hertz contact time "
       << dt_hertz_ << " s)\n"
-      << "  threads: " << n_threads_ << "\n";
+      << "  threads: " << n_threads_ << " (force partitions: "
+      << parameters_.n_force_partitions << ")\n";
     for (const auto &w : warnings_)
       h << "  warning: " << w << "\n";
     return h.str();

@@ -5,14 +5,14 @@
 namespace torshear::dem
 {
   void ForceAccumulator::prepare(ParticleArrays &p,
-                                 const unsigned int n_threads)
+                                 const unsigned int n_parts)
   {
     const unsigned int n = p.size();
-    scratch_.resize(n_threads > 1 ? n_threads - 1 : 0);
-    slices_.resize(n_threads);
+    scratch_.resize(n_parts > 1 ? n_parts - 1 : 0);
+    slices_.resize(n_parts);
     slices_[0] = {p.fx.data(), p.fy.data(), p.fz.data(),
                   p.tx.data(), p.ty.data(), p.tz.data()};
-    for (unsigned int t = 1; t < n_threads; ++t)
+    for (unsigned int t = 1; t < n_parts; ++t)
       {
         auto &s = scratch_[t - 1];
         s.assign(6 * static_cast<std::size_t>(n), 0.0);

@@ -7,29 +7,32 @@
 
 namespace torshear::dem
 {
-  /** @brief One thread's force/torque accumulators (SoA). */
+  /** @brief One partition's force/torque accumulators (SoA). */
   struct ForceSlice
   {
     double *fx, *fy, *fz, *tx, *ty, *tz;
   };
 
   /**
-   * @brief Per-thread force buffers: thread 0 writes into the particle
-   * arrays, thread t > 0 into its own scratch, reduced in thread order, so
-   * results are bitwise reproducible for a given thread count.
+   * @brief Force buffers of a fixed number of partitions of the particle
+   * loop: partition 0 writes into the particle arrays, partition k > 0 into
+   * its own scratch, reduced in partition order. The sums depend on the
+   * number of partitions only, not on the threads that run them, so a run
+   * is bitwise the same with 1 thread or many ('dem/simulation/force
+   * partitions', docs/theory/time_integration.md).
    */
   class ForceAccumulator
   {
   public:
-    /** @brief Sizes and zeroes the scratch of threads 1..n_threads-1. */
-    void prepare(ParticleArrays &p, unsigned int n_threads);
+    /** @brief Sizes and zeroes the scratch of partitions 1..n_parts-1. */
+    void prepare(ParticleArrays &p, unsigned int n_parts);
 
-    ForceSlice slice(unsigned int thread) const { return slices_[thread]; }
+    ForceSlice slice(unsigned int part) const { return slices_[part]; }
 
     /** @brief Adds every scratch buffer into the particle arrays. */
     void reduce(ParticleArrays &p) const;
 
-    unsigned int n_threads() const
+    unsigned int n_partitions() const
     {
       return static_cast<unsigned int>(slices_.size());
     }

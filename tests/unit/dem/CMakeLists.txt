@@ -8,4 +8,5 @@ torshear_add_gtest(dem_unit_tests unit
   specimen_geometry_test.cc
   specimen_builder_test.cc
   twist_schedule_test.cc
+  force_partition_test.cc
 )
