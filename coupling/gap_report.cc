@@ -197,9 +197,13 @@ namespace torshear::coupling
           "attributed effects are then run on the full specimen "
           "(\"confirmed\"). Every number below names its model. Method and "
           "equations: docs/theory/gap_diagnosis.md.\n\n"
-       << "Cost: " << R.runs_screening << " screening runs ("
-       << f(R.seconds_screening, 4) << " s), " << R.runs_full
-       << " full-specimen runs (" << f(R.seconds_full, 4) << " s), "
+       << "Cost: " << R.runs_side_by_side << " runs side by side in child "
+          "processes ("
+       << f(R.seconds_side_by_side, 4) << " s wall-clock), then "
+       << R.runs_screening << " screening runs ("
+       << f(R.seconds_screening, 4) << " s) and " << R.runs_full
+       << " full-specimen runs (" << f(R.seconds_full, 4) << " s) in this "
+          "process; "
        << f(R.seconds_total, 4) << " s in all in this invocation (runs "
           "finished before are reused).\n\n";
 

@@ -76,7 +76,8 @@ namespace torshear::coupling
     // The screening responses twist the screening baseline's confined
     // specimen, so they start after it ('after'); the full baseline and
     // the other packings need nothing and start at once.
-    void prefetch_runs(const GapParameters &gp,
+    // returns how many runs were made side by side
+    unsigned int prefetch_runs(const GapParameters &gp,
                        const std::vector<EffectSpec> &catalogue,
                        const GapModelRunner &scr, const GapModelRunner &ful,
                        const GapChildCommand &child, std::ostream &log)
@@ -121,7 +122,7 @@ namespace torshear::coupling
             req.push_back({"screening", "seed", double(seed), dir, 3.0, false});
         }
       if (req.empty())
-        return;
+        return 0;
       std::stable_sort(req.begin(), req.end(),
                        [](const Request &a, const Request &b) {
                          return a.weight > b.weight;
@@ -150,6 +151,7 @@ namespace torshear::coupling
           log << "[gap] " << jobs[k].label << " failed in its process; it is "
               << "retried here (its log: " << jobs[k].log_file << ")"
               << std::endl;
+      return static_cast<unsigned int>(jobs.size());
     }
   } // namespace
 
@@ -247,7 +249,15 @@ namespace torshear::coupling
     log << "[gap] baselines: screening " << screening.file << ", full "
         << full.file << std::endl;
     if (gp.parallel_runs > 1 && child)
-      prefetch_runs(gp, R.catalogue, scr, ful, child, log);
+      {
+        const auto t_pool = std::chrono::steady_clock::now();
+        R.runs_side_by_side =
+          prefetch_runs(gp, R.catalogue, scr, ful, child, log);
+        R.seconds_side_by_side =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                        t_pool)
+            .count();
+      }
     R.screening_baseline = scr.curve({});
     R.full_baseline = ful.curve({});
     R.n_soil_screening = scr.baseline_twist().n_soil;

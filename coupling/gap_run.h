@@ -56,6 +56,10 @@ namespace torshear::coupling
     std::vector<RunQuality> quality;
     double seconds_screening = 0.0, seconds_full = 0.0, seconds_total = 0.0;
     unsigned int runs_screening = 0, runs_full = 0;
+    /// runs made by child processes side by side ('parallel runs') and
+    /// the wall-clock time of that stage [s]
+    unsigned int runs_side_by_side = 0;
+    double seconds_side_by_side = 0.0;
     unsigned int n_soil_screening = 0, n_soil_full = 0;
   };
 

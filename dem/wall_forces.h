@@ -7,8 +7,6 @@
 #include "dem/particle_arrays.h"
 #include "dem/walls/wall_history.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -77,75 +75,68 @@ namespace torshear::dem
     constexpr unsigned int n_sums = 6;
     std::vector<double> sums(n_sums * n_parts, 0.0);
     std::vector<unsigned long long> counts(n_parts, 0);
-#pragma omp parallel num_threads(std::max(1u, std::min(n_threads, n_parts)))
-    {
-      const unsigned int team =
-        static_cast<unsigned int>(omp_get_num_threads());
-      for (unsigned int part =
-             static_cast<unsigned int>(omp_get_thread_num());
-           part < n_parts; part += team)
-        {
-          const IndexRange range = partition_range(n, n_parts, part);
-          double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0,
-                 wfz = 0.0, worst = 0.0;
-          unsigned long long n_contacts = 0;
-          for (unsigned int i = range.begin; i < range.end; ++i)
-            {
-              const double ri = p.radius[i];
-              Kinematics kin{};
-              const bool near = wall.may_touch(p.x[i], p.y[i], p.z[i], ri);
-              const double dist =
-                near ?
-                  wall.distance(p.x[i], p.y[i], p.z[i], kin.nx, kin.ny, kin.nz) :
-                  ri;
-              if (dist >= ri)
-                {
-                  if (h.touching[i])
-                    {
-                      h.spring_x[i] = h.spring_y[i] = h.spring_z[i] = 0.0;
-                      h.roll_x[i] = h.roll_y[i] = h.roll_z[i] = 0.0;
-                      h.touching[i] = 0;
-                    }
-                  continue;
-                }
-              h.touching[i] = 1;
-              double contact_point[3];
-              wall_kinematics(wall, p, i, dist, kin, contact_point);
-              typename Law::History hist{
-                {h.spring_x[i], h.spring_y[i], h.spring_z[i]},
-                {h.roll_x[i], h.roll_y[i], h.roll_z[i]}};
-              const PairForce f =
-                Law::evaluate(params[p.type[i]], kin, hist, dt);
-              h.spring_x[i] = hist.t.sx;
-              h.spring_y[i] = hist.t.sy;
-              h.spring_z[i] = hist.t.sz;
-              h.roll_x[i] = hist.r.mx;
-              h.roll_y[i] = hist.r.my;
-              h.roll_z[i] = hist.r.mz;
-              p.fx[i] += f.fx;
-              p.fy[i] += f.fy;
-              p.fz[i] += f.fz;
-              p.tx[i] += f.tix;
-              p.ty[i] += f.tiy;
-              p.tz[i] += f.tiz;
-              wfx -= f.fx;
-              wfy -= f.fy;
-              wfz -= f.fz;
-              elastic += f.elastic_energy;
-              dissipated += f.dissipated_energy;
-              ++n_contacts;
-              worst = std::max(worst, kin.overlap / ri);
-            }
-          double *out = &sums[n_sums * part];
-          out[0] = elastic;
-          out[1] = dissipated;
-          out[2] = wfx;
-          out[3] = wfy;
-          out[4] = wfz;
-          out[5] = worst;
-          counts[part] = n_contacts;
-        }
-    }
+    for_each_partition(
+      n, n_parts, n_threads,
+      [&](const unsigned int part, const IndexRange range) {
+        double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0,
+               wfz = 0.0, worst = 0.0;
+        unsigned long long n_contacts = 0;
+        for (unsigned int i = range.begin; i < range.end; ++i)
+          {
+            const double ri = p.radius[i];
+            Kinematics kin{};
+            const bool near = wall.may_touch(p.x[i], p.y[i], p.z[i], ri);
+            const double dist =
+              near ?
+                wall.distance(p.x[i], p.y[i], p.z[i], kin.nx, kin.ny, kin.nz) :
+                ri;
+            if (dist >= ri)
+              {
+                if (h.touching[i])
+                  {
+                    h.spring_x[i] = h.spring_y[i] = h.spring_z[i] = 0.0;
+                    h.roll_x[i] = h.roll_y[i] = h.roll_z[i] = 0.0;
+                    h.touching[i] = 0;
+                  }
+                continue;
+              }
+            h.touching[i] = 1;
+            double contact_point[3];
+            wall_kinematics(wall, p, i, dist, kin, contact_point);
+            typename Law::History hist{
+              {h.spring_x[i], h.spring_y[i], h.spring_z[i]},
+              {h.roll_x[i], h.roll_y[i], h.roll_z[i]}};
+            const PairForce f =
+              Law::evaluate(params[p.type[i]], kin, hist, dt);
+            h.spring_x[i] = hist.t.sx;
+            h.spring_y[i] = hist.t.sy;
+            h.spring_z[i] = hist.t.sz;
+            h.roll_x[i] = hist.r.mx;
+            h.roll_y[i] = hist.r.my;
+            h.roll_z[i] = hist.r.mz;
+            p.fx[i] += f.fx;
+            p.fy[i] += f.fy;
+            p.fz[i] += f.fz;
+            p.tx[i] += f.tix;
+            p.ty[i] += f.tiy;
+            p.tz[i] += f.tiz;
+            wfx -= f.fx;
+            wfy -= f.fy;
+            wfz -= f.fz;
+            elastic += f.elastic_energy;
+            dissipated += f.dissipated_energy;
+            ++n_contacts;
+            worst = std::max(worst, kin.overlap / ri);
+          }
+        double *out = &sums[n_sums * part];
+        out[0] = elastic;
+        out[1] = dissipated;
+        out[2] = wfx;
+        out[3] = wfy;
+        out[4] = wfz;
+        out[5] = worst;
+        counts[part] = n_contacts;
+      });
     double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0, wfz = 0.0;
     double worst = 0.0;
     unsigned long long n_contacts = 0;
