@@ -15,6 +15,7 @@ namespace torshear::coupling
   using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
   using dealii::Patterns::List;
+  using dealii::Patterns::Selection;
 
   namespace
   {
@@ -105,9 +106,19 @@ namespace torshear::coupling
                       "Twin experiments: every candidate planted in turn, plus "
                       "a null twin [-].");
     prm.declare_entry("twin planted fraction", "0.63", Double(0.05, 1.0),
-                      "Planted value = low + fraction (high - low) of each "
-                      "range (off the computed grid; not told to the "
-                      "diagnosis). Range [0.05, 1] [-].");
+                      "How far each effect is planted: this fraction of the "
+                      "way from where 'twin planted from' counts (off the "
+                      "computed grid; not told to the diagnosis). Range "
+                      "[0.05, 1] [-].");
+    prm.declare_entry("twin planted from", "baseline",
+                      Selection("baseline|range low"),
+                      "baseline: planted value = b + fraction (far - b), far "
+                      "the range end farther from the baseline b (every "
+                      "effect moved by the same share of what its range "
+                      "allows); range low: low + fraction (high - low), "
+                      "which plants an effect whose baseline sits inside "
+                      "its range (strain radius, contact stiffness) weaker "
+                      "or stronger than the others [-].");
     prm.declare_entry("twin held-out amplitudes", "4e-4, 4e-3",
                       List(Double(1e-8, 10.0), 1),
                       "Amplitudes [%] of the twins not used in their fit: "
@@ -208,6 +219,7 @@ namespace torshear::coupling
       screening_seeds.push_back(std::stoul(s));
     twins = prm.get_bool("twins");
     twin_planted_fraction = prm.get_double("twin planted fraction");
+    twin_planted_from = prm.get("twin planted from");
     twin_heldout_amplitudes.clear();
     for (const auto &s : list(prm.get("twin held-out amplitudes")))
       twin_heldout_amplitudes.push_back(std::stod(s));

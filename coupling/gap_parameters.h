@@ -38,6 +38,7 @@ namespace torshear::coupling
     std::vector<unsigned int> screening_seeds{1};
     bool twins = true;
     double twin_planted_fraction = 0.63;
+    std::string twin_planted_from = "baseline"; ///< or "range low"
     std::vector<double> twin_heldout_amplitudes{4e-4, 4e-3}; ///< [%]
     unsigned int twin_noise_seed = 1;
     unsigned int twin_noise_draws = 5; ///< noise realisations per twin

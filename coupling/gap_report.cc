@@ -499,7 +499,11 @@ namespace torshear::coupling
         md << "## 4. Proof on withheld effects (twin experiments, screening "
               "model)\n\nTruth: the screening model with one effect at "
            << f(R.parameters.twin_planted_fraction, 3)
-           << " of its range (off the computed grid; DEM-level effects are a "
+           << (R.parameters.twin_planted_from == "baseline"
+                 ? " of the way from its baseline to the farther end of its "
+                   "range"
+                 : " of its range from the low end")
+           << " (off the computed grid; DEM-level effects are a "
               "real run at that value), noise drawn at the noise floor "
            << R.parameters.twin_noise_draws << " times per case (seed "
            << R.parameters.twin_noise_seed << " + 1000 draw + case); the diagnosis "

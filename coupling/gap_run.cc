@@ -113,7 +113,8 @@ namespace torshear::coupling
             add(e, v);
       if (gp.twins)
         for (const auto &e : catalogue)
-          add(e, e.low + gp.twin_planted_fraction * (e.high - e.low));
+          add(e, planted_value(e, gp.twin_planted_fraction,
+                               planted_from(gp.twin_planted_from)));
       for (std::size_t k = 1; k < gp.screening_seeds.size(); ++k)
         {
           const unsigned int seed = gp.screening_seeds[k];
@@ -410,7 +411,8 @@ namespace torshear::coupling
           {
             TwinCase tc;
             tc.planted = e.name;
-            tc.value = e.low + gp.twin_planted_fraction * (e.high - e.low);
+            tc.value = planted_value(e, gp.twin_planted_fraction,
+                                     planted_from(gp.twin_planted_from));
             log << "[gap] twin: " << e.name << " planted" << std::endl;
             tc.truth = scr.curve({{e.name, tc.value}});
             R.twin_cases.push_back(tc);

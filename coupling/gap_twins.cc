@@ -1,11 +1,38 @@
 #include "coupling/gap_twins.h"
 
+#include "dem/errors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 namespace torshear::coupling
 {
+  double planted_value(const EffectSpec &e, const double fraction,
+                       const PlantedFrom from)
+  {
+    double v = e.low + fraction * (e.high - e.low);
+    if (from == PlantedFrom::baseline)
+      {
+        // a tie within rounding (0.8 in [0.6, 1]) goes to the high end
+        const double to_low = std::abs(e.low - e.baseline),
+                     to_high = std::abs(e.high - e.baseline);
+        const double far = to_low > to_high * (1.0 + 1e-9) ? e.low : e.high;
+        v = e.baseline + fraction * (far - e.baseline);
+      }
+    return std::clamp(v, std::min(e.low, e.high), std::max(e.low, e.high));
+  }
+
+  PlantedFrom planted_from(const std::string &keyword)
+  {
+    if (keyword == "baseline")
+      return PlantedFrom::baseline;
+    if (keyword == "range low")
+      return PlantedFrom::range_low;
+    throw InputError("'gap diagnosis/twin planted from': '" + keyword +
+                     "' must be 'baseline' or 'range low'.");
+  }
+
   TargetCurve noisy_truth(const ModelCurve &truth, const GapNoise &noise,
                           const StrainBands &bands, const unsigned int seed,
                           const std::string &label)

@@ -16,6 +16,28 @@ namespace torshear::coupling
     ModelCurve truth;             ///< the model run with it, noise-free
   };
 
+  /** @brief Where a twin's planted fraction is counted from. */
+  enum class PlantedFrom
+  {
+    baseline, ///< from the baseline towards the range end farther from it
+    range_low ///< from the low end of the range towards the high end
+  };
+
+  /**
+   * @brief The value planted in an effect's twin.
+   *
+   * baseline: b + f (far - b), far the end of [low, high] farther from the
+   * baseline b (the high end on a tie), so every effect is planted at the
+   * same fraction of how far its range lets it move from the baseline;
+   * range_low: low + f (high - low). Either is clamped to [low, high].
+   * @param fraction f in [0, 1]
+   */
+  double planted_value(const EffectSpec &effect, double fraction,
+                       PlantedFrom from);
+
+  /** @brief "baseline" or "range low" (the .prm keyword) to the enum. */
+  PlantedFrom planted_from(const std::string &keyword);
+
   /** @brief What the diagnosis answered for one twin. */
   struct TwinOutcome
   {

@@ -3,8 +3,9 @@
 # finished run, run_small_out, is both the screening and the full model):
 # three candidates (rolling resistance by DEM runs, apparatus compliance and
 # strain radius by the measurement chain), fitted on TS1-100-01 at 0.1 Hz,
-# twins planted at 0.8 of each range (rolling resistance: a run at
-# mu_r = 0.08 between the computed 0 and 0.1) with the 1e-2 % amplitude
+# twins planted 0.8 of the way from each baseline to the farther end of
+# its range (rolling resistance: a run at mu_r = 0.08 between the computed
+# 0 and 0.1; compliance 0.4; strain radius 0.96) with the 1e-2 % amplitude
 # held out, five noise draws each. Checks: the report and tables exist; the
 # planted rolling resistance and apparatus compliance are found first in a
 # majority of the draws (measured, compliance and rolling resistance: 4

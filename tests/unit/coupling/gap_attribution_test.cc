@@ -3,6 +3,7 @@
 // and damping floor are the "effects".
 #include "coupling/gap_attribution.h"
 #include "coupling/gap_twins.h"
+#include "dem/errors.h"
 #include "analytic_gap_library.h"
 
 #include <gtest/gtest.h>
@@ -117,6 +118,35 @@ TEST(GapTwins, PlantedEffectsAreFoundAndRecoveredOnHeldOutStrains)
   EXPECT_TRUE(m.null_clean);
   EXPECT_EQ(m.counts[2][2], 1u);
   EXPECT_EQ(m.counts[3][3], 1u);
+}
+
+// the planted value of a twin, by hand: an effect whose baseline is its
+// range's low end (rolling resistance 0 in [0, 0.1]) is planted alike by
+// both rules; one whose baseline is the high end (contact stiffness 1 in
+// [0.25, 1]) or the middle (strain radius 0.8 in [0.6, 1]) is moved by
+// the same share of its span only when counted from the baseline
+TEST(GapTwins, PlantedValueIsAShareOfTheSpanFromTheBaseline)
+{
+  using coupling::PlantedFrom;
+  coupling::EffectSpec rolling, stiffness, radius, outside;
+  rolling.baseline = 0.0, rolling.low = 0.0, rolling.high = 0.1;
+  stiffness.baseline = 1.0, stiffness.low = 0.25, stiffness.high = 1.0;
+  radius.baseline = 0.8, radius.low = 0.6, radius.high = 1.0;
+  outside.baseline = 0.1, outside.low = 0.2, outside.high = 0.95;
+  const auto from_b = PlantedFrom::baseline, from_low = PlantedFrom::range_low;
+  EXPECT_NEAR(coupling::planted_value(rolling, 0.63, from_b), 0.063, 1e-15);
+  EXPECT_NEAR(coupling::planted_value(rolling, 0.63, from_low), 0.063, 1e-15);
+  EXPECT_NEAR(coupling::planted_value(stiffness, 0.63, from_b), 0.5275, 1e-15);
+  EXPECT_NEAR(coupling::planted_value(stiffness, 0.63, from_low), 0.7225,
+              1e-15);
+  // a tie goes to the high end
+  EXPECT_NEAR(coupling::planted_value(radius, 0.63, from_b), 0.926, 1e-15);
+  EXPECT_NEAR(coupling::planted_value(radius, 0.63, from_low), 0.852, 1e-15);
+  // a baseline outside the range: never planted outside it
+  EXPECT_NEAR(coupling::planted_value(outside, 0.05, from_b), 0.2, 1e-15);
+  EXPECT_NEAR(coupling::planted_value(outside, 1.0, from_b), 0.95, 1e-15);
+  EXPECT_EQ(coupling::planted_from("range low"), from_low);
+  EXPECT_THROW(coupling::planted_from("middle"), InputError);
 }
 
 TEST(GapAttribution, DroppedPointIsBracketedByItsNeighbours)
