@@ -19,6 +19,12 @@ namespace torshear::coupling
 
     std::string f(const double v, const int p = 3) { return format_number(v, p); }
 
+    // "1 DEM run", "3 DEM runs"
+    std::string runs(const unsigned int n)
+    {
+      return std::to_string(n) + (n == 1 ? " DEM run" : " DEM runs");
+    }
+
     std::string settings_text(const EffectSettings &s)
     {
       if (s.empty())
@@ -197,12 +203,12 @@ namespace torshear::coupling
           "attributed effects are then run on the full specimen "
           "(\"confirmed\"). Every number below names its model. Method and "
           "equations: docs/theory/gap_diagnosis.md.\n\n"
-       << "Cost: " << R.runs_side_by_side << " runs side by side in child "
+       << "Cost: " << runs(R.runs_side_by_side) << " side by side in child "
           "processes ("
        << f(R.seconds_side_by_side, 4) << " s wall-clock), then "
-       << R.runs_screening << " screening runs ("
-       << f(R.seconds_screening, 4) << " s) and " << R.runs_full
-       << " full-specimen runs (" << f(R.seconds_full, 4) << " s) in this "
+       << runs(R.runs_screening) << " of the screening model ("
+       << f(R.seconds_screening, 4) << " s) and " << runs(R.runs_full)
+       << " of the full specimen (" << f(R.seconds_full, 4) << " s) in this "
           "process; "
        << f(R.seconds_total, 4) << " s in all in this invocation (runs "
           "finished before are reused).\n\n";
