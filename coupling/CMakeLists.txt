@@ -19,6 +19,7 @@ add_library(torshear_coupling
   gap_metric.cc
   gap_attribution.cc
   gap_twins.cc
+  gap_emulation_error.cc
   gap_identifiability.cc
   response_quality.cc
   process_pool.cc

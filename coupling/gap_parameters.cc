@@ -126,6 +126,17 @@ namespace torshear::coupling
                       "measured [-].");
     prm.declare_entry("twin noise seed", "1", Integer(0),
                       "Seed of the noise drawn at the noise floor [-].");
+    prm.declare_entry("twin model noise", "emulation error",
+                      Selection("emulation error|model scatter"),
+                      "The model's part of the twins' noise floor (drawn on "
+                      "the truth and used in its chi2), added to the lab's "
+                      "spread in quadrature. emulation error: the response "
+                      "library's leave-one-out error on its own DEM runs "
+                      "(what parts a twin's truth, a separate run, from its "
+                      "emulation; docs/theory/gap_diagnosis.md section 8); "
+                      "model scatter: the screening model's cycle-to-cycle "
+                      "scatter and the spread of its packings, the floor of "
+                      "the real data's kind [-].");
     prm.declare_entry("twin noise draws", "5", Integer(1, 100),
                       "Noise realisations per planted case (seeds: noise seed "
                       "+ 1000 draw + case); the confusion matrix counts every "
@@ -225,6 +236,7 @@ namespace torshear::coupling
       twin_heldout_amplitudes.push_back(std::stod(s));
     twin_noise_seed = prm.get_integer("twin noise seed");
     twin_noise_draws = prm.get_integer("twin noise draws");
+    twin_model_noise = prm.get("twin model noise");
     confirm_top = prm.get_integer("confirm on full specimen");
     effect_settle_time = prm.get_double("effect settle time");
     unsteadiness_limit = prm.get_double("response unsteadiness limit");

@@ -42,6 +42,8 @@ namespace torshear::coupling
     std::vector<double> twin_heldout_amplitudes{4e-4, 4e-3}; ///< [%]
     unsigned int twin_noise_seed = 1;
     unsigned int twin_noise_draws = 5; ///< noise realisations per twin
+    /// "emulation error" or "model scatter" (cycles and packings)
+    std::string twin_model_noise = "emulation error";
     unsigned int confirm_top = 1;
     double effect_settle_time = 0.02; ///< at rest before a DEM-effect twist [s]
     double unsteadiness_limit = 0.5; ///< quality gate of effect runs [-]

@@ -251,10 +251,14 @@ namespace torshear::coupling
       std::ofstream csv(out + "/noise_floor.csv");
       csv << "# SDs of ln G0, ln(G/G0) per band [-] and D per band "
              "[percentage points]: lab (frequencies and replicates), DEM "
-             "(cycle to cycle in the baseline run, and packings), used "
-             "(quadrature, floored at 0.01 and 0.1 pp); floor 'real' with the "
-             "full model, 'twin' with the screening model\nfloor,quantity,"
-             "band,lab,dem,used\n";
+             "(real: cycle to cycle in the full baseline run, and packings; "
+             "twin: "
+          << (R.twin_floor_from_emulation ?
+                "the screening library's leave-one-out emulation error" :
+                "cycle to cycle in the screening baseline run, and packings")
+          << "), used (quadrature, floored at 0.01 and 0.1 pp); floor 'real' "
+             "with the full model, 'twin' with the screening model\nfloor,"
+             "quantity,band,lab,dem,used\n";
       md << "## Noise floor\n\nLab tests: ";
       for (const auto &t : R.parameters.noise_tests)
         md << t << " ";
@@ -263,8 +267,16 @@ namespace torshear::coupling
          << (R.seed_curves.size() > 1 ?
                " and " + std::to_string(R.seed_curves.size()) + " screening packings" :
                std::string(" (one packing: seed-to-seed spread not measured)"))
-         << ". Real data use the full model's floor, the twins the screening "
-            "model's. SDs of ln G0 and of ln(G/G0) (about relative SDs) and of "
+         << ". Real data use the full model's floor. The twins' DEM part is "
+         << (R.twin_floor_from_emulation ?
+               "the screening library's leave-one-out emulation error over " +
+                 std::to_string(R.emulation.left_out.size()) +
+                 " of its DEM runs (each emulated from the others, over twice "
+                 "the library's spacing): what parts a twin's truth run from "
+                 "its emulation; every twin run shares the one packing" :
+               std::string("the screening model's cycle-to-cycle spread and "
+                           "packings"))
+         << ". SDs of ln G0 and of ln(G/G0) (about relative SDs) and of "
             "D in percentage points.\n\n| floor | quantity | band | lab | DEM | "
             "used |\n|---|---|---|---|---|---|\n";
       for (const auto &[name, n] :

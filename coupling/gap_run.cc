@@ -391,7 +391,25 @@ namespace torshear::coupling
         R.heldout.push_back(h);
       }
 
-    // 6. twins on the screening model
+    // 6. twins on the screening model; their floor: the lab's spread and
+    // what parts a truth run from its emulation ('twin model noise')
+    R.emulation = emulation_error(R.screening, R.bands);
+    R.twin_floor_from_emulation = gp.twin_model_noise == "emulation error" &&
+                                  !R.emulation.left_out.empty();
+    if (R.twin_floor_from_emulation)
+      R.twin_noise = twin_noise_floor(R.noise, R.emulation);
+    log << "[gap] emulation error, leave-one-out over " << R.emulation.left_out.size()
+        << " screening runs: ln G0 " << R.emulation.log_g0 << ", D";
+    for (const double d : R.emulation.damping)
+      log << ' ' << d;
+    log << " pp; the twins' floor: lab and "
+        << (R.twin_floor_from_emulation ? "emulation error" :
+                                          "model scatter (cycles, packings)")
+        << (gp.twin_model_noise == "emulation error" &&
+                !R.twin_floor_from_emulation ?
+              " (no DEM response has values on both sides of another)" :
+              "")
+        << std::endl;
     if (gp.twins)
       {
         const auto &amps = screening.test.amplitudes_percent;

@@ -1,6 +1,7 @@
 #ifndef TORSHEAR_COUPLING_GAP_RUN_H
 #define TORSHEAR_COUPLING_GAP_RUN_H
 
+#include "coupling/gap_emulation_error.h"
 #include "coupling/gap_identifiability.h"
 #include "coupling/gap_model_runner.h"
 #include "coupling/gap_parameters.h"
@@ -39,6 +40,8 @@ namespace torshear::coupling
     std::vector<ModelCurve> seed_curves;        ///< screening packings
     GapNoise noise;       ///< lab + full model (cycles, packings): real data
     GapNoise twin_noise;  ///< lab + screening model: the twins
+    EmulationError emulation; ///< leave-one-out ('twin model noise')
+    bool twin_floor_from_emulation = false; ///< else the model scatter
     std::vector<TargetCurve> fit_targets, heldout_targets, noise_targets;
     Diagnosis diagnosis;                        ///< real data, full model
     std::vector<HeldoutResult> heldout;

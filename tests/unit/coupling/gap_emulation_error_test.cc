@@ -1,0 +1,77 @@
+// The leave-one-out emulation error on the analytic library, against hand
+// calculations: a response linear in its value is emulated exactly; a G0
+// scale a (G proportional to a, emulated with ln G linear in a between the
+// neighbours of the dropped value) misses ln G0 by
+// (ln a_{k-1} + ln a_{k+1}) / 2 - ln a_k and nothing else.
+#include "coupling/gap_emulation_error.h"
+#include "analytic_gap_library.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace torshear;
+using namespace analytic_gap;
+
+TEST(GapEmulationError, LinearResponseIsEmulatedExactly)
+{
+  const coupling::StrainBands bands;
+  auto lib = library();
+  lib.effects.erase(lib.effects.begin(), lib.effects.begin() + 2);
+  ASSERT_EQ(lib.effects.front().spec.name, "damping floor"); // D = c + ...
+  const auto e = coupling::emulation_error(lib, bands);
+  EXPECT_EQ(e.left_out.size(), 3u); // the interior of five values
+  EXPECT_NEAR(e.log_g0, 0.0, 1e-12);
+  for (unsigned int b = 0; b < bands.n_bands(); ++b)
+    {
+      EXPECT_NEAR(e.shape[b], 0.0, 1e-12);
+      EXPECT_NEAR(e.damping[b], 0.0, 1e-12);
+    }
+}
+
+TEST(GapEmulationError, G0ScaleMissesByTheCurvatureOfItsLogarithm)
+{
+  const coupling::StrainBands bands;
+  auto lib = library();
+  lib.effects.resize(1);
+  ASSERT_EQ(lib.effects.front().spec.name, "stiffness"); // 0.5 ... 1, 5 values
+  const auto e = coupling::emulation_error(lib, bands);
+  ASSERT_EQ(e.left_out.size(), 3u);
+  double ss = 0.0;
+  for (const double a : {0.625, 0.75, 0.875})
+    {
+      const double r =
+        0.5 * (std::log(a - 0.125) + std::log(a + 0.125)) - std::log(a);
+      ss += r * r;
+    }
+  EXPECT_NEAR(e.log_g0, std::sqrt(ss / 3.0), 1e-12);
+  EXPECT_GT(e.log_g0, 0.01); // the check can fail: about 0.016
+  for (unsigned int b = 0; b < bands.n_bands(); ++b)
+    {
+      EXPECT_NEAR(e.shape[b], 0.0, 1e-12);
+      EXPECT_NEAR(e.damping[b], 0.0, 1e-12);
+    }
+  // a measurement-level response is exact by construction: not counted
+  lib.effects.front().spec.level = coupling::EffectLevel::measurement;
+  EXPECT_TRUE(coupling::emulation_error(lib, bands).left_out.empty());
+}
+
+TEST(GapEmulationError, TwinFloorIsTheLabAndTheEmulationInQuadrature)
+{
+  coupling::GapNoise floor;
+  floor.lab_log_g0 = 0.24;
+  floor.dem_log_g0 = 5.0; // the real data's model part: not used
+  floor.lab_shape = {0.015, 0.02, 0.047};
+  floor.lab_damping = {0.43, 0.32, 0.39};
+  coupling::EmulationError e;
+  e.log_g0 = 0.07;
+  e.shape = {0.0, 0.04, 0.0};
+  e.damping = {0.0, 0.7, 1.5};
+  const auto n = coupling::twin_noise_floor(floor, e, 0.016, 0.5);
+  EXPECT_NEAR(n.sd_log_g0, 0.25, 1e-12); // 0.24, 0.07: 0.25
+  EXPECT_NEAR(n.sd_shape[0], 0.016, 1e-15); // the minimum
+  EXPECT_NEAR(n.sd_shape[1], std::hypot(0.02, 0.04), 1e-15);
+  EXPECT_NEAR(n.sd_damping[0], 0.5, 1e-15); // the minimum
+  EXPECT_NEAR(n.sd_damping[2], std::hypot(0.39, 1.5), 1e-15);
+  EXPECT_NEAR(n.dem_damping[1], 0.7, 1e-15);
+}
