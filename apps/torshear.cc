@@ -1,6 +1,7 @@
 // torshear: one front door with subcommands.
 #include "apps/commands.h"
 #include "dem/errors.h"
+#include "dem/stop_request.h"
 #include "fem/fem_errors.h"
 
 #include <deal.II/base/mpi.h>
@@ -54,6 +55,11 @@ int main(int argc, char **argv)
   const std::vector<std::string> args(argv + 2, argv + argc);
   try
     {
+      // the commands that step a solver in this process stop at a
+      // checkpoint on SIGTERM / SIGINT (the gap diagnosis's children and
+      // pool keep the default: a killed child's run is made again)
+      if (command == "dem" || command == "run" || command == "specimen")
+        torshear::dem::install_stop_handlers();
       if (command == "dem")
         return torshear::apps::dem_command(args);
       if (command == "prm-template")
@@ -82,6 +88,11 @@ int main(int argc, char **argv)
       std::cerr << "torshear: unknown command '" << command << "'\n";
       usage(std::cerr);
       return 2;
+    }
+  catch (const torshear::dem::Interrupted &e)
+    {
+      std::cerr << "torshear: " << e.what() << std::endl;
+      return 128 + e.signal();
     }
   catch (const torshear::InputError &e)
     {

@@ -22,6 +22,7 @@ add_library(torshear_dem
   dem_checkpoint.cc
   dem_output.cc
   dem_snapshot.cc
+  stop_request.cc
   stepping_loop.cc
   specimen_driver.cc
   torsion_test_parameters.cc

@@ -4,9 +4,11 @@
 #include "dem/dem_parameters.h"
 #include "dem/dem_snapshot.h"
 #include "dem/dem_solver.h"
+#include "dem/stop_request.h"
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 namespace torshear::dem
 {
@@ -62,6 +64,19 @@ namespace torshear::dem
                         log);
         if (stop)
           break;
+        if (const int signal = stop_signal(); signal != 0)
+          {
+            output.flush();
+            solver.save_checkpoint(loop.checkpoint_file);
+            std::ostringstream m;
+            m << "[" << loop.phase << "] stopped by signal " << signal
+              << " at t = " << solver.time() << " s (step "
+              << solver.n_steps() << "); checkpoint " << loop.checkpoint_file
+              << " written: continue with --resume (torshear run, specimen) "
+                 "or --restart (torshear dem)";
+            log << m.str() << std::endl;
+            throw Interrupted(m.str(), signal);
+          }
       }
     if (parameters.snapshot_interval > 0.0 && last_snapshot != solver.time())
       snapshots.write(solver); // the end state is always in the series

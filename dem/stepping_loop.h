@@ -26,7 +26,8 @@ namespace torshear::dem
    * @brief Steps the solver to loop.end_time (or until loop.stop), writing
    * the time series, HDF5 snapshots and checkpoints at the intervals of
    * `parameters` and progress lines with an ETA to `log`; prints the
-   * loop's cost there.
+   * loop's cost there. On a stop request (stop_request.h) it writes the
+   * checkpoint at the end of the current step and throws Interrupted.
    * @return wall-clock seconds of the loop
    */
   double run_stepping_loop(DemSolver &solver,

@@ -104,23 +104,18 @@ set_tests_properties(cli_continuum_small_np2 PROPERTIES LABELS "verification;mpi
 set_tests_properties(cli_continuum_bad_input_exits_2 PROPERTIES LABELS unit)
 
 # A run killed with SIGKILL after its first checkpoint and restarted from it
-# ends byte-identical (final state and time series) to an uninterrupted run.
-add_test(NAME cli_sigkill_restart_is_bitwise_identical
-  COMMAND bash -c "set -u; exe=$0; case_file=$1; rm -rf full killed; \
-    sed 's|^    set interval .*|&\\n    set directory = full|' \"$case_file\" > full.prm; \
-    sed 's|^    set interval .*|&\\n    set directory = killed|' \"$case_file\" > killed.prm; \
-    \"$exe\" dem full.prm > /dev/null || exit 1; \
-    \"$exe\" dem killed.prm > killed.log 2>&1 & pid=$!; \
-    for i in $(seq 1 600); do [ -f killed/checkpoint.h5 ] && break; sleep 0.1; done; \
-    sleep 0.5; kill -9 $pid; wait $pid 2>/dev/null; \
-    test -f killed/checkpoint.h5 || { echo 'no checkpoint written'; exit 1; }; \
-    test ! -f killed/final_state.csv || { echo 'run ended before the kill'; exit 1; }; \
-    \"$exe\" dem killed.prm --restart killed/checkpoint.h5 | grep restarted || exit 1; \
-    cmp full/final_state.csv killed/final_state.csv && \
-    cmp full/energies.csv killed/energies.csv && \
-    cmp full/particle_0.csv killed/particle_0.csv"
-    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/restart_case.prm)
-set_tests_properties(cli_sigkill_restart_is_bitwise_identical PROPERTIES LABELS verification)
+# ends byte-identical (final state and time series) to an uninterrupted run;
+# SIGTERM (a batch system's time limit) stops it at a checkpoint written at
+# the step it is in, with status 143 and a message, and it resumes the same.
+foreach(sig KILL TERM)
+  string(TOLOWER ${sig} sig_name)
+  add_test(NAME cli_sig${sig_name}_restart_is_bitwise_identical
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/restart_after_signal_test.sh
+      $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/restart_case.prm
+      ${sig})
+  set_tests_properties(cli_sig${sig_name}_restart_is_bitwise_identical
+    PROPERTIES LABELS verification)
+endforeach()
 # The same run's state packed, moved to another directory and resumed there
 # (scripts/run_state.sh: how a long run is carried between machines).
 add_test(NAME cli_run_state_moved_resumes_bitwise
