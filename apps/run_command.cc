@@ -1,4 +1,4 @@
-// torshear run CASE.prm [--resume | --analyse]: the cyclic torsional shear
+// torshear run CASE.prm [--resume | --analyse] [--threads N]: the cyclic torsional shear
 // test end to end (coupling/torsion_run.h): the specimen (built once, then
 // taken from its phase-3 checkpoint), the cyclic twist of the cap and glued
 // band, G and D per amplitude against the lab, the continuum reference,
@@ -7,6 +7,7 @@
 #include "coupling/torsion_run.h"
 #include "dem/errors.h"
 
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -14,20 +15,48 @@ namespace torshear::apps
 {
   int run_command(const std::vector<std::string> &args)
   {
-    const std::string usage =
-      "usage: torshear run CASE.prm [--resume | --analyse]";
-    if (args.empty() || args.size() > 2 ||
-        (args.size() == 2 && args[1] != "--resume" && args[1] != "--analyse"))
+    const std::string usage = "usage: torshear run CASE.prm [--resume | "
+                              "--analyse] [--threads N]";
+    if (args.empty())
       throw InputError(usage);
     // --analyse: the analysis and report of a finished twist again (other
-    // harmonics, lab test, continuum exponent), without stepping
-    const auto mode = args.size() == 1     ? coupling::TorsionRunMode::fresh :
-                      args[1] == "--resume" ? coupling::TorsionRunMode::resume :
-                                              coupling::TorsionRunMode::analyse;
+    // harmonics, lab test, continuum exponent), without stepping.
+    // --threads N overrides dem/simulation/threads (the numbers do not
+    // depend on it: 'force partitions'), e.g. for runs side by side
+    auto mode = coupling::TorsionRunMode::fresh;
+    unsigned int threads = 0;
+    for (std::size_t k = 1; k < args.size(); ++k)
+      if (args[k] == "--resume" && mode == coupling::TorsionRunMode::fresh)
+        mode = coupling::TorsionRunMode::resume;
+      else if (args[k] == "--analyse" &&
+               mode == coupling::TorsionRunMode::fresh)
+        mode = coupling::TorsionRunMode::analyse;
+      else if (args[k] == "--threads" && threads == 0 && k + 1 < args.size())
+        {
+          const std::string &v = args[++k];
+          char *end = nullptr;
+          const long n = std::strtol(v.c_str(), &end, 10);
+          if (v.empty() || *end != '\0' || n < 1 || n > 256)
+            throw InputError("'--threads' = '" + v +
+                             "' is outside the allowed range: an integer in "
+                             "[1, 256] (threads of this run) [-].");
+          threads = static_cast<unsigned int>(n);
+        }
+      else
+        throw InputError(usage);
     dealii::ParameterHandler prm;
     dem::SpecimenParameters sp;
     dem::TorsionTestParameters tp;
-    const dem::DemParameters base = load_specimen_case(args[0], prm, sp, tp);
+    dem::DemParameters base = load_specimen_case(args[0], prm, sp, tp);
+    if (threads > 0)
+      {
+        base.n_threads = threads;
+        prm.enter_subsection("dem");
+        prm.enter_subsection("simulation");
+        prm.set("threads", static_cast<long int>(threads));
+        prm.leave_subsection();
+        prm.leave_subsection();
+      }
     std::ostringstream text;
     prm.print_parameters(text, dealii::ParameterHandler::PRM);
     const std::string report = coupling::run_torsion_test(

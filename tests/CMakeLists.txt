@@ -147,6 +147,16 @@ add_test(NAME cli_specimen_membrane_overlap_exits_2
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
 set_tests_properties(cli_specimen_missing_checkpoint_exits_2
   cli_specimen_membrane_overlap_exits_2 PROPERTIES LABELS unit)
+# torshear run --threads: a bad count stops with the option, its value and
+# the allowed range, before anything is written
+add_test(NAME cli_run_bad_threads_exits_2
+  COMMAND bash -c "rm -rf run_threads_out; \
+    sed 's|set directory .*|set directory = run_threads_out|' \"$1\" > threads.prm; \
+    \"$0\" run threads.prm --threads 0 2> err_run_threads.txt; status=$?; cat err_run_threads.txt; \
+    test $status -eq 2 && grep -q \"'--threads' = '0'.*\\[1, 256\\]\" err_run_threads.txt && \
+    test ! -e run_threads_out"
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_run_bad_threads_exits_2 PROPERTIES LABELS unit)
 # The cyclic torsional shear test through the whole pipeline on the reduced
 # specimen (physical sanity of G and D, report and figures; about 85 s).
 add_test(NAME cli_run_small_pipeline
