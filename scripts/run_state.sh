@@ -1,8 +1,10 @@
 #!/bin/bash
-# Carries the resumable state of a long run between machines: the end
-# states of finished stages, the running stage's checkpoint and the time
-# series (everything `torshear run CASE.prm --resume` reads), without the
-# visualisation snapshots.
+# Carries the resumable state of a long run between machines: the newest
+# end state of a finished stage (STAGE.h5 beside STAGE/), the running
+# stage's checkpoint and the time series and tables (everything `torshear
+# run CASE.prm --resume` and its report read), without the visualisation
+# snapshots, the older end states and the finished stages' running
+# checkpoints and final_state.csv (those stay in OUTPUT_DIR).
 #
 #   scripts/run_state.sh pack   OUTPUT_DIR ARCHIVE.tar.xz
 #   scripts/run_state.sh unpack ARCHIVE.tar.xz OUTPUT_DIR
@@ -19,10 +21,28 @@ case "$1" in
     dir=$2; archive=$3
     [ -d "$dir" ] || { echo "run_state: output directory '$dir' does not exist" >&2; exit 2; }
     tmp="$archive.tmp"
+    # --resume starts after the last finished stage (STAGE.h5 beside
+    # STAGE/) and reads only its end state: finished stages need neither
+    # their running checkpoint nor their final_state.csv, and the end
+    # states before the newest one are not read (they are kept in
+    # OUTPUT_DIR, only not carried)
+    skip=()
+    ends=()
+    for e in "$dir"/*.h5; do
+      [ -f "$e" ] && [ -d "${e%.h5}" ] && ends+=("$e")
+    done
+    if [ ${#ends[@]} -gt 0 ]; then
+      newest=$(ls -t "${ends[@]}" | head -1 || true)
+      for e in "${ends[@]}"; do
+        s=$(basename "$e" .h5)
+        skip+=(--exclude="./$s/checkpoint.h5" --exclude="./$s/final_state.csv")
+        [ "$e" = "$newest" ] || skip+=(--exclude="./$s.h5")
+      done
+    fi
     # a checkpoint being renamed into place is never half-read: the solver
     # writes NAME.tmp and renames it
     tar -C "$dir" --exclude='snapshot_*.h5' --exclude='snapshots.xmf' \
-        --exclude='*.tmp' -cJf "$tmp" .
+        --exclude='*.tmp' "${skip[@]}" -cJf "$tmp" .
     mv "$tmp" "$archive"
     echo "packed $dir into $archive ($(du -h "$archive" | cut -f1))"
     ;;

@@ -123,6 +123,10 @@ add_test(NAME cli_run_state_moved_resumes_bitwise
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/restart_case.prm
     ${PROJECT_SOURCE_DIR}/scripts/run_state.sh)
 set_tests_properties(cli_run_state_moved_resumes_bitwise PROPERTIES LABELS verification)
+add_test(NAME run_state_pack_carries_what_resume_reads
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/run_state_stages_test.sh
+    ${PROJECT_SOURCE_DIR}/scripts/run_state.sh)
+set_tests_properties(run_state_pack_carries_what_resume_reads PROPERTIES LABELS unit)
 # The reduced specimen through the three phases (physics of the end state,
 # byte-identical resume of phase 3 after SIGKILL), and its bad inputs.
 add_test(NAME cli_specimen_small_three_phases

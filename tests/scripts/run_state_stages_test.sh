@@ -1,0 +1,25 @@
+#!/bin/bash
+# scripts/run_state.sh pack on a staged output directory (the layout of
+# torshear run / specimen: STAGE.h5 beside STAGE/): carried are the newest
+# end state, the running stage's checkpoint and the tables; not carried are
+# the older end states, the finished stages' running checkpoints and final
+# states, the snapshots. A top-level checkpoint.h5 (torshear dem) is kept.
+# usage: run_state_stages_test.sh RUN_STATE_SH
+set -u
+state=$1
+rm -rf stages stages.tar.xz
+mkdir -p stages/phase1 stages/phase3 stages/twist
+echo a > stages/phase1.h5
+touch -d '2 minutes ago' stages/phase1.h5
+echo b > stages/phase3.h5
+for d in phase1 phase3; do
+  echo c > stages/$d/checkpoint.h5; echo d > stages/$d/final_state.csv
+  echo e > stages/$d/stage.csv
+done
+echo f > stages/twist/checkpoint.h5; echo g > stages/twist/series.csv
+echo h > stages/twist/snapshot_00001.h5; echo k > stages/checkpoint.h5
+bash "$state" pack stages stages.tar.xz || exit 1
+got=$(tar -tJf stages.tar.xz | grep -v '/$' | sort | tr '\n' ' ')
+want="./checkpoint.h5 ./phase1/stage.csv ./phase3.h5 ./phase3/stage.csv ./twist/checkpoint.h5 ./twist/series.csv "
+echo "carried: $got"
+test "$got" = "$want" || { echo "expected: $want"; exit 1; }
