@@ -386,6 +386,16 @@ namespace torshear::coupling
                 h.before = gap_between(b, t, R.noise, R.bands);
                 h.after = gap_between(transfer(b, attributed, R.full_baseline), t,
                                       R.noise, R.bands);
+                // the G1 confirmation run's change (run, not emulated),
+                // carried onto this case's own baseline
+                if (R.has_confirmed)
+                  {
+                    h.confirmed =
+                      gap_between(transfer(b, R.confirmed_curve, R.full_baseline), t,
+                                  R.noise, R.bands);
+                    h.has_confirmed = true;
+                    h.model += "; confirmed: the change of the G1 confirmation run";
+                  }
               }
           }
         R.heldout.push_back(h);
