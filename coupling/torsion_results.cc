@@ -266,7 +266,8 @@ namespace torshear::coupling
          << format_number(a.inertial_number, 3) << " |\n";
     md << "\nG0 (DEM, smallest amplitude) = " << format_number(1e-6 * g0)
        << " MPa; lab " << t.lab_test << " Gmax = " << format_number(lab_gmax)
-       << " MPa (the study: DEM 160 MPa, lab about 130 MPa for G1).\n\n"
+       << " MPa (the study: DEM 160 MPa, lab about 130 MPa for G1; DEM 170 MPa, "
+          "lab 154 MPa for G2).\n\n"
        << "## Against " << t.lab_test << " at " << t.lab_frequency
        << " Hz\n\n| band | points | RMS of G/G0 | RMS of D [pp] |\n"
           "|---|---|---|---|\n";
