@@ -1,6 +1,7 @@
 #!/bin/bash
-# Carries the resumable state of a long run between machines: the newest
-# end state of a finished stage (STAGE.h5 beside STAGE/), the running
+# Carries the resumable state of a long run between machines: the end
+# state of the last finished stage (STAGE.h5 beside STAGE/) and of the
+# specimen (phase3.h5, which every test on it reads), the running
 # stage's checkpoint and the time series and tables (everything `torshear
 # run CASE.prm --resume` and its report read), without the visualisation
 # snapshots, the older end states and the finished stages' running
@@ -22,23 +23,30 @@ case "$1" in
     [ -d "$dir" ] || { echo "run_state: output directory '$dir' does not exist" >&2; exit 2; }
     tmp="$archive.tmp"
     # --resume starts after the last finished stage (STAGE.h5 beside
-    # STAGE/) and reads only its end state: finished stages need neither
-    # their running checkpoint nor their final_state.csv, and the end
-    # states before the newest one are not read (they are kept in
-    # OUTPUT_DIR, only not carried)
+    # STAGE/) and reads its end state; the twist (and every test on this
+    # specimen, 'specimen from') also reads the specimen's, phase3.h5.
+    # Finished stages need neither their running checkpoint nor their
+    # final_state.csv, and the other end states are not read (they are
+    # kept in OUTPUT_DIR, only not carried). The last stage is found by the
+    # stages' order, not by file times: reading a state opens it read-write
+    # (deal.II's HDF5 files) and changes its modification time.
+    order=(phase1 phase2_seating phase2 phase3 twist)
     skip=()
-    ends=()
-    for e in "$dir"/*.h5; do
-      [ -f "$e" ] && [ -d "${e%.h5}" ] && ends+=("$e")
+    last=""
+    for s in "${order[@]}"; do
+      [ -f "$dir/$s.h5" ] && [ -d "$dir/$s" ] && last=$s
     done
-    if [ ${#ends[@]} -gt 0 ]; then
-      newest=$(ls -t "${ends[@]}" | head -1 || true)
-      for e in "${ends[@]}"; do
-        s=$(basename "$e" .h5)
-        skip+=(--exclude="./$s/checkpoint.h5" --exclude="./$s/final_state.csv")
-        [ "$e" = "$newest" ] || skip+=(--exclude="./$s.h5")
-      done
-    fi
+    for e in "$dir"/*.h5; do
+      [ -f "$e" ] && [ -d "${e%.h5}" ] || continue
+      s=$(basename "$e" .h5)
+      skip+=(--exclude="./$s/checkpoint.h5" --exclude="./$s/final_state.csv")
+      known=false
+      for o in "${order[@]}"; do [ "$o" = "$s" ] && known=true; done
+      # an unknown stage is carried (nothing known about who reads it)
+      if $known && [ "$s" != "$last" ] && [ "$s" != phase3 ]; then
+        skip+=(--exclude="./$s.h5")
+      fi
+    done
     # a checkpoint being renamed into place is never half-read: the solver
     # writes NAME.tmp and renames it
     tar -C "$dir" --exclude='snapshot_*.h5' --exclude='snapshots.xmf' \

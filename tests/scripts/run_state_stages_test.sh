@@ -1,9 +1,10 @@
 #!/bin/bash
 # scripts/run_state.sh pack on a staged output directory (the layout of
-# torshear run / specimen: STAGE.h5 beside STAGE/): carried are the newest
+# torshear run / specimen: STAGE.h5 beside STAGE/): carried are the last
 # end state, the running stage's checkpoint and the tables; not carried are
 # the older end states, the finished stages' running checkpoints and final
-# states, the snapshots. A top-level checkpoint.h5 (torshear dem) is kept.
+# states, the snapshots. A top-level checkpoint.h5 (torshear dem) is kept;
+# the specimen's end state (phase3.h5) is carried beside a later stage's.
 # usage: run_state_stages_test.sh RUN_STATE_SH
 set -u
 state=$1
@@ -21,5 +22,20 @@ echo h > stages/twist/snapshot_00001.h5; echo k > stages/checkpoint.h5
 bash "$state" pack stages stages.tar.xz || exit 1
 got=$(tar -tJf stages.tar.xz | grep -v '/$' | sort | tr '\n' ' ')
 want="./checkpoint.h5 ./phase1/stage.csv ./phase3.h5 ./phase3/stage.csv ./twist/checkpoint.h5 ./twist/series.csv "
+echo "carried: $got"
+test "$got" = "$want" || { echo "expected: $want"; exit 1; }
+
+# a finished twist: its end state and the specimen's are carried, whatever
+# the file times say (reading phase3.h5 again makes it the newest file)
+rm -rf done done.tar.xz
+mkdir -p done/phase1 done/phase3 done/twist
+echo a > done/phase1.h5; echo b > done/twist.h5
+echo c > done/twist/checkpoint.h5; echo d > done/twist/series.csv
+echo e > done/phase3/stage.csv
+touch -d '1 minute ago' done/twist.h5
+echo f > done/phase3.h5
+bash "$state" pack done done.tar.xz || exit 1
+got=$(tar -tJf done.tar.xz | grep -v '/$' | sort | tr '\n' ' ')
+want="./phase3.h5 ./phase3/stage.csv ./twist.h5 ./twist/series.csv "
 echo "carried: $got"
 test "$got" = "$want" || { echo "expected: $want"; exit 1; }
