@@ -14,6 +14,7 @@ add_library(torshear_coupling
   profile_report.cc
   profile_lockin.cc
   torsion_run.cc
+  settle_check.cc
   measurement_chain.cc
   gap_effects.cc
   gap_metric.cc

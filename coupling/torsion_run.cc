@@ -3,12 +3,14 @@
 #include "coupling/continuum_alongside.h"
 #include "coupling/profile_lockin.h"
 #include "coupling/profile_report.h"
+#include "coupling/settle_check.h"
 #include "coupling/torsion_results.h"
 #include "dem/dem_output.h"
 #include "dem/dem_solver.h"
 #include "dem/errors.h"
 #include "dem/specimen_builder.h"
 #include "dem/specimen_driver.h"
+#include "dem/specimen_rest.h"
 #include "dem/stepping_loop.h"
 #include "dem/torsion_test.h"
 
@@ -56,31 +58,71 @@ namespace torshear::coupling
     else
       log << "specimen: " << specimen << " (built before; delete it "
                 << "to rebuild)\n";
+    // 2. the schedule from the geometry of the state the test starts from
     dem::ParticleArrays confined;
-    double t_confined = 0.0;
-    dem::read_checkpoint_particles(specimen, confined, t_confined);
-
-    // 2. the schedule from the specimen's geometry
-    const double H = builder.cap_bottom(confined), R = builder.radius();
-    double m_soil = 0.0, d_sum = 0.0;
+    double t_confined = 0.0, H = 0.0, rho = 0.0, d_mean = 0.0;
     unsigned int n_soil = 0;
-    for (unsigned int i = 0; i < confined.size(); ++i)
-      if (confined.type[i] == builder.soil_type())
+    const double R = builder.radius();
+    std::vector<dem::TwistSegment> segments;
+    const auto schedule_from = [&](const std::string &state) {
+      dem::read_checkpoint_particles(state, confined, t_confined);
+      H = builder.cap_bottom(confined);
+      double m_soil = 0.0, d_sum = 0.0;
+      n_soil = 0;
+      for (unsigned int i = 0; i < confined.size(); ++i)
+        if (confined.type[i] == builder.soil_type())
+          {
+            m_soil += confined.mass[i];
+            d_sum += 2.0 * confined.radius[i];
+            ++n_soil;
+          }
+      rho = m_soil / (M_PI * R * R * H);
+      d_mean = d_sum / n_soil;
+      // the test continues the specimen's clock (its contact history,
+      // loads and servo are taken over from the checkpoint): times are
+      // shifted by the end time of phase 3 (or of the rest)
+      segments = dem::twist_schedule(tp, H, R, rho, d_mean,
+                                     sp.confining_pressure);
+      for (auto &s : segments)
         {
-          m_soil += confined.mass[i];
-          d_sum += 2.0 * confined.radius[i];
-          ++n_soil;
+          s.t_start += t_confined;
+          s.drive_start += t_confined;
         }
-    const double rho = m_soil / (M_PI * R * R * H);
-    // the test continues the specimen's clock (its contact history, loads
-    // and servo are taken over from the checkpoint): times are shifted by
-    // the end time of phase 3
-    auto segments = dem::twist_schedule(tp, H, R, rho, d_sum / n_soil,
-                                        sp.confining_pressure);
-    for (auto &s : segments)
+    };
+    schedule_from(specimen);
+
+    // 2b. the rest until the specimen is still (optional), and the schedule
+    // again from the rested state
+    std::string start_state = specimen, rest_csv;
+    if (tp.rest_max_time > 0.0)
       {
-        s.t_start += t_confined;
-        s.drive_start += t_confined;
+        dem::RestSettings rs;
+        rs.window = segments.front().period;
+        rs.drift_limit = tp.rest_drift_tolerance * segments.front().theta0;
+        rs.max_time = tp.rest_max_time;
+        rs.strips = tp.profile_strips;
+        rs.membrane_tangential_drag = tp.membrane_tangential_drag;
+        if (rs.max_time < rs.window)
+          throw InputError("'torsional test/rest max time' = " +
+                           std::to_string(tp.rest_max_time) +
+                           " s is shorter than one period of the first "
+                           "amplitude (" + std::to_string(rs.window) +
+                           " s), the rest's window: allowed 0 (no rest) or "
+                           "[" + std::to_string(rs.window) + ", 10] s.");
+        rest_csv = out + "/rest/rest.csv";
+        if (analyse_only)
+          {
+            start_state = out + "/rest.h5";
+            if (!fs::exists(start_state))
+              throw InputError("--analyse: " + start_state +
+                               " does not exist; the rest before the test "
+                               "has not finished (run without --analyse, "
+                               "or --resume).");
+          }
+        else
+          start_state =
+            dem::run_rest_stage(builder, specimen, rs, resume, log);
+        schedule_from(start_state);
       }
     const double end =
       segments.back().t_start + tp.cycles * segments.back().period;
@@ -122,7 +164,7 @@ namespace torshear::coupling
             // servo, cap state and the clock (a rebuilt state would lose the
             // springs and ramp the cap load again: a shock the soil takes
             // milliseconds to forget)
-            solver.load_checkpoint(specimen);
+            solver.load_checkpoint(start_state);
           }
         log << solver.header();
         dem::DemOutput output(solver, st.parameters.output_directory, restart);
@@ -151,6 +193,8 @@ namespace torshear::coupling
     c.bulk_density = rho;
     c.n_soil = n_soil;
     c.n_particles = confined.size();
+    c.start_time = t_confined;
+    c.rest_csv = rest_csv;
     return c;
   }
 
@@ -224,6 +268,10 @@ namespace torshear::coupling
             << " Pa: smooth contacts " << 1e-6 * g_smooth
             << " MPa, rough (no-slip) contacts " << 1e-6 * g_rough
             << " MPa (Walton 1987; simulated packs lie between).";
+    summary << "\n\n"
+            << settle_summary(settle_check(c.twist_directory, segments,
+                                           c.start_time),
+                              c.rest_csv);
     // 5. the continuum reference alongside, from the DEM's own G0, and the
     // profiles against it and the study
     ContinuumAlongsideInput ci;

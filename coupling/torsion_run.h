@@ -29,6 +29,8 @@ namespace torshear::coupling
     double height = 0.0, radius = 0.0; ///< H (base to cap face), R [m]
     double bulk_density = 0.0;         ///< soil mass / (pi R^2 H) [kg/m^3]
     unsigned int n_soil = 0, n_particles = 0;
+    double start_time = 0.0;        ///< the test's start (after any rest) [s]
+    std::string rest_csv;           ///< the rest stage's record, or empty
   };
 
   /**

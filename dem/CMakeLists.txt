@@ -20,6 +20,7 @@ add_library(torshear_dem
   specimen_state.cc
   dem_solver.cc
   dem_checkpoint.cc
+  series_file.cc
   dem_output.cc
   dem_snapshot.cc
   stop_request.cc
@@ -27,5 +28,6 @@ add_library(torshear_dem
   specimen_driver.cc
   torsion_test_parameters.cc
   torsion_test.cc
+  specimen_rest.cc
 )
 torshear_setup_target(torshear_dem)

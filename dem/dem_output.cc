@@ -3,6 +3,7 @@
 #include "dem/dem_solver.h"
 #include "dem/errors.h"
 #include "dem/particle_io.h"
+#include "dem/series_file.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -13,58 +14,6 @@
 
 namespace torshear::dem
 {
-  namespace internal
-  {
-    /** Keeps comment/header lines and data rows with time <= t_end. */
-    void truncate_series(const std::string &file, const double t_end)
-    {
-      std::ifstream in(file);
-      std::vector<std::string> keep;
-      std::string line;
-      bool header = false;
-      long n_commas = 0;
-      while (std::getline(in, line))
-        {
-          if (line.empty() || line[0] == '#' || !header)
-            {
-              if (!line.empty() && line[0] != '#')
-                {
-                  header = true;
-                  n_commas = std::count(line.begin(), line.end(), ',');
-                }
-              keep.push_back(line);
-              continue;
-            }
-          // a row cut by a kill has fewer fields: drop it with the rows
-          // written after the checkpoint
-          if (std::count(line.begin(), line.end(), ',') == n_commas &&
-              std::strtod(line.c_str(), nullptr) <= t_end * (1.0 + 1e-12))
-            keep.push_back(line);
-        }
-      in.close();
-      std::ofstream out(file, std::ios::trunc);
-      for (const auto &l : keep)
-        out << l << '\n';
-    }
-
-    void open_series(std::ofstream &f, const std::string &file,
-                     const std::string &header, const bool restart,
-                     const double t)
-    {
-      if (restart && std::filesystem::exists(file))
-        {
-          truncate_series(file, t);
-          f.open(file, std::ios::app);
-        }
-      else
-        {
-          f.open(file);
-          f << header;
-        }
-      f.precision(12);
-    }
-  } // namespace internal
-
   DemOutput::DemOutput(const DemSolver &solver, const std::string &directory,
                        const bool restart)
     : directory_(directory)
@@ -74,7 +23,7 @@ namespace torshear::dem
     if (ec)
       throw InputError("cannot create the output directory '" + directory_ +
                        "': " + ec.message());
-    internal::open_series(
+    open_series(
       energies_, directory_ + "/energies.csv",
       "# time [s], kinetic_translational [J], kinetic_rotational [J], elastic "
       "[J], gravitational [J], dissipated [J], total [J], contacts [-]\n"
@@ -84,7 +33,7 @@ namespace torshear::dem
     for (const auto id : solver.parameters().tracked_ids)
       {
         tracked_.push_back(std::make_unique<std::ofstream>());
-        internal::open_series(
+        open_series(
           *tracked_.back(),
           directory_ + "/particle_" + std::to_string(id) + ".csv",
           "# particle " + std::to_string(id) +

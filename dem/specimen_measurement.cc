@@ -106,7 +106,7 @@ namespace torshear::dem
                          const std::vector<double> &x_ref,
                          const std::vector<double> &y_ref, const double z_min,
                          const double z_max, const unsigned int n,
-                         const double r_min)
+                         const double r_min, const int type)
   {
     StripTwist t;
     t.z.assign(n, 0.0);
@@ -115,7 +115,8 @@ namespace torshear::dem
     std::vector<double> weight(n, 0.0);
     for (unsigned int i = 0; i < p.n_local; ++i)
       {
-        if (p.z[i] < z_min || p.z[i] >= z_max)
+        if (p.z[i] < z_min || p.z[i] >= z_max ||
+            (type >= 0 && p.type[i] != type))
           continue;
         const double xr = x_ref[p.id[i]], yr = y_ref[p.id[i]];
         if (std::hypot(xr, yr) < r_min || std::hypot(p.x[i], p.y[i]) < r_min)

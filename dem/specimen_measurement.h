@@ -89,12 +89,13 @@ namespace torshear::dem
    * strip's height is the mean with the same weights (where a twist linear
    * in z is sampled exactly).
    * Particles closer than r_min to the axis are skipped (their angle is
-   * ill-defined).
+   * ill-defined). type >= 0: only the particles of that type (the soil).
    */
   StripTwist strip_twist(const ParticleArrays &p,
                          const std::vector<double> &x_ref,
                          const std::vector<double> &y_ref, double z_min,
-                         double z_max, unsigned int n_strips, double r_min);
+                         double z_max, unsigned int n_strips, double r_min,
+                         int type = -1);
 
   /** @brief gamma(z) = r d theta / dz between strips (central) [-]. */
   std::vector<double> shear_strain_profile(const StripTwist &t, double r);

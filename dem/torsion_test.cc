@@ -2,6 +2,7 @@
 
 #include "dem/dem_solver.h"
 #include "dem/errors.h"
+#include "dem/series_file.h"
 #include "dem/specimen_measurement.h"
 
 #include <algorithm>
@@ -11,41 +12,6 @@
 
 namespace torshear::dem
 {
-  namespace
-  {
-    /** Opens a series: fresh with its header, or after a resume keeping
-        the rows up to resume_time (the ones after it are run again). */
-    void open_series(std::ofstream &out, const std::string &file,
-                     const std::string &header, const double resume_time)
-    {
-      if (resume_time > 0.0 && std::filesystem::exists(file))
-        {
-          std::ifstream in(file);
-          std::ostringstream kept;
-          std::string line;
-          while (std::getline(in, line))
-            {
-              if (line.empty() || line[0] == '#' || line.rfind("time", 0) == 0)
-                {
-                  kept << line << '\n';
-                  continue;
-                }
-              if (std::stod(line.substr(0, line.find(','))) <=
-                  resume_time * (1.0 + 1e-12))
-                kept << line << '\n';
-            }
-          in.close();
-          out.open(file);
-          out << kept.str();
-        }
-      else
-        {
-          out.open(file);
-          out << header;
-        }
-    }
-  } // namespace
-
   std::vector<TwistSegment> twist_schedule(const TorsionTestParameters &t,
                                            const double height,
                                            const double radius,
@@ -145,11 +111,11 @@ namespace torshear::dem
                 "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z,"
                 "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
                 "tau_mean,samples\n",
-                resume_time);
+                resume_time > 0.0, resume_time);
     open_series(strips_, directory + "/strip_twist.csv", strips_header.str(),
-                resume_time);
+                resume_time > 0.0, resume_time);
     open_series(plane_torque_, directory + "/plane_torque.csv",
-                torque_header.str(), resume_time);
+                torque_header.str(), resume_time > 0.0, resume_time);
     series_.precision(12);
     strips_.precision(10);
     plane_torque_.precision(10);
@@ -233,14 +199,9 @@ namespace torshear::dem
   void TwistRecorder::profiles(const DemSolver &solver)
   {
     // the soil, bands included
-    const auto &all = solver.particles();
-    ParticleArrays p;
-    for (unsigned int i = 0; i < all.size(); ++i)
-      if (all.type[i] == soil_type_)
-        p.add(all.id[i], all.x[i], all.y[i], all.z[i], all.radius[i], 1.0,
-              all.type[i]);
-    const auto tw = strip_twist(p, x_start_, y_start_, 0.0, height_,
-                                t_.profile_strips, 0.2 * radius_);
+    const auto tw = strip_twist(solver.particles(), x_start_, y_start_, 0.0,
+                                height_, t_.profile_strips, 0.2 * radius_,
+                                static_cast<int>(soil_type_));
     strips_ << solver.time();
     for (const double v : tw.twist)
       strips_ << ',' << v;

@@ -35,6 +35,21 @@ namespace torshear::dem
                       "shake down what is left of the relaxation after the "
                       "confinement. 0: the first analysed cycle is the "
                       "first one, as in the study [-]. Range [0, 100].");
+    prm.declare_entry("rest max time", "0", Double(0.0, 10.0),
+                      "Longest rest stage before the test: the cap held "
+                      "still, the confinement on, until the specimen is at "
+                      "rest (see 'rest drift tolerance') or this time has "
+                      "passed; the test then starts from the rested state "
+                      "(rest.h5; the settle time still follows). A specimen "
+                      "whose seating ended at its max time still creeps: "
+                      "on the G2 specimen its strips turned by 1e-5 rad, "
+                      "twice the top twist of 1e-4 %, over the first "
+                      "amplitude. 0: no rest stage [s]. Range [0, 10].");
+    prm.declare_entry("rest drift tolerance", "0.05", Double(1e-6, 1e3),
+                      "The rest ends when no strip of the twist profile "
+                      "turned by more than this fraction of the first "
+                      "amplitude's top twist over one of its periods "
+                      "(checked every period) [-]. Range [1e-6, 1000].");
     prm.declare_entry("loading", "quasi-static",
                       Selection("quasi-static|study rate"),
                       "quasi-static: period = period factor x the shear-wave "
@@ -117,6 +132,8 @@ namespace torshear::dem
     cycles = prm.get_integer("cycles");
     settle_time = prm.get_double("settle time");
     conditioning_cycles = prm.get_integer("conditioning cycles");
+    rest_max_time = prm.get_double("rest max time");
+    rest_drift_tolerance = prm.get_double("rest drift tolerance");
     loading = prm.get("loading");
     period_factor = prm.get_double("period factor");
     g0_estimate = prm.get_double("G0 estimate");

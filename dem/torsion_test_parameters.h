@@ -18,6 +18,8 @@ namespace torshear::dem
     unsigned int cycles = 2;          ///< per amplitude [-]
     double settle_time = 0.015;       ///< at rest before the first [s]
     unsigned int conditioning_cycles = 0; ///< unanalysed, before the first [-]
+    double rest_max_time = 0.0;       ///< rest stage before the test, 0: none [s]
+    double rest_drift_tolerance = 0.05; ///< its end: strip drift / theta0 [-]
     std::string loading = "quasi-static"; ///< quasi-static | study rate
     double period_factor = 20.0;      ///< period / shear-wave transit time [-]
     double g0_estimate = 150e6;       ///< for the transit time [Pa]

@@ -1,7 +1,8 @@
 #!/bin/bash
 # Carries the resumable state of a long run between machines: the end
-# state of the last finished stage (STAGE.h5 beside STAGE/) and of the
-# specimen (phase3.h5, which every test on it reads), the running
+# state of the last finished stage (STAGE.h5 beside STAGE/), of the
+# specimen (phase3.h5, which every test on it reads) and of the rest before
+# the test (rest.h5, the twist's start and schedule), the running
 # stage's checkpoint and the time series and tables (everything `torshear
 # run CASE.prm --resume` and its report read), without the visualisation
 # snapshots, the older end states and the finished stages' running
@@ -24,13 +25,15 @@ case "$1" in
     tmp="$archive.tmp"
     # --resume starts after the last finished stage (STAGE.h5 beside
     # STAGE/) and reads its end state; the twist (and every test on this
-    # specimen, 'specimen from') also reads the specimen's, phase3.h5.
+    # specimen, 'specimen from') also reads the specimen's, phase3.h5, and
+    # a twist after a rest stage the rested state, rest.h5 (its schedule
+    # starts at the rest's end: without it a resume would rest again).
     # Finished stages need neither their running checkpoint nor their
     # final_state.csv, and the other end states are not read (they are
     # kept in OUTPUT_DIR, only not carried). The last stage is found by the
     # stages' order, not by file times: reading a state opens it read-write
     # (deal.II's HDF5 files) and changes its modification time.
-    order=(phase1 phase2_seating phase2 phase3 twist)
+    order=(phase1 phase2_seating phase2 phase3 rest twist)
     skip=()
     last=""
     for s in "${order[@]}"; do
@@ -43,14 +46,14 @@ case "$1" in
       known=false
       for o in "${order[@]}"; do [ "$o" = "$s" ] && known=true; done
       # an unknown stage is carried (nothing known about who reads it)
-      if $known && [ "$s" != "$last" ] && [ "$s" != phase3 ]; then
+      if $known && [ "$s" != "$last" ] && [ "$s" != phase3 ] && [ "$s" != rest ]; then
         skip+=(--exclude="./$s.h5")
       fi
     done
     # a checkpoint being renamed into place is never half-read: the solver
-    # writes NAME.tmp and renames it
+    # writes NAME.tmp (the rest's state rest.h5.part) and renames it
     tar -C "$dir" --exclude='snapshot_*.h5' --exclude='snapshots.xmf' \
-        --exclude='*.tmp' "${skip[@]}" -cJf "$tmp" .
+        --exclude='*.tmp' --exclude='*.part' "${skip[@]}" -cJf "$tmp" .
     mv "$tmp" "$archive"
     echo "packed $dir into $archive ($(du -h "$archive" | cut -f1))"
     ;;

@@ -169,6 +169,15 @@ add_test(NAME cli_run_small_pipeline
 set_tests_properties(cli_run_small_pipeline PROPERTIES
   LABELS verification PROCESSORS 2 TIMEOUT 400
   FIXTURES_SETUP small_twist)
+# The rest stage before the test on that specimen: ends at its first window
+# with an easy tolerance, runs to its max time with one no specimen meets,
+# refuses a max time shorter than a window (about 60 s).
+add_test(NAME cli_run_rest_stage
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/run_rest_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_run_rest_stage PROPERTIES
+  LABELS verification PROCESSORS 2 TIMEOUT 400
+  FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
 # The gap diagnosis on that run: planted rolling resistance and apparatus
 # compliance found by the twins, the null twin clean (about 100 s); and the
 # signatures of the DEM-level effects (about 190 s).

@@ -39,3 +39,19 @@ got=$(tar -tJf done.tar.xz | grep -v '/$' | sort | tr '\n' ' ')
 want="./phase3.h5 ./phase3/stage.csv ./twist.h5 ./twist/series.csv "
 echo "carried: $got"
 test "$got" = "$want" || { echo "expected: $want"; exit 1; }
+
+# a twist after a rest stage: the rested state (its start and schedule) is
+# carried with the specimen's, the rest's record too; not its running
+# checkpoint nor a state being written (rest.h5.part)
+rm -rf rested rested.tar.xz
+mkdir -p rested/phase3 rested/rest rested/twist
+echo a > rested/phase3.h5; echo b > rested/phase3/stage.csv
+echo c > rested/rest.h5; echo d > rested/rest/rest.csv
+echo e > rested/rest/checkpoint.h5; echo f > rested/rest/final_state.csv
+echo g > rested/twist/checkpoint.h5; echo h > rested/twist/series.csv
+echo k > rested/rest.h5.part
+bash "$state" pack rested rested.tar.xz || exit 1
+got=$(tar -tJf rested.tar.xz | grep -v '/$' | sort | tr '\n' ' ')
+want="./phase3.h5 ./phase3/stage.csv ./rest.h5 ./rest/rest.csv ./twist/checkpoint.h5 ./twist/series.csv "
+echo "carried: $got"
+test "$got" = "$want" || { echo "expected: $want"; exit 1; }
