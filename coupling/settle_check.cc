@@ -90,9 +90,11 @@ namespace torshear::coupling
           << c.drift << " rad, " << c.ratio
           << " times that amplitude's top twist";
         if (c.ratio > 0.1)
-          s << ": **the specimen was still creeping** when the test began, "
-               "and at the smallest amplitudes the twist profile (and G, D) "
-               "carry that creep; rest it longer ('rest max time', "
+          s << ": **the specimen was still creeping** when the test began. "
+               "The in-phase amplitudes remove a drift linear in time, not "
+               "one that changes within the cycles: check the smallest "
+               "amplitude's twist profile, and if it is not linear rest the "
+               "specimen longer ('rest max time', "
                "docs/theory/torsion_test.md).";
         else
           s << " (at most 0.1: at rest).";
