@@ -2,7 +2,9 @@
 
 #include "dem/particle_arrays.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <unordered_map>
 
 namespace torshear::dem
@@ -140,6 +142,21 @@ namespace torshear::dem
           t.twist[k] /= weight[k];
         }
     return t;
+  }
+
+  void positions_by_id(const ParticleArrays &p, std::vector<double> &x_ref,
+                       std::vector<double> &y_ref)
+  {
+    std::uint64_t max_id = 0;
+    for (const auto id : p.id)
+      max_id = std::max(max_id, id);
+    x_ref.assign(max_id + 1, 0.0);
+    y_ref.assign(max_id + 1, 0.0);
+    for (unsigned int i = 0; i < p.size(); ++i)
+      {
+        x_ref[p.id[i]] = p.x[i];
+        y_ref[p.id[i]] = p.y[i];
+      }
   }
 
   std::vector<double> shear_strain_profile(const StripTwist &t, const double r)

@@ -97,6 +97,13 @@ namespace torshear::dem
                          double z_max, unsigned int n_strips, double r_min,
                          int type = -1);
 
+  /**
+   * @brief The horizontal positions of `p` indexed by particle id (the
+   * reference of strip_twist); ids not in `p` get 0.
+   */
+  void positions_by_id(const ParticleArrays &p, std::vector<double> &x_ref,
+                       std::vector<double> &y_ref);
+
   /** @brief gamma(z) = r d theta / dz between strips (central) [-]. */
   std::vector<double> shear_strain_profile(const StripTwist &t, double r);
 

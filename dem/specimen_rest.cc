@@ -64,16 +64,7 @@ namespace torshear::dem
                        " s) and drift limit (" +
                        std::to_string(s_.drift_limit) +
                        " rad) must be > 0.");
-    std::uint64_t max_id = 0;
-    for (const auto id : start.id)
-      max_id = std::max(max_id, id);
-    x_start_.assign(max_id + 1, 0.0);
-    y_start_.assign(max_id + 1, 0.0);
-    for (unsigned int i = 0; i < start.size(); ++i)
-      {
-        x_start_[start.id[i]] = start.x[i];
-        y_start_[start.id[i]] = start.y[i];
-      }
+    positions_by_id(start, x_start_, y_start_);
     previous_.assign(s_.strips, 0.0);
     next_check_ = start_time + s_.window;
     std::ostringstream header;

@@ -72,16 +72,7 @@ namespace torshear::dem
     , soil_type_(soil_type)
   {
     std::filesystem::create_directories(directory);
-    std::uint64_t max_id = 0;
-    for (const auto id : start.id)
-      max_id = std::max(max_id, id);
-    x_start_.assign(max_id + 1, 0.0);
-    y_start_.assign(max_id + 1, 0.0);
-    for (unsigned int i = 0; i < start.size(); ++i)
-      {
-        x_start_[start.id[i]] = start.x[i];
-        y_start_[start.id[i]] = start.y[i];
-      }
+    positions_by_id(start, x_start_, y_start_);
     // the strips of the twist profile and the radii of the cumulative
     // torque, recorded with every row (the analysis takes their
     // amplitude at the drive frequency: coupling/profile_lockin.h)

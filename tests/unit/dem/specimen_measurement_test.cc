@@ -141,6 +141,30 @@ TEST(SpecimenMeasurement, StripTwistIsTheLeastSquaresRigidRotation)
   EXPECT_NEAR(outer.twist[0], theta, 1e-12);
 }
 
+// Only the particles of the type asked for enter a strip (the soil, not the
+// membrane spheres around it), their reference taken by id.
+TEST(SpecimenMeasurement, StripTwistOfOneTypeIgnoresTheOthers)
+{
+  const double theta = 2e-5, r = 15e-3;
+  dem::ParticleArrays start, now;
+  start.add(7, r, 0.0, 0.05, 1e-3, 1.0, 0);
+  start.add(3, 0.0, r, 0.05, 1e-3, 1.0, 1);
+  now.add(3, -r * std::sin(5.0 * theta), r * std::cos(5.0 * theta), 0.05,
+          1e-3, 1.0, 1);
+  now.add(7, r * std::cos(theta), r * std::sin(theta), 0.05, 1e-3, 1.0, 0);
+  std::vector<double> xr, yr;
+  dem::positions_by_id(start, xr, yr);
+  ASSERT_EQ(xr.size(), 8u);
+  EXPECT_DOUBLE_EQ(xr[7], r);
+  EXPECT_DOUBLE_EQ(yr[3], r);
+  const auto soil = dem::strip_twist(now, xr, yr, 0.0, 0.1, 1, 1e-3, 0);
+  ASSERT_EQ(soil.n_particles[0], 1u);
+  EXPECT_NEAR(soil.twist[0], theta, 1e-12);
+  const auto all = dem::strip_twist(now, xr, yr, 0.0, 0.1, 1, 1e-3);
+  ASSERT_EQ(all.n_particles[0], 2u);
+  EXPECT_NEAR(all.twist[0], 3.0 * theta, 1e-12);
+}
+
 // Band torque and cumulative torque through a plane, on contacts with a
 // known moment: (c x f)_z = 1 N m at r = 5 mm and 2 N m at r = 15 mm.
 TEST(SpecimenMeasurement, BandAndCumulativeTorqueSumMomentsAtContactPoints)
