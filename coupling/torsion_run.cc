@@ -101,6 +101,7 @@ namespace torshear::coupling
         rs.drift_limit = tp.rest_drift_tolerance * segments.front().theta0;
         rs.max_time = tp.rest_max_time;
         rs.strips = tp.profile_strips;
+        rs.record_interval = tp.record_interval;
         rs.membrane_tangential_drag = tp.membrane_tangential_drag;
         if (rs.max_time < rs.window)
           throw InputError("'torsional test/rest max time' = " +

@@ -81,6 +81,25 @@ namespace torshear::dem
     header << '\n';
     const bool restart = resume_time > 0.0;
     open_series(csv_, csv_file, header.str(), restart, resume_time);
+    std::ostringstream strips_header;
+    strips_header << "# twist of each of " << s_.strips
+                  << " strips of soil (r > 0.2 R) over H = " << height
+                  << " m from the start of the rest at t = " << start_time
+                  << " s, every " << s_.record_interval << " s [rad]\ntime";
+    for (unsigned int j = 0; j < s_.strips; ++j)
+      strips_header << ",twist_" << j;
+    strips_header << '\n';
+    const std::string strips_file =
+      (std::filesystem::path(csv_file).parent_path() / "strip_twist.csv")
+        .string();
+    open_series(strips_, strips_file, strips_header.str(), restart,
+                resume_time);
+    next_record_ =
+      restart ? start_time + (std::floor((resume_time - start_time) /
+                                           s_.record_interval +
+                                         1e-9) +
+                              1) * s_.record_interval :
+                start_time;
     if (restart)
       {
         csv_.close();
@@ -99,11 +118,24 @@ namespace torshear::dem
 
   bool RestMonitor::observe(const DemSolver &solver)
   {
-    if (solver.time() < next_check_ * (1.0 - 1e-12))
+    const bool record = solver.time() >= next_record_ * (1.0 - 1e-12);
+    const bool check = solver.time() >= next_check_ * (1.0 - 1e-12);
+    if (!record && !check)
       return false;
     const auto tw = strip_twist(solver.particles(), x_start_, y_start_, 0.0,
                                 height_, s_.strips, 0.2 * radius_,
                                 static_cast<int>(soil_type_));
+    if (record)
+      {
+        strips_ << solver.time();
+        for (const double v : tw.twist)
+          strips_ << ',' << v;
+        strips_ << '\n';
+        strips_.flush();
+        next_record_ += s_.record_interval;
+      }
+    if (!check)
+      return false;
     double drift = 0.0;
     for (unsigned int j = 0; j < s_.strips; ++j)
       drift = std::max(drift, std::abs(tw.twist[j] - previous_[j]));

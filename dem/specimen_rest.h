@@ -19,6 +19,7 @@ namespace torshear::dem
     double drift_limit = 0.0; ///< tolerance x its top twist theta0 [rad]
     double max_time = 0.0;    ///< longest rest [s]
     unsigned int strips = 10; ///< strips of the twist profile [-]
+    double record_interval = 2e-5; ///< rows of rest/strip_twist.csv [s]
     bool membrane_tangential_drag = false; ///< as in the test
   };
 
@@ -26,10 +27,11 @@ namespace torshear::dem
    * @brief Watches the specimen at rest: every window, the twist of each
    * strip of soil (r > 0.2 R) from the start of the rest and the largest
    * change of one over the window, written as a row of `csv_file`
-   * (time, max_drift, limit, twist_0, ...). observe() is true once that
-   * change is at most the limit. After a resume (resume_time > 0) the rows
-   * after resume_time are dropped and the last one kept is the window's
-   * start.
+   * (time, max_drift, limit, twist_0, ...), and the strip twists every
+   * record interval in strip_twist.csv beside it (how they move within a
+   * window). observe() is true once that change is at most the limit.
+   * After a resume (resume_time > 0) the rows after resume_time are
+   * dropped and the last window row kept is the window's start.
    */
   class RestMonitor
   {
@@ -49,7 +51,8 @@ namespace torshear::dem
     std::vector<double> x_start_, y_start_; ///< by id: at the rest's start
     std::vector<double> previous_;          ///< strip twists, window start
     double next_check_ = 0.0;
-    std::ofstream csv_;
+    double next_record_ = 0.0;
+    std::ofstream csv_, strips_;
   };
 
   /** @brief What the rest stage did, from its rest.csv. */

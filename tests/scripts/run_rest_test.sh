@@ -33,6 +33,9 @@ test -s rest_easy_out/twist/report.md || { echo "no report"; exit 1; }
 n=$(grep -vc '^#\|^time' $csv)
 test "$n" -eq 1 || { echo "easy rest: $n windows, expected 1"; cat $csv; exit 1; }
 grep -q 'at rest\.' rest_easy_out/twist/report.md || { echo "report lacks the rest"; exit 1; }
+# the strips within the window, every record interval
+rows=$(grep -vc '^#\|^time' rest_easy_out/rest/strip_twist.csv)
+test "$rows" -ge 10 || { echo "rest/strip_twist.csv has $rows rows"; exit 1; }
 # the twist starts where the rest ended: its first row at the rest's end
 t_rest=$(awk -F, '!/^#|^time/ { t = $1 } END { print t }' $csv)
 t_twist=$(awk -F, '!/^#|^time/ { print $1; exit }' rest_easy_out/twist/series.csv)
