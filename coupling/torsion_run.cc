@@ -102,6 +102,7 @@ namespace torshear::coupling
         rs.max_time = tp.rest_max_time;
         rs.strips = tp.profile_strips;
         rs.record_interval = tp.record_interval;
+        rs.lagrangian_strips = tp.strip_membership == "start";
         rs.membrane_tangential_drag = tp.membrane_tangential_drag;
         if (rs.max_time < rs.window)
           throw InputError("'torsional test/rest max time' = " +

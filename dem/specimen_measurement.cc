@@ -108,8 +108,10 @@ namespace torshear::dem
                          const std::vector<double> &x_ref,
                          const std::vector<double> &y_ref, const double z_min,
                          const double z_max, const unsigned int n,
-                         const double r_min, const int type)
+                         const double r_min, const int type,
+                         const std::vector<double> &z_ref)
   {
+    const bool lagrangian = !z_ref.empty();
     StripTwist t;
     t.z.assign(n, 0.0);
     t.twist.assign(n, 0.0);
@@ -117,14 +119,15 @@ namespace torshear::dem
     std::vector<double> weight(n, 0.0);
     for (unsigned int i = 0; i < p.n_local; ++i)
       {
-        if (p.z[i] < z_min || p.z[i] >= z_max ||
-            (type >= 0 && p.type[i] != type))
+        const double zk = lagrangian ? z_ref[p.id[i]] : p.z[i];
+        if (zk < z_min || zk >= z_max || (type >= 0 && p.type[i] != type))
           continue;
         const double xr = x_ref[p.id[i]], yr = y_ref[p.id[i]];
-        if (std::hypot(xr, yr) < r_min || std::hypot(p.x[i], p.y[i]) < r_min)
+        if (std::hypot(xr, yr) < r_min ||
+            (!lagrangian && std::hypot(p.x[i], p.y[i]) < r_min))
           continue;
         const unsigned int k = std::min(
-          n - 1, static_cast<unsigned int>((p.z[i] - z_min) / (z_max - z_min) * n));
+          n - 1, static_cast<unsigned int>((zk - z_min) / (z_max - z_min) * n));
         const double angle = std::atan2(xr * p.y[i] - yr * p.x[i],
                                         xr * p.x[i] + yr * p.y[i]);
         // least-squares rigid rotation of the strip: a particle's angle
@@ -145,17 +148,19 @@ namespace torshear::dem
   }
 
   void positions_by_id(const ParticleArrays &p, std::vector<double> &x_ref,
-                       std::vector<double> &y_ref)
+                       std::vector<double> &y_ref, std::vector<double> &z_ref)
   {
     std::uint64_t max_id = 0;
     for (const auto id : p.id)
       max_id = std::max(max_id, id);
     x_ref.assign(max_id + 1, 0.0);
     y_ref.assign(max_id + 1, 0.0);
+    z_ref.assign(max_id + 1, 0.0);
     for (unsigned int i = 0; i < p.size(); ++i)
       {
         x_ref[p.id[i]] = p.x[i];
         y_ref[p.id[i]] = p.y[i];
+        z_ref[p.id[i]] = p.z[i];
       }
   }
 

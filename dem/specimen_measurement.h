@@ -90,19 +90,24 @@ namespace torshear::dem
    * in z is sampled exactly).
    * Particles closer than r_min to the axis are skipped (their angle is
    * ill-defined). type >= 0: only the particles of that type (the soil).
+   * z_ref (by id) not empty: Lagrangian strips, a particle belongs to the
+   * strip of its reference height and radius whatever it does since (a
+   * grain crossing a strip boundary does not move the strips' means);
+   * empty: the strip it is in now.
    */
   StripTwist strip_twist(const ParticleArrays &p,
                          const std::vector<double> &x_ref,
                          const std::vector<double> &y_ref, double z_min,
                          double z_max, unsigned int n_strips, double r_min,
-                         int type = -1);
+                         int type = -1,
+                         const std::vector<double> &z_ref = {});
 
   /**
-   * @brief The horizontal positions of `p` indexed by particle id (the
-   * reference of strip_twist); ids not in `p` get 0.
+   * @brief The positions of `p` indexed by particle id (the reference of
+   * strip_twist); ids not in `p` get 0.
    */
   void positions_by_id(const ParticleArrays &p, std::vector<double> &x_ref,
-                       std::vector<double> &y_ref);
+                       std::vector<double> &y_ref, std::vector<double> &z_ref);
 
   /** @brief gamma(z) = r d theta / dz between strips (central) [-]. */
   std::vector<double> shear_strain_profile(const StripTwist &t, double r);

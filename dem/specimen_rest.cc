@@ -64,7 +64,7 @@ namespace torshear::dem
                        " s) and drift limit (" +
                        std::to_string(s_.drift_limit) +
                        " rad) must be > 0.");
-    positions_by_id(start, x_start_, y_start_);
+    positions_by_id(start, x_start_, y_start_, z_start_);
     previous_.assign(s_.strips, 0.0);
     next_check_ = start_time + s_.window;
     std::ostringstream header;
@@ -124,7 +124,10 @@ namespace torshear::dem
       return false;
     const auto tw = strip_twist(solver.particles(), x_start_, y_start_, 0.0,
                                 height_, s_.strips, 0.2 * radius_,
-                                static_cast<int>(soil_type_));
+                                static_cast<int>(soil_type_),
+                                s_.lagrangian_strips ?
+                                  z_start_ :
+                                  std::vector<double>());
     if (record)
       {
         strips_ << solver.time();

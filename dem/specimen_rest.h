@@ -20,6 +20,7 @@ namespace torshear::dem
     double max_time = 0.0;    ///< longest rest [s]
     unsigned int strips = 10; ///< strips of the twist profile [-]
     double record_interval = 2e-5; ///< rows of rest/strip_twist.csv [s]
+    bool lagrangian_strips = true; ///< strips of the grains in them at the start
     bool membrane_tangential_drag = false; ///< as in the test
   };
 
@@ -48,7 +49,7 @@ namespace torshear::dem
     RestSettings s_;
     double height_, radius_;
     unsigned int soil_type_;
-    std::vector<double> x_start_, y_start_; ///< by id: at the rest's start
+    std::vector<double> x_start_, y_start_, z_start_; ///< by id: at the rest's start
     std::vector<double> previous_;          ///< strip twists, window start
     double next_check_ = 0.0;
     double next_record_ = 0.0;

@@ -72,7 +72,7 @@ namespace torshear::dem
     , soil_type_(soil_type)
   {
     std::filesystem::create_directories(directory);
-    positions_by_id(start, x_start_, y_start_);
+    positions_by_id(start, x_start_, y_start_, z_start_);
     // the strips of the twist profile and the radii of the cumulative
     // torque, recorded with every row (the analysis takes their
     // amplitude at the drive frequency: coupling/profile_lockin.h)
@@ -192,7 +192,10 @@ namespace torshear::dem
     // the soil, bands included
     const auto tw = strip_twist(solver.particles(), x_start_, y_start_, 0.0,
                                 height_, t_.profile_strips, 0.2 * radius_,
-                                static_cast<int>(soil_type_));
+                                static_cast<int>(soil_type_),
+                                t_.strip_membership == "start" ?
+                                  z_start_ :
+                                  std::vector<double>());
     strips_ << solver.time();
     for (const double v : tw.twist)
       strips_ << ',' << v;

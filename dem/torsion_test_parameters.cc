@@ -94,6 +94,16 @@ namespace torshear::dem
     prm.declare_entry("profile strips", "10", Integer(2, 100),
                       "Strips of the twist profile along the height [-]. "
                       "Range [2, 100].");
+    prm.declare_entry("strip membership", "start",
+                      Selection("start|current"),
+                      "Which grains make a strip of the twist profile (and "
+                      "of the rest's criterion): start, those whose centre "
+                      "was in it at the start of the test (Lagrangian: a "
+                      "grain crossing a strip boundary does not move the "
+                      "strips' twists); current, those in it now (before "
+                      "this entry the only one; on the G2 rest the glued "
+                      "band's strip jumped by 1e-5 rad as grains crossed "
+                      "into it) [-].");
     prm.declare_entry("membrane tangential drag", "false",
                       dealii::Patterns::Bool(),
                       "During the test, whether the drag of the membrane "
@@ -148,6 +158,7 @@ namespace torshear::dem
     continuum_pressure_exponent = prm.get_double("continuum pressure exponent");
     continuum_refinements = prm.get_integer("continuum refinements");
     profile_strips = prm.get_integer("profile strips");
+    strip_membership = prm.get("strip membership");
     lab_data = prm.get("lab data");
     lab_test = prm.get("lab test");
     lab_frequency = prm.get_double("lab frequency");

@@ -32,6 +32,7 @@ namespace torshear::dem
     double continuum_pressure_exponent = 0.5; ///< n of the continuum [-]
     unsigned int continuum_refinements = 3;   ///< its mesh [-]
     unsigned int profile_strips = 10; ///< twist profile strips [-]
+    std::string strip_membership = "start"; ///< start | current
     std::string specimen_from;        ///< another case's output directory
     bool membrane_tangential_drag = false; ///< drag about the axis too
     std::string lab_data = "data/lab/lab_tests.csv"; ///< relative to the .prm

@@ -152,8 +152,8 @@ TEST(SpecimenMeasurement, StripTwistOfOneTypeIgnoresTheOthers)
   now.add(3, -r * std::sin(5.0 * theta), r * std::cos(5.0 * theta), 0.05,
           1e-3, 1.0, 1);
   now.add(7, r * std::cos(theta), r * std::sin(theta), 0.05, 1e-3, 1.0, 0);
-  std::vector<double> xr, yr;
-  dem::positions_by_id(start, xr, yr);
+  std::vector<double> xr, yr, zr;
+  dem::positions_by_id(start, xr, yr, zr);
   ASSERT_EQ(xr.size(), 8u);
   EXPECT_DOUBLE_EQ(xr[7], r);
   EXPECT_DOUBLE_EQ(yr[3], r);
@@ -163,6 +163,30 @@ TEST(SpecimenMeasurement, StripTwistOfOneTypeIgnoresTheOthers)
   const auto all = dem::strip_twist(now, xr, yr, 0.0, 0.1, 1, 1e-3);
   ASSERT_EQ(all.n_particles[0], 2u);
   EXPECT_NEAR(all.twist[0], 3.0 * theta, 1e-12);
+}
+
+// Lagrangian strips: a grain that has moved into the upper strip still
+// counts in the strip it started in; by its current height it would not.
+TEST(SpecimenMeasurement, LagrangianStripsKeepTheirGrains)
+{
+  const double theta = 3e-5, r = 15e-3;
+  dem::ParticleArrays start, now;
+  start.add(1, r, 0.0, 0.049, 1e-3, 1.0, 0);  // lower strip [0, 0.05)
+  start.add(2, 0.0, r, 0.07, 1e-3, 1.0, 0);   // upper strip, still
+  now.add(1, r * std::cos(theta), r * std::sin(theta), 0.051, 1e-3, 1.0, 0);
+  now.add(2, 0.0, r, 0.07, 1e-3, 1.0, 0);
+  std::vector<double> xr, yr, zr;
+  dem::positions_by_id(start, xr, yr, zr);
+  EXPECT_DOUBLE_EQ(zr[1], 0.049);
+  const auto lag = dem::strip_twist(now, xr, yr, 0.0, 0.1, 2, 1e-3, 0, zr);
+  ASSERT_EQ(lag.n_particles[0], 1u);
+  ASSERT_EQ(lag.n_particles[1], 1u);
+  EXPECT_NEAR(lag.twist[0], theta, 1e-12);
+  EXPECT_NEAR(lag.twist[1], 0.0, 1e-12);
+  const auto eul = dem::strip_twist(now, xr, yr, 0.0, 0.1, 2, 1e-3, 0);
+  ASSERT_EQ(eul.n_particles[0], 0u);
+  ASSERT_EQ(eul.n_particles[1], 2u);
+  EXPECT_NEAR(eul.twist[1], 0.5 * theta, 1e-12);
 }
 
 // Band torque and cumulative torque through a plane, on contacts with a
