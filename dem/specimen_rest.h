@@ -49,6 +49,7 @@ namespace torshear::dem
     RestSettings s_;
     double height_, radius_;
     unsigned int soil_type_;
+    const std::vector<double> no_z_; ///< empty: strips of the grains in them now
     std::vector<double> x_start_, y_start_, z_start_; ///< by id: at the rest's start
     std::vector<double> previous_;          ///< strip twists, window start
     double next_check_ = 0.0;

@@ -193,9 +193,7 @@ namespace torshear::dem
     const auto tw = strip_twist(solver.particles(), x_start_, y_start_, 0.0,
                                 height_, t_.profile_strips, 0.2 * radius_,
                                 static_cast<int>(soil_type_),
-                                t_.strip_membership == "start" ?
-                                  z_start_ :
-                                  std::vector<double>());
+                                t_.strip_membership == "start" ? z_start_ : no_z_);
     strips_ << solver.time();
     for (const double v : tw.twist)
       strips_ << ',' << v;

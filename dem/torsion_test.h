@@ -91,6 +91,7 @@ namespace torshear::dem
     double sum_time_ = 0.0, sum_theta_ = 0.0, sum_top_ = 0.0, sum_base_ = 0.0;
     unsigned int n_sum_ = 0;
     std::vector<double> torque_radii_;
+    const std::vector<double> no_z_; ///< empty: strips of the grains in them now
     std::vector<double> x_start_, y_start_, z_start_; ///< by id: positions at t = 0
     std::ofstream series_, strips_, plane_torque_;
   };
