@@ -103,6 +103,7 @@ namespace torshear::coupling
         rs.strips = tp.profile_strips;
         rs.record_interval = tp.record_interval;
         rs.lagrangian_strips = tp.strip_membership == "start";
+        rs.strip_outlier_cut = tp.strip_outlier_cut;
         rs.membrane_tangential_drag = tp.membrane_tangential_drag;
         if (rs.max_time < rs.window)
           throw InputError("'torsional test/rest max time' = " +

@@ -3,6 +3,7 @@
 #include "dem/particle_arrays.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -104,19 +105,51 @@ namespace torshear::dem
     return n > 0 ? 2.0 * c.size() / n : 0.0;
   }
 
+  namespace
+  {
+    /** The weighted mean of the members' angles and heights, those whose
+     * angle is within `cut` of `centre` (every member for cut < 0). */
+    void strip_mean(const std::vector<std::array<double, 3>> &m,
+                    const double centre, const double cut, double &twist,
+                    double &z, unsigned int &n)
+    {
+      double tw = 0.0, zw = 0.0, w = 0.0;
+      n = 0;
+      for (const auto &a : m)
+        if (cut < 0.0 || std::abs(a[0] - centre) <= cut)
+          {
+            tw += a[2] * a[0];
+            zw += a[2] * a[1];
+            w += a[2];
+            ++n;
+          }
+      twist = w > 0.0 ? tw / w : 0.0;
+      z = w > 0.0 ? zw / w : 0.0;
+    }
+
+    /** The median of v (reordered). */
+    double median(std::vector<double> &v)
+    {
+      const auto mid = v.begin() + v.size() / 2;
+      std::nth_element(v.begin(), mid, v.end());
+      double m = *mid;
+      if (v.size() % 2 == 0)
+        m = 0.5 * (m + *std::max_element(v.begin(), mid));
+      return m;
+    }
+  } // namespace
+
   StripTwist strip_twist(const ParticleArrays &p,
                          const std::vector<double> &x_ref,
                          const std::vector<double> &y_ref, const double z_min,
                          const double z_max, const unsigned int n,
                          const double r_min, const int type,
-                         const std::vector<double> &z_ref)
+                         const std::vector<double> &z_ref,
+                         const double outlier_cut)
   {
     const bool lagrangian = !z_ref.empty();
-    StripTwist t;
-    t.z.assign(n, 0.0);
-    t.twist.assign(n, 0.0);
-    t.n_particles.assign(n, 0);
-    std::vector<double> weight(n, 0.0);
+    // per strip its grains' (angle, height, weight)
+    std::vector<std::vector<std::array<double, 3>>> members(n);
     for (unsigned int i = 0; i < p.n_local; ++i)
       {
         const double zk = lagrangian ? z_ref[p.id[i]] : p.z[i];
@@ -132,18 +165,36 @@ namespace torshear::dem
                                         xr * p.x[i] + yr * p.y[i]);
         // least-squares rigid rotation of the strip: a particle's angle
         // weighs with the square of its radius (its arc length per radian)
-        const double w = xr * xr + yr * yr;
-        t.z[k] += w * p.z[i];
-        t.twist[k] += w * angle;
-        weight[k] += w;
-        ++t.n_particles[k];
+        members[k].push_back({angle, p.z[i], xr * xr + yr * yr});
       }
+    StripTwist t;
+    t.z.assign(n, 0.0);
+    t.twist.assign(n, 0.0);
+    t.twist_all.assign(n, 0.0);
+    t.n_particles.assign(n, 0);
+    t.n_cut.assign(n, 0);
+    std::vector<double> angles;
     for (unsigned int k = 0; k < n; ++k)
-      if (t.n_particles[k] > 0)
-        {
-          t.z[k] /= weight[k];
-          t.twist[k] /= weight[k];
-        }
+      {
+        const auto &m = members[k];
+        double z_all = 0.0;
+        unsigned int n_all = 0;
+        strip_mean(m, 0.0, -1.0, t.twist_all[k], z_all, n_all);
+        t.twist[k] = t.twist_all[k];
+        t.z[k] = z_all;
+        t.n_particles[k] = n_all;
+        if (outlier_cut <= 0.0 || m.size() < 3)
+          continue;
+        angles.resize(m.size());
+        for (std::size_t j = 0; j < m.size(); ++j)
+          angles[j] = m[j][0];
+        const double centre = median(angles);
+        for (auto &a : angles)
+          a = std::abs(a - centre);
+        const double cut = outlier_cut * 1.4826 * median(angles);
+        strip_mean(m, centre, cut, t.twist[k], t.z[k], t.n_particles[k]);
+        t.n_cut[k] = n_all - t.n_particles[k];
+      }
     return t;
   }
 

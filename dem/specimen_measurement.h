@@ -75,7 +75,11 @@ namespace torshear::dem
   {
     std::vector<double> z;      ///< their mean height, same weights [m]
     std::vector<double> twist;  ///< least-squares rigid rotation about z [rad]
-    std::vector<unsigned int> n_particles;
+    std::vector<unsigned int> n_particles; ///< the grains that made `twist`
+    /// the same rotation of every grain of the strip, none cut (equal to
+    /// `twist` when the outlier cut is off) [rad]
+    std::vector<double> twist_all;
+    std::vector<unsigned int> n_cut; ///< grains left out as outliers
   };
 
   /**
@@ -94,13 +98,20 @@ namespace torshear::dem
    * strip of its reference height and radius whatever it does since (a
    * grain crossing a strip boundary does not move the strips' means);
    * empty: the strip it is in now.
+   * outlier_cut > 0: a grain whose angle is further than outlier_cut
+   * scaled median absolute deviations (1.4826 MAD, the standard deviation
+   * of a normal sample) from the strip's median angle is left out of
+   * theta_k and of the height: the rattlers (fines loose in the skeleton's
+   * voids, which wander by millimetres while the skeleton turns by
+   * micro-radians) do not carry the strip's twist. 0: every grain.
    */
   StripTwist strip_twist(const ParticleArrays &p,
                          const std::vector<double> &x_ref,
                          const std::vector<double> &y_ref, double z_min,
                          double z_max, unsigned int n_strips, double r_min,
                          int type = -1,
-                         const std::vector<double> &z_ref = {});
+                         const std::vector<double> &z_ref = {},
+                         double outlier_cut = 0.0);
 
   /**
    * @brief The positions of `p` indexed by particle id (the reference of

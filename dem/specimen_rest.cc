@@ -125,7 +125,8 @@ namespace torshear::dem
     const auto tw = strip_twist(solver.particles(), x_start_, y_start_, 0.0,
                                 height_, s_.strips, 0.2 * radius_,
                                 static_cast<int>(soil_type_),
-                                s_.lagrangian_strips ? z_start_ : no_z_);
+                                s_.lagrangian_strips ? z_start_ : no_z_,
+                                s_.strip_outlier_cut);
     if (record)
       {
         strips_ << solver.time();

@@ -21,6 +21,7 @@ namespace torshear::dem
     unsigned int strips = 10; ///< strips of the twist profile [-]
     double record_interval = 2e-5; ///< rows of rest/strip_twist.csv [s]
     bool lagrangian_strips = true; ///< strips of the grains in them at the start
+    double strip_outlier_cut = 0.0; ///< strip_twist's outlier cut [-]
     bool membrane_tangential_drag = false; ///< as in the test
   };
 

@@ -78,14 +78,18 @@ namespace torshear::dem
     // amplitude at the drive frequency: coupling/profile_lockin.h)
     for (unsigned int j = 1; j <= 20; ++j)
       torque_radii_.push_back(radius * j / 20.0);
-    std::ostringstream strips_header, torque_header;
-    strips_header << "# twist (least-squares rigid rotation) of the soil spheres (r > 0.2 R) of each of "
+    std::ostringstream strips_header, strips_columns, torque_header;
+    strips_header << "twist (least-squares rigid rotation) of the soil spheres (r > 0.2 R) of each of "
                   << t.profile_strips << " horizontal strips over H = " << height
                   << " m, from the start of the test [rad]; strip j spans "
-                     "[j, j + 1] H / n\ntime";
+                     "[j, j + 1] H / n ("
+                  << (t.strip_membership == "start" ? "the grains whose centre was in it at the start"
+                                                    : "the grains in it now")
+                  << ")";
+    strips_columns << "time";
     for (unsigned int j = 0; j < t.profile_strips; ++j)
-      strips_header << ",twist_" << j;
-    strips_header << "\n";
+      strips_columns << ",twist_" << j;
+    strips_columns << "\n";
     torque_header << "# cumulative torque T(r) through z = H/2 (soil-soil "
                      "contacts, contact point inside r) [N m]; r_k = k R / 20\n"
                      "time";
@@ -103,8 +107,24 @@ namespace torshear::dem
                 "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
                 "tau_mean,samples\n",
                 resume_time > 0.0, resume_time);
-    open_series(strips_, directory + "/strip_twist.csv", strips_header.str(),
+    std::ostringstream cut;
+    if (t.strip_outlier_cut > 0.0)
+      cut << "; grains further than " << t.strip_outlier_cut
+          << " x 1.4826 MAD from the strip's median angle left out "
+             "(every grain: strip_twist_all.csv)";
+    open_series(strips_, directory + "/strip_twist.csv",
+                "# " + strips_header.str() + cut.str() + "\n" +
+                  strips_columns.str(),
                 resume_time > 0.0, resume_time);
+    if (t.strip_outlier_cut > 0.0)
+      {
+        open_series(strips_all_, directory + "/strip_twist_all.csv",
+                    "# " + strips_header.str() +
+                      "; every grain, none left out as an outlier\n" +
+                      strips_columns.str(),
+                    resume_time > 0.0, resume_time);
+        strips_all_.precision(10);
+      }
     open_series(plane_torque_, directory + "/plane_torque.csv",
                 torque_header.str(), resume_time > 0.0, resume_time);
     series_.precision(12);
@@ -193,12 +213,21 @@ namespace torshear::dem
     const auto tw = strip_twist(solver.particles(), x_start_, y_start_, 0.0,
                                 height_, t_.profile_strips, 0.2 * radius_,
                                 static_cast<int>(soil_type_),
-                                t_.strip_membership == "start" ? z_start_ : no_z_);
+                                t_.strip_membership == "start" ? z_start_ : no_z_,
+                                t_.strip_outlier_cut);
     strips_ << solver.time();
     for (const double v : tw.twist)
       strips_ << ',' << v;
     strips_ << '\n';
     strips_.flush();
+    if (strips_all_.is_open())
+      {
+        strips_all_ << solver.time();
+        for (const double v : tw.twist_all)
+          strips_all_ << ',' << v;
+        strips_all_ << '\n';
+        strips_all_.flush();
+      }
     const auto tr = solver.plane_torque_z(0.5 * height_, torque_radii_,
                                           static_cast<std::uint16_t>(soil_type_));
     plane_torque_ << solver.time();

@@ -93,7 +93,7 @@ namespace torshear::dem
     std::vector<double> torque_radii_;
     const std::vector<double> no_z_; ///< empty: strips of the grains in them now
     std::vector<double> x_start_, y_start_, z_start_; ///< by id: positions at t = 0
-    std::ofstream series_, strips_, plane_torque_;
+    std::ofstream series_, strips_, strips_all_, plane_torque_;
   };
 } // namespace torshear::dem
 

@@ -104,6 +104,17 @@ namespace torshear::dem
                       "this entry the only one; on the G2 rest the glued "
                       "band's strip jumped by 1e-5 rad as grains crossed "
                       "into it) [-].");
+    prm.declare_entry("strip outlier cut", "0", Double(0.0, 100.0),
+                      "The grains of a strip of the twist profile (and of "
+                      "the rest's criterion) whose angle is further than "
+                      "this many scaled median absolute deviations (1.4826 "
+                      "MAD) from the strip's median angle are left out of "
+                      "its twist: rattlers, fines loose in the voids that "
+                      "wander by millimetres while the skeleton turns by "
+                      "micro-radians. With a cut the twists of every grain "
+                      "are written beside, in strip_twist_all.csv. 0: every "
+                      "grain [-]. Range 0 or [2, 100] (below 2 a normal "
+                      "strip loses a twentieth of its grains).");
     prm.declare_entry("membrane tangential drag", "false",
                       dealii::Patterns::Bool(),
                       "During the test, whether the drag of the membrane "
@@ -159,6 +170,12 @@ namespace torshear::dem
     continuum_refinements = prm.get_integer("continuum refinements");
     profile_strips = prm.get_integer("profile strips");
     strip_membership = prm.get("strip membership");
+    strip_outlier_cut = prm.get_double("strip outlier cut");
+    if (strip_outlier_cut > 0.0 && strip_outlier_cut < 2.0)
+      throw InputError("'torsional test/strip outlier cut' = " +
+                       prm.get("strip outlier cut") +
+                       ": allowed 0 (every grain) or [2, 100] scaled median "
+                       "absolute deviations.");
     lab_data = prm.get("lab data");
     lab_test = prm.get("lab test");
     lab_frequency = prm.get_double("lab frequency");

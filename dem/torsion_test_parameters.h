@@ -33,6 +33,7 @@ namespace torshear::dem
     unsigned int continuum_refinements = 3;   ///< its mesh [-]
     unsigned int profile_strips = 10; ///< twist profile strips [-]
     std::string strip_membership = "start"; ///< start | current
+    double strip_outlier_cut = 0.0;   ///< scaled MADs; 0: every grain [-]
     std::string specimen_from;        ///< another case's output directory
     bool membrane_tangential_drag = false; ///< drag about the axis too
     std::string lab_data = "data/lab/lab_tests.csv"; ///< relative to the .prm

@@ -6,16 +6,19 @@
 #  2. a tolerance no specimen meets (1e-6): the rest runs to its max time
 #     (three windows), every window's drift above its limit, and the
 #     report says the specimen was not at rest;
-#  3. a max time shorter than one window: exit 2 naming the parameter, its
-#     value and the allowed range, nothing of case 2 lost.
+#  3. a max time shorter than one window, or a strip outlier cut below 2:
+#     exit 2 naming the parameter, its value and the allowed range, nothing
+#     of case 2 lost.
+# Case 1 cuts the strips' outliers (3 scaled MADs): the twist writes the
+# uncut twists beside, row for row.
 # usage: run_rest_test.sh TORSHEAR CASE.prm  (after cli_run_small_pipeline)
 set -u
 exe=$1; case_file=$2
 test -s run_small_out/phase3.h5 || { echo "run_small_out/phase3.h5 missing"; exit 1; }
-make_case() { # output directory, tolerance, max time
+make_case() { # output directory, tolerance, max time[, another entry]
   sed -e "s|set directory .*|set directory = $1|" \
       -e "s|set lab data .*|set lab data = $(dirname "$case_file")/../../data/lab/lab_tests.csv|" \
-      -e "s|set amplitudes .*|set amplitudes = 1e-3\n  set specimen from = run_small_out\n  set rest drift tolerance = $2\n  set rest max time = $3|" \
+      -e "s|set amplitudes .*|set amplitudes = 1e-3\n  set specimen from = run_small_out\n  set rest drift tolerance = $2\n  set rest max time = $3\n  ${4:-}|" \
       -e "s|set cycles .*|set cycles = 1|" \
       -e "s|set conditioning cycles .*|set conditioning cycles = 0|" \
       -e "s|set settle time .*|set settle time = 0.002|" \
@@ -25,8 +28,13 @@ make_case() { # output directory, tolerance, max time
 period() { awk '/amplitude \[%\]  theta0/ { getline; print $3; exit }' "$1"; }
 
 rm -rf rest_easy_out rest_hard_out
-make_case rest_easy_out 1000 0.02
+make_case rest_easy_out 1000 0.02 "set strip outlier cut = 3"
 "$exe" run rest_easy_out.prm > rest_easy.log 2>&1 || { tail -30 rest_easy.log; exit 1; }
+n_cut=$(grep -vc '^#\|^time' rest_easy_out/twist/strip_twist.csv)
+n_all=$(grep -vc '^#\|^time' rest_easy_out/twist/strip_twist_all.csv 2>/dev/null || echo 0)
+test "$n_cut" -gt 10 && test "$n_cut" -eq "$n_all" ||
+  { echo "strip_twist.csv $n_cut rows, strip_twist_all.csv $n_all"; exit 1; }
+grep -q 'MAD from the strip' rest_easy_out/twist/strip_twist.csv || { echo "strip_twist.csv does not state the cut"; exit 1; }
 csv=rest_easy_out/rest/rest.csv
 test -s rest_easy_out/rest.h5 || { echo "no rest.h5"; exit 1; }
 test -s rest_easy_out/twist/report.md || { echo "no report"; exit 1; }
@@ -62,4 +70,11 @@ grep -q "'torsional test/rest max time' = .*allowed 0 (no rest) or \[" rest_shor
   { echo "message does not name the parameter and range"; exit 1; }
 cmp -s report_before.md rest_hard_out/twist/report.md || { echo "the bad input changed the report"; exit 1; }
 test -s rest_hard_out/rest.h5 || { echo "the bad input removed rest.h5"; exit 1; }
+make_case rest_hard_out 1e-6 "$max" "set strip outlier cut = 1"
+"$exe" run rest_hard_out.prm > rest_cut.log 2> rest_cut.err; status=$?
+cat rest_cut.err
+test $status -eq 2 || { echo "outlier cut 1: exit $status, expected 2"; exit 1; }
+grep -q "'torsional test/strip outlier cut' = 1: allowed 0 (every grain) or \[2, 100\]" rest_cut.err ||
+  { echo "message does not name the outlier cut and its range"; exit 1; }
+cmp -s report_before.md rest_hard_out/twist/report.md || { echo "the bad cut changed the report"; exit 1; }
 echo "rest stage: easy 1 window, hard $(grep -vc '^#\|^time' $csv) windows, bad input refused"

@@ -189,6 +189,51 @@ TEST(SpecimenMeasurement, LagrangianStripsKeepTheirGrains)
   EXPECT_NEAR(eul.twist[1], 0.5 * theta, 1e-12);
 }
 
+// The outlier cut: a strip of 200 grains turning rigidly by theta, their
+// heights spread over the strip and their angles about theta spread by a
+// linear twist within it, plus three rattlers that wandered by 0.05 rad
+// (1 mm at r = 20 mm). Without the cut the rattlers dominate the mean;
+// with 3 scaled MADs they, and only they, are left out and the strip's
+// twist is the skeleton's (the weighted mean of a symmetric spread).
+TEST(SpecimenMeasurement, OutlierCutLeavesOutOnlyTheRattlers)
+{
+  const double theta = 5e-6, spread = 1e-6;
+  dem::ParticleArrays start, now;
+  std::uint64_t id = 0;
+  double w_sum = 0.0, w_theta = 0.0;
+  for (unsigned int k = 0; k < 200; ++k, ++id)
+    {
+      const double r = 0.012 + 0.01 * (k % 10) / 9.0;
+      const double a0 = 2.0 * M_PI * k / 200.0;
+      const double z = 0.001 + 0.008 * ((k * 7) % 200) / 199.0;
+      // twist linear in z within the strip, symmetric about theta
+      const double a = a0 + theta + spread * (z - 0.005) / 0.004;
+      start.add(id, r * std::cos(a0), r * std::sin(a0), z, 1e-3, 1.0, 0);
+      now.add(id, r * std::cos(a), r * std::sin(a), z, 1e-3, 1.0, 0);
+      w_sum += r * r;
+      w_theta += r * r * (a - a0);
+    }
+  for (unsigned int k = 0; k < 3; ++k, ++id)
+    {
+      const double r = 0.02, a0 = 1.0 + k, a = a0 + (k == 1 ? -0.05 : 0.05);
+      start.add(id, r * std::cos(a0), r * std::sin(a0), 0.005, 5e-4, 1.0, 0);
+      now.add(id, r * std::cos(a), r * std::sin(a), 0.005, 5e-4, 1.0, 0);
+    }
+  std::vector<double> xr, yr, zr;
+  dem::positions_by_id(start, xr, yr, zr);
+  const auto all = dem::strip_twist(now, xr, yr, 0.0, 0.01, 1, 1e-3, 0, zr);
+  const auto cut = dem::strip_twist(now, xr, yr, 0.0, 0.01, 1, 1e-3, 0, zr, 3.0);
+  EXPECT_EQ(all.n_cut[0], 0u);
+  EXPECT_EQ(all.n_particles[0], 203u);
+  EXPECT_GT(std::abs(all.twist[0] - theta), 10.0 * theta);
+  EXPECT_EQ(cut.n_cut[0], 3u);
+  EXPECT_EQ(cut.n_particles[0], 200u);
+  EXPECT_NEAR(cut.twist[0], w_theta / w_sum, 1e-12);
+  EXPECT_NEAR(cut.twist[0], theta, 0.02 * theta);
+  // beside the cut strip, the twist of every grain
+  EXPECT_DOUBLE_EQ(cut.twist_all[0], all.twist[0]);
+}
+
 // Band torque and cumulative torque through a plane, on contacts with a
 // known moment: (c x f)_z = 1 N m at r = 5 mm and 2 N m at r = 15 mm.
 TEST(SpecimenMeasurement, BandAndCumulativeTorqueSumMomentsAtContactPoints)
