@@ -61,20 +61,19 @@ awk -F, '!/^#|^time/ { n++; if (!($2 > $3)) bad++ }
 grep -q 'NOT at rest' rest_hard_out/twist/report.md || { echo "report does not say not at rest"; exit 1; }
 cp rest_hard_out/twist/report.md report_before.md
 
+# bad input: exit 2, the message names the parameter and its range, the
+# report and rest.h5 of case 2 are untouched
+refused() { # max time, another entry, log name, message pattern
+  make_case rest_hard_out 1e-6 "$1" "$2"
+  "$exe" run rest_hard_out.prm > "$3.log" 2> "$3.err"; status=$?
+  cat "$3.err"
+  test $status -eq 2 || { echo "$3: exit $status, expected 2"; exit 1; }
+  grep -q "$4" "$3.err" || { echo "$3: message does not name the parameter and range"; exit 1; }
+  cmp -s report_before.md rest_hard_out/twist/report.md || { echo "$3: the bad input changed the report"; exit 1; }
+  test -s rest_hard_out/rest.h5 || { echo "$3: the bad input removed rest.h5"; exit 1; }
+}
 short=$(awk -v w="$w" 'BEGIN { printf "%.6g", 0.5 * w }')
-make_case rest_hard_out 1e-6 "$short"
-"$exe" run rest_hard_out.prm > rest_short.log 2> rest_short.err; status=$?
-cat rest_short.err
-test $status -eq 2 || { echo "exit $status, expected 2"; exit 1; }
-grep -q "'torsional test/rest max time' = .*allowed 0 (no rest) or \[" rest_short.err ||
-  { echo "message does not name the parameter and range"; exit 1; }
-cmp -s report_before.md rest_hard_out/twist/report.md || { echo "the bad input changed the report"; exit 1; }
-test -s rest_hard_out/rest.h5 || { echo "the bad input removed rest.h5"; exit 1; }
-make_case rest_hard_out 1e-6 "$max" "set strip outlier cut = 1"
-"$exe" run rest_hard_out.prm > rest_cut.log 2> rest_cut.err; status=$?
-cat rest_cut.err
-test $status -eq 2 || { echo "outlier cut 1: exit $status, expected 2"; exit 1; }
-grep -q "'torsional test/strip outlier cut' = 1: allowed 0 (every grain) or \[2, 100\]" rest_cut.err ||
-  { echo "message does not name the outlier cut and its range"; exit 1; }
-cmp -s report_before.md rest_hard_out/twist/report.md || { echo "the bad cut changed the report"; exit 1; }
+refused "$short" "" rest_short "'torsional test/rest max time' = .*allowed 0 (no rest) or \["
+refused "$max" "set strip outlier cut = 1" rest_cut \
+  "'torsional test/strip outlier cut' = 1: allowed 0 (every grain) or \[2, 100\]"
 echo "rest stage: easy 1 window, hard $(grep -vc '^#\|^time' $csv) windows, bad input refused"
