@@ -5,6 +5,7 @@
 #include "apps/commands.h"
 #include "coupling/gap_report.h"
 #include "coupling/gap_run.h"
+#include "coupling/torsion_run.h"
 #include "dem/errors.h"
 
 #include <cstdio>
@@ -29,6 +30,21 @@ namespace torshear::apps
       prm.print_parameters(text, dealii::ParameterHandler::PRM);
       c.parameters_text = text.str();
       return c;
+    }
+
+    // The full baseline is the README's main job (same case, same output
+    // directory, bitwise the same twist): when the diagnosis made it, give
+    // it the main job's own analysis too (G and D, profiles along the
+    // height against the continuum reference, report and figures), so the
+    // gap report's "along the height" reads the run it diagnoses.
+    void main_job_analysis(const coupling::TorsionCase &full)
+    {
+      std::cout << "[gap] the full baseline's own report (torshear run "
+                << full.file << " --analyse)" << std::endl;
+      const std::string report = coupling::run_torsion_test(
+        full.base, full.specimen, full.test, full.parameters_text,
+        coupling::TorsionRunMode::analyse, TORSHEAR_SCRIPT_DIR, std::cout);
+      std::cout << "[gap] the full baseline's report: " << report << std::endl;
     }
   } // namespace
 
@@ -65,6 +81,8 @@ namespace torshear::apps
           }
         coupling::run_one_gap_run(p, screening, full, args[2], args[3], value,
                                   std::cout);
+        if (args[2] == "full" && args[3] == "none")
+          main_job_analysis(full);
         return 0;
       }
     const std::string self =
@@ -80,6 +98,8 @@ namespace torshear::apps
       };
     const auto results =
       coupling::run_gap_diagnosis(p, screening, full, others, std::cout, child);
+    if (!std::filesystem::exists(results.full_twist_directory + "/profiles.csv"))
+      main_job_analysis(full);
     std::cout << "report: "
               << coupling::write_gap_report(results, TORSHEAR_SCRIPT_DIR)
               << std::endl;

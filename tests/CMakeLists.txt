@@ -162,7 +162,7 @@ add_test(NAME cli_run_bad_threads_exits_2
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
 set_tests_properties(cli_run_bad_threads_exits_2 PROPERTIES LABELS unit)
 # The cyclic torsional shear test through the whole pipeline on the reduced
-# specimen (physical sanity of G and D, report and figures; about 85 s).
+# specimen (physical sanity of G and D, report and figures; 85-110 s measured).
 add_test(NAME cli_run_small_pipeline
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/run_small_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
