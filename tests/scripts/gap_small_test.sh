@@ -11,7 +11,8 @@
 # majority of the draws (measured, compliance and rolling resistance: 4
 # and 5 of 5 on seed 3, 4 and 5 on seed 4, 5 and 5 on seed 5; the issue's
 # 80 % is the full diagnosis's target, reported in docs/gap_diagnosis.md);
-# the null twin reports no gap in any.
+# the null twin reports no gap in any; the full baseline's profiles along
+# the height are remade when missing and read into the report.
 # usage: gap_small_test.sh TORSHEAR CASE.prm
 set -u
 exe=$1; case_file=$2
@@ -34,8 +35,18 @@ rm -rf gap_small_out
 end
 PRM
 } > gap_small.prm
-"$exe" gap gap_small.prm > gap_small.log 2>&1 || { tail -30 gap_small.log; exit 1; }
+# the full baseline's own analysis (the main job's profiles and report) is
+# made again when its profiles are missing: taken away here, they must come
+# back byte for byte, and the gap report must read them
+p=run_small_out/twist/profiles.csv
+test -s $p || { echo "the fixture has no $p"; exit 1; }
+cp $p gap_small_profiles_before.csv && rm $p
+"$exe" gap gap_small.prm > gap_small.log 2>&1 || { tail -30 gap_small.log; test -s $p || cp gap_small_profiles_before.csv $p; exit 1; }
+test -s $p || { cp gap_small_profiles_before.csv $p; echo "the full baseline's analysis was not made again"; exit 1; }
+cmp $p gap_small_profiles_before.csv || { echo "the full baseline's profiles changed"; exit 1; }
+grep -q "the full baseline's own report" gap_small.log || { echo "no full-baseline analysis in the log"; exit 1; }
 d=gap_small_out
+grep -q "^Along the height (full baseline" $d/report.md || { echo "no profile table in the gap report"; exit 1; }
 for f in report.md twins.csv confusion.csv identifiability.csv ranking.csv responses.csv noise_floor.csv quality.csv gap_curves.png confusion.png; do
   test -s $d/$f || { echo "missing $d/$f"; exit 1; }
 done
