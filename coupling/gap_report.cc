@@ -587,8 +587,10 @@ namespace torshear::coupling
             }
         md << "\nPlanted effect ranked first in " << m.n_correct << " of "
            << m.n_twins << " twins (" << f(100.0 * m.n_correct / std::max(1u, m.n_twins), 3)
-           << " %, target >= 80 %); null twin "
-           << (m.null_clean ? "reports no significant gap" : "**reports a gap**")
+           << " %, target >= 80 %); null twin: no significant gap in "
+           << m.n_null - m.n_null_gap << " of " << m.n_null << " draws"
+           << (m.null_clean ? "" : " (a false alarm of the 95 % threshold "
+                                   "is expected in 5 % of the draws)")
            << "; recovered >= 70 % on held-out amplitudes in " << n_rec << " of "
            << n_det << " correctly named twins. `twins.csv` keeps every planted "
               "value and answer.\n\n";

@@ -476,8 +476,9 @@ namespace torshear::coupling
             }
         R.confusion = confusion_matrix(gp.candidates, R.twins);
         log << "[gap] twins: planted effect first in " << R.confusion.n_correct
-            << " of " << R.confusion.n_twins << "; null twin "
-            << (R.confusion.null_clean ? "clean" : "reports a gap") << std::endl;
+            << " of " << R.confusion.n_twins << "; null twin reports a gap "
+            << "in " << R.confusion.n_null_gap << " of " << R.confusion.n_null
+            << " draws" << std::endl;
       }
     for (const auto *m : {&scr, &ful})
       for (auto q : m->quality())

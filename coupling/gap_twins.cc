@@ -117,7 +117,11 @@ namespace torshear::coupling
         if (r < m.labels.size() && c < m.labels.size())
           ++m.counts[r][c];
         if (o.planted == "none")
-          m.null_clean = m.null_clean && o.found == "none";
+          {
+            ++m.n_null;
+            m.n_null_gap += o.found != "none";
+            m.null_clean = m.null_clean && o.found == "none";
+          }
         else
           {
             ++m.n_twins;

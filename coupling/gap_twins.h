@@ -80,6 +80,9 @@ namespace torshear::coupling
     std::vector<std::string> labels; ///< candidates then "none"
     std::vector<std::vector<unsigned int>> counts;
     unsigned int n_twins = 0, n_correct = 0; ///< effect twins only
+    /// null twins, and those of them that reported a gap (their count is
+    /// the false-alarm rate: about 5 % of the draws at the 95 % threshold)
+    unsigned int n_null = 0, n_null_gap = 0;
     bool null_clean = true; ///< every null twin answered "none"
   };
 

@@ -179,8 +179,9 @@ set_tests_properties(cli_run_rest_stage PROPERTIES
   LABELS verification PROCESSORS 2 TIMEOUT 400
   FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
 # The gap diagnosis on that run: planted rolling resistance and apparatus
-# compliance found by the twins, the null twin clean (about 100 s); and the
-# signatures of the DEM-level effects (about 190 s).
+# compliance found by the twins, the null twin clean in every draw, the full
+# baseline's profiles remade and read (about 100 s); and the signatures of
+# the DEM-level effects (about 190 s).
 add_test(NAME cli_gap_small_twins
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_small_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)

@@ -116,8 +116,32 @@ TEST(GapTwins, PlantedEffectsAreFoundAndRecoveredOnHeldOutStrains)
   EXPECT_EQ(m.n_twins, 3u);
   EXPECT_EQ(m.n_correct, 3u);
   EXPECT_TRUE(m.null_clean);
+  EXPECT_EQ(m.n_null, 1u);
+  EXPECT_EQ(m.n_null_gap, 0u);
   EXPECT_EQ(m.counts[2][2], 1u);
   EXPECT_EQ(m.counts[3][3], 1u);
+}
+
+// the null twins' false alarms are counted, not only flagged: three null
+// draws of which one named an effect, and one effect twin that missed
+TEST(GapTwins, ConfusionMatrixCountsNullFalseAlarms)
+{
+  std::vector<coupling::TwinOutcome> out(4);
+  out[0].planted = out[1].planted = out[2].planted = "none";
+  out[0].found = out[2].found = "none";
+  out[1].found = "rolling resistance";
+  out[3].planted = "rolling resistance";
+  out[3].found = "none";
+  const auto m =
+    coupling::confusion_matrix({"rolling resistance", "loading rate"}, out);
+  EXPECT_EQ(m.n_null, 3u);
+  EXPECT_EQ(m.n_null_gap, 1u);
+  EXPECT_FALSE(m.null_clean);
+  EXPECT_EQ(m.n_twins, 1u);
+  EXPECT_EQ(m.n_correct, 0u);
+  EXPECT_EQ(m.counts[2][0], 1u); // a null draw named rolling resistance
+  EXPECT_EQ(m.counts[2][2], 2u);
+  EXPECT_EQ(m.counts[0][2], 1u); // the effect twin answered none
 }
 
 // the planted value of a twin, by hand: an effect whose baseline is its
