@@ -37,14 +37,26 @@ namespace torshear::apps
     // it the main job's own analysis too (G and D, profiles along the
     // height against the continuum reference, report and figures), so the
     // gap report's "along the height" reads the run it diagnoses.
+    // It is a by-product: if it fails, the diagnosis goes on and its report
+    // says that the profiles are missing.
     void main_job_analysis(const coupling::TorsionCase &full)
     {
       std::cout << "[gap] the full baseline's own report (torshear run "
                 << full.file << " --analyse)" << std::endl;
-      const std::string report = coupling::run_torsion_test(
-        full.base, full.specimen, full.test, full.parameters_text,
-        coupling::TorsionRunMode::analyse, TORSHEAR_SCRIPT_DIR, std::cout);
-      std::cout << "[gap] the full baseline's report: " << report << std::endl;
+      try
+        {
+          const std::string report = coupling::run_torsion_test(
+            full.base, full.specimen, full.test, full.parameters_text,
+            coupling::TorsionRunMode::analyse, TORSHEAR_SCRIPT_DIR, std::cout);
+          std::cout << "[gap] the full baseline's report: " << report
+                    << std::endl;
+        }
+      catch (const std::exception &e)
+        {
+          std::cout << "[gap] the full baseline's own analysis failed (the "
+                       "diagnosis goes on without its profiles): "
+                    << e.what() << std::endl;
+        }
     }
   } // namespace
 
