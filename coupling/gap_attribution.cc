@@ -150,7 +150,7 @@ namespace torshear::coupling
 
   std::string Diagnosis::found() const
   {
-    if (!before.significant() || ranking.empty() || !ranking.front().significant)
+    if (!gap_significant || ranking.empty() || !ranking.front().significant)
       return "none";
     return ranking.front().effect;
   }
@@ -160,15 +160,26 @@ namespace torshear::coupling
                      const std::vector<TargetCurve> &targets,
                      const GapNoise &noise, const StrainBands &bands)
   {
+    return diagnose(library, candidates, targets, noise, noise, bands);
+  }
+
+  Diagnosis diagnose(const ResponseLibrary &library,
+                     const std::vector<std::string> &candidates,
+                     const std::vector<TargetCurve> &targets,
+                     const GapNoise &noise, const GapNoise &detection,
+                     const StrainBands &bands)
+  {
     Diagnosis d;
     d.before = total_gap(library.baseline, targets, noise, bands);
+    d.gap_significant =
+      total_gap(library.baseline, targets, detection, bands).significant();
     for (const auto &c : candidates)
       d.ranking.push_back(fit_effect(library, {}, c, targets, noise, bands));
     std::stable_sort(d.ranking.begin(), d.ranking.end(),
                      [](const EffectFit &a, const EffectFit &b) {
                        return a.after.chi2 < b.after.chi2;
                      });
-    if (!d.before.significant())
+    if (!d.gap_significant)
       return d;
     std::vector<std::string> rest = candidates;
     while (!rest.empty())

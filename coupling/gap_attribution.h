@@ -74,6 +74,9 @@ namespace torshear::coupling
   struct Diagnosis
   {
     Gap before;
+    /// the baseline's gap significant against the detection floor (the
+    /// floor of `before` unless diagnose was given another)
+    bool gap_significant = false;
     std::vector<EffectFit> ranking; ///< one-at-a-time, best first
     std::vector<EffectFit> greedy;  ///< accepted additions, in order
     EffectSettings attributed;      ///< the greedy combination
@@ -92,6 +95,19 @@ namespace torshear::coupling
                      const std::vector<std::string> &candidates,
                      const std::vector<TargetCurve> &targets,
                      const GapNoise &noise, const StrainBands &bands);
+
+  /**
+   * @brief diagnose with the baseline's gap tested for significance against
+   * `detection` instead of `noise` (the fits and their ranking still divide
+   * by `noise`): for a twin, whose baseline is a computed run of the
+   * truth's own packing, only the noise drawn on the truth parts the two,
+   * while an emulated response also carries the library's error.
+   */
+  Diagnosis diagnose(const ResponseLibrary &library,
+                     const std::vector<std::string> &candidates,
+                     const std::vector<TargetCurve> &targets,
+                     const GapNoise &noise, const GapNoise &detection,
+                     const StrainBands &bands);
 } // namespace torshear::coupling
 
 #endif

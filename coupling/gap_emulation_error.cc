@@ -90,4 +90,10 @@ namespace torshear::coupling
       }
     return n;
   }
+
+  GapNoise lab_spread(const GapNoise &floor, const double min_log,
+                      const double min_damping)
+  {
+    return twin_noise_floor(floor, EmulationError{}, min_log, min_damping);
+  }
 } // namespace torshear::coupling

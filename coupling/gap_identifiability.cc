@@ -40,9 +40,39 @@ namespace torshear::coupling
     return rivals.empty() ? RivalFit{} : rivals.front();
   }
 
+  namespace
+  {
+    // RMS of drawn / floor SD over the residuals of the used points: the
+    // level once, the shape at every point but the first, D at every point
+    double noise_ratio(const GapNoise &noise, const GapNoise &drawn,
+                       const StrainBands &bands, const TargetCurve &truth)
+    {
+      const auto sq = [](const double a, const double b) {
+        return b > 0.0 ? (a / b) * (a / b) : 1.0;
+      };
+      double ss = sq(drawn.sd_log_g0, noise.sd_log_g0);
+      unsigned int m = 1;
+      for (std::size_t i = 0; i < truth.gamma_percent.size(); ++i)
+        {
+          if (!truth.use[i])
+            continue;
+          const unsigned int b = bands.band_of(truth.gamma_percent[i]);
+          if (i > 0)
+            {
+              ss += sq(drawn.sd_shape[b], noise.sd_shape[b]);
+              ++m;
+            }
+          ss += sq(drawn.sd_damping[b], noise.sd_damping[b]);
+          ++m;
+        }
+      return std::sqrt(ss / m);
+    }
+  } // namespace
+
   Identifiability identifiability(const ResponseLibrary &library,
                                   const std::vector<std::string> &candidates,
                                   const TwinCase &twin, const GapNoise &noise,
+                                  const GapNoise &drawn,
                                   const StrainBands &bands,
                                   const std::vector<bool> &heldout)
   {
@@ -58,14 +88,17 @@ namespace torshear::coupling
     for (std::size_t i = 0; i < truth.use.size(); ++i)
       truth.use[i] = i >= heldout.size() || !heldout[i];
 
-    const Gap before = gap_between(library.baseline, truth, noise, bands);
+    // detection: the baseline's gap is tested against the drawn noise (it
+    // is a computed run of the truth's packing), and every residual
+    // normalised by it carries unit normal noise, so the baseline's chi2
+    // against the noisy truth is noncentral chi2 with n dof and this
+    // noncentrality
+    const Gap before = gap_between(library.baseline, truth, drawn, bands);
     id.n = before.n;
     id.chi2_baseline = before.chi2;
     id.threshold = chi2_quantile_95(before.n);
-    // every normalised residual carries unit noise (noisy_truth draws at
-    // the same floor the metric divides by): the baseline's chi2 against
-    // the noisy truth is noncentral chi2 with n dof and this noncentrality
     id.p_detect = noncentral_chi2_sf(id.n, id.chi2_baseline, id.threshold);
+    id.noise_ratio = noise_ratio(noise, drawn, bands, truth);
     if (twin.planted == "none")
       return id;
 
@@ -82,10 +115,12 @@ namespace torshear::coupling
         r.chi2 = f.after.chi2;
         r.delta = r.chi2 - id.chi2_self;
         // chi2_B - chi2_A on noisy data = delta - 2 eps.(m_B - m_A), whose
-        // SD is 2 sqrt(delta) to first order; a negative delta (the rival
-        // fits the truth better than the planted effect's emulation) keeps
-        // its sign
-        const double z = std::copysign(0.5 * std::sqrt(std::abs(r.delta)), r.delta);
+        // SD is 2 sqrt(delta) to first order (times the drawn noise's ratio
+        // to the floor); a negative delta (the rival fits the truth better
+        // than the planted effect's emulation) keeps its sign
+        const double z = std::copysign(
+          0.5 * std::sqrt(std::abs(r.delta)) / std::max(id.noise_ratio, 1e-12),
+          r.delta);
         r.p_beaten = 0.5 * std::erfc(-z / std::sqrt(2.0));
         id.rivals.push_back(r);
       }

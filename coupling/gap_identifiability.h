@@ -39,9 +39,13 @@ namespace torshear::coupling
     std::string planted;
     double value = 0.0;
     unsigned int n = 0;       ///< residuals on the fitting amplitudes
-    double chi2_baseline = 0.0; ///< the noncentrality of the baseline's chi2
+    /// the noncentrality of the baseline's chi2 (divided by the drawn noise)
+    double chi2_baseline = 0.0;
     double threshold = 0.0;   ///< chi2_quantile_95(n): the gap's significance
     double p_detect = 0.0;    ///< P(noisy baseline chi2 > threshold)
+    /// RMS over the fitting residuals of the drawn noise's SD over the
+    /// floor's (1 when the noise is drawn at the floor)
+    double noise_ratio = 1.0;
     double chi2_self = 0.0;   ///< the planted effect's own best fit (emulation error)
     std::vector<RivalFit> rivals; ///< every other candidate, nearest first
     /** @brief The nearest rival (empty effect name when there is none). */
@@ -52,14 +56,30 @@ namespace torshear::coupling
    * @brief The identifiability of a twin case on the amplitudes not held
    * out: noise-free chi2 of the baseline and of each candidate's best fit
    * against the truth, each fitted alone with fit_effect on `library`.
-   * For the null case (planted "none") the rivals are empty and p_detect
-   * is the false-alarm rate, 0.05 by construction.
+   * The baseline's gap is scored against `drawn` (as run_twin tests it),
+   * so P(detect) is the noncentral chi2's survival at the threshold; for
+   * the null case (planted "none") the rivals are empty and p_detect is
+   * the false-alarm rate, 0.05 by construction. The rivals are fitted
+   * against `noise` (the floor), and their pair probabilities scale the
+   * noise term by noise_ratio (first order).
    */
   Identifiability identifiability(const ResponseLibrary &library,
                                   const std::vector<std::string> &candidates,
                                   const TwinCase &twin, const GapNoise &noise,
+                                  const GapNoise &drawn,
                                   const StrainBands &bands,
                                   const std::vector<bool> &heldout);
+
+  /** @brief identifiability with the noise drawn at the floor. */
+  inline Identifiability
+  identifiability(const ResponseLibrary &library,
+                  const std::vector<std::string> &candidates,
+                  const TwinCase &twin, const GapNoise &noise,
+                  const StrainBands &bands, const std::vector<bool> &heldout)
+  {
+    return identifiability(library, candidates, twin, noise, noise, bands,
+                           heldout);
+  }
 } // namespace torshear::coupling
 
 #endif

@@ -128,8 +128,9 @@ namespace torshear::coupling
                       "Seed of the noise drawn at the noise floor [-].");
     prm.declare_entry("twin model noise", "emulation error",
                       Selection("emulation error|model scatter"),
-                      "The model's part of the twins' noise floor (drawn on "
-                      "the truth and used in its chi2), added to the lab's "
+                      "The model's part of the twins' noise floor (the chi2's "
+                      "divisor; drawn on the truth too only with 'twin drawn "
+                      "noise = twin floor'), added to the lab's "
                       "spread in quadrature. emulation error: the response "
                       "library's leave-one-out error on its own DEM runs "
                       "(what parts a twin's truth, a separate run, from its "
@@ -137,6 +138,18 @@ namespace torshear::coupling
                       "model scatter: the screening model's cycle-to-cycle "
                       "scatter and the spread of its packings, the floor of "
                       "the real data's kind [-].");
+    prm.declare_entry("twin drawn noise", "lab spread",
+                      Selection("lab spread|twin floor"),
+                      "The noise drawn on a twin's truth, and the floor its "
+                      "baseline's gap is tested against. lab spread: the "
+                      "lab's replicate and frequency spread alone (a twin's "
+                      "truth is a separate DEM run, so it already differs "
+                      "from its emulation by the model's own error, which the "
+                      "fits divide by through 'twin model noise'; the "
+                      "baseline is a computed run of the truth's packing); "
+                      "twin floor: the whole twins' floor, lab and model "
+                      "parts, for both (the earlier design, which draws the "
+                      "model part a second time) [-].");
     prm.declare_entry("twin noise draws", "5", Integer(1, 100),
                       "Noise realisations per planted case (seeds: noise seed "
                       "+ 1000 draw + case); the confusion matrix counts every "
@@ -237,6 +250,7 @@ namespace torshear::coupling
     twin_noise_seed = prm.get_integer("twin noise seed");
     twin_noise_draws = prm.get_integer("twin noise draws");
     twin_model_noise = prm.get("twin model noise");
+    twin_drawn_noise = prm.get("twin drawn noise");
     confirm_top = prm.get_integer("confirm on full specimen");
     effect_settle_time = prm.get_double("effect settle time");
     unsteadiness_limit = prm.get_double("response unsteadiness limit");

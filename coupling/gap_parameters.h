@@ -44,6 +44,7 @@ namespace torshear::coupling
     unsigned int twin_noise_draws = 5; ///< noise realisations per twin
     /// "emulation error" or "model scatter" (cycles and packings)
     std::string twin_model_noise = "emulation error";
+    std::string twin_drawn_noise = "lab spread"; ///< or "twin floor"
     unsigned int confirm_top = 1;
     double effect_settle_time = 0.02; ///< at rest before a DEM-effect twist [s]
     double unsteadiness_limit = 0.5; ///< quality gate of effect runs [-]

@@ -50,16 +50,25 @@ namespace torshear::coupling
       std::ofstream csv(out + "/identifiability.csv");
       csv << "# noise-free chi2 on the twins' fitting amplitudes; p_detect: "
              "P(noisy baseline chi2 > threshold); p_beaten: P(the planted "
-             "effect's fit beats the rival's)\nplanted,planted_value,n,"
+             "effect's fit beats the rival's); noise_ratio: RMS of the drawn "
+             "noise's SD over the floor's\nplanted,planted_value,n,"
              "chi2_baseline,threshold,p_detect,chi2_self,rival,rival_value,"
-             "rival_chi2,delta_chi2,p_beaten\n";
+             "rival_chi2,delta_chi2,p_beaten,noise_ratio\n";
       md << "### What the data can tell apart (noise-free)\n\nFor each "
             "twin case, on the fitting amplitudes and in the diagnosis's own "
             "chi2: the baseline against the noise-free truth (its noncentrality; "
             "P(detect) is the chance that the noisy baseline's chi2 exceeds the "
             "95 % threshold) and every other candidate fitted alone to that "
             "truth (delta chi2 above the planted effect's own fit; the planted "
-            "fit wins a pair with probability Phi(sqrt(delta) / 2)). A rival "
+            "fit wins a pair with probability Phi(sqrt(delta) / (2 s)), s the "
+            "RMS over the fitting residuals of the drawn noise's SD over the "
+            "floor's: "
+         << (R.parameters.twin_drawn_noise == "lab spread" ?
+               "the noise is drawn at the lab's spread, below the floor, and "
+               "the baseline's gap, its chi2 and P(detect) are scored against "
+               "it (the baseline is a computed run of the truth's packing)" :
+               "the noise is drawn at the floor, s = 1")
+         << "). A rival "
             "within a few units of delta chi2 is one these data cannot tell "
             "from the planted effect: no ranking can, whatever the draws.\n\n"
             "| planted | value | chi2 baseline (n, threshold) | P(detect) | "
@@ -86,12 +95,13 @@ namespace torshear::coupling
           if (id.rivals.empty())
             csv << '"' << id.planted << "\"," << id.value << ',' << id.n << ','
                 << id.chi2_baseline << ',' << id.threshold << ',' << id.p_detect
-                << ",0,\"\",0,0,0,0\n";
+                << ",0,\"\",0,0,0,0," << id.noise_ratio << '\n';
           for (const auto &rv : id.rivals)
             csv << '"' << id.planted << "\"," << id.value << ',' << id.n << ','
                 << id.chi2_baseline << ',' << id.threshold << ',' << id.p_detect
                 << ',' << id.chi2_self << ",\"" << rv.effect << "\"," << rv.value
-                << ',' << rv.chi2 << ',' << rv.delta << ',' << rv.p_beaten << '\n';
+                << ',' << rv.chi2 << ',' << rv.delta << ',' << rv.p_beaten << ','
+                << id.noise_ratio << '\n';
         }
       md << "\n(For \"none\", P(detect) is the false-alarm rate. "
             "`identifiability.csv` has every rival.)\n\n";
@@ -257,7 +267,9 @@ namespace torshear::coupling
                 "the screening library's leave-one-out emulation error" :
                 "cycle to cycle in the screening baseline run, and packings")
           << "), used (quadrature, floored at 0.01 and 0.1 pp); floor 'real' "
-             "with the full model, 'twin' with the screening model\nfloor,"
+             "with the full model, 'twin' with the screening model (the twins' fits "
+             "divide by it), 'twin drawn' the noise drawn on the twins' "
+             "truths and the floor of their baselines' gaps\nfloor,"
              "quantity,band,lab,dem,used\n";
       md << "## Noise floor\n\nLab tests: ";
       for (const auto &t : R.parameters.noise_tests)
@@ -276,12 +288,20 @@ namespace torshear::coupling
                  "its emulation; every twin run shares the one packing" :
                std::string("the screening model's cycle-to-cycle spread and "
                            "packings"))
+         << ". The noise drawn on the twins' truths ('twin drawn') is "
+         << (R.parameters.twin_drawn_noise == "lab spread" ?
+               "the lab's spread alone: a truth is a separate run and already "
+               "differs from its emulation by the model's error, which the "
+               "twins' fits divide by; the baseline's gap, a computed run of "
+               "the truth's packing, is tested against the drawn noise" :
+               "the twins' whole floor")
          << ". SDs of ln G0 and of ln(G/G0) (about relative SDs) and of "
             "D in percentage points.\n\n| floor | quantity | band | lab | DEM | "
             "used |\n|---|---|---|---|---|---|\n";
       for (const auto &[name, n] :
            {std::pair<std::string, const GapNoise *>{"real", &R.noise},
-            {"twin", &R.twin_noise}})
+            {"twin", &R.twin_noise},
+            {"twin drawn", &R.twin_drawn}})
         {
           md << "| " << name << " | ln G0 | - | " << f(n->lab_log_g0) << " | "
              << f(n->dem_log_g0) << " | " << f(n->sd_log_g0) << " |\n";
@@ -522,7 +542,11 @@ namespace torshear::coupling
                    "range"
                  : " of its range from the low end")
            << " (off the computed grid; DEM-level effects are a "
-              "real run at that value), noise drawn at the noise floor "
+              "real run at that value), noise drawn at "
+           << (R.parameters.twin_drawn_noise == "lab spread" ?
+                 "the lab's spread (the baseline's gap is tested against it, "
+                 "the fits divide by the twins' floor) " :
+                 "the twins' floor ")
            << R.parameters.twin_noise_draws << " times per case (seed "
            << R.parameters.twin_noise_seed << " + 1000 draw + case); the diagnosis "
               "fits on the amplitudes not held out (held out: ";

@@ -408,6 +408,8 @@ namespace torshear::coupling
                                   !R.emulation.left_out.empty();
     if (R.twin_floor_from_emulation)
       R.twin_noise = twin_noise_floor(R.noise, R.emulation);
+    R.twin_drawn = gp.twin_drawn_noise == "lab spread" ? lab_spread(R.twin_noise) :
+                                                         R.twin_noise;
     log << "[gap] emulation error, leave-one-out over " << R.emulation.left_out.size()
         << " screening runs: ln G0 " << R.emulation.log_g0 << ", D";
     for (const double d : R.emulation.damping)
@@ -419,6 +421,9 @@ namespace torshear::coupling
                 !R.twin_floor_from_emulation ?
               " (no DEM response has values on both sides of another)" :
               "")
+        << "; drawn on the truths: "
+        << (gp.twin_drawn_noise == "lab spread" ? "the lab's spread" :
+                                                  "the twins' floor")
         << std::endl;
     if (gp.twins)
       {
@@ -453,7 +458,7 @@ namespace torshear::coupling
           {
             R.identifiability.push_back(
               identifiability(R.screening, gp.candidates, tc, R.twin_noise,
-                              R.bands, R.twin_heldout));
+                              R.twin_drawn, R.bands, R.twin_heldout));
             const auto &id = R.identifiability.back();
             log << "[gap] identifiability: " << tc.planted << " detected with p "
                 << id.p_detect;
@@ -470,7 +475,8 @@ namespace torshear::coupling
               const unsigned int seed =
                 gp.twin_noise_seed + 1000u * r + static_cast<unsigned int>(k);
               R.twins.push_back(run_twin(R.screening, gp.candidates,
-                                         R.twin_cases[k], R.twin_noise, R.bands,
+                                         R.twin_cases[k], R.twin_noise,
+                                         R.twin_drawn, R.bands,
                                          R.twin_heldout, seed));
               R.twins.back().noise_seed = seed;
             }

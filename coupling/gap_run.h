@@ -40,6 +40,7 @@ namespace torshear::coupling
     std::vector<ModelCurve> seed_curves;        ///< screening packings
     GapNoise noise;       ///< lab + full model (cycles, packings): real data
     GapNoise twin_noise;  ///< lab + screening model: the twins
+    GapNoise twin_drawn;  ///< the noise drawn on the twins' truths
     EmulationError emulation; ///< leave-one-out ('twin model noise')
     bool twin_floor_from_emulation = false; ///< else the model scatter
     std::vector<TargetCurve> fit_targets, heldout_targets, noise_targets;

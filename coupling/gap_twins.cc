@@ -58,19 +58,19 @@ namespace torshear::coupling
   TwinOutcome run_twin(const ResponseLibrary &library,
                        const std::vector<std::string> &candidates,
                        const TwinCase &twin, const GapNoise &noise,
-                       const StrainBands &bands,
+                       const GapNoise &drawn, const StrainBands &bands,
                        const std::vector<bool> &heldout,
                        const unsigned int seed)
   {
     TwinOutcome o;
     o.planted = twin.planted;
     o.planted_value = twin.value;
-    TargetCurve fit = noisy_truth(twin.truth, noise, bands, seed,
+    TargetCurve fit = noisy_truth(twin.truth, drawn, bands, seed,
                                   "twin " + twin.planted);
     fit.use.resize(fit.gamma_percent.size());
     for (std::size_t i = 0; i < fit.use.size(); ++i)
       fit.use[i] = i >= heldout.size() || !heldout[i];
-    TargetCurve clean = noisy_truth(twin.truth, noise, bands, seed, "clean");
+    TargetCurve clean = noisy_truth(twin.truth, drawn, bands, seed, "clean");
     clean.modulus = twin.truth.modulus;
     clean.damping_percent = twin.truth.damping_percent;
     TargetCurve clean_fit = clean;
@@ -78,9 +78,11 @@ namespace torshear::coupling
     clean.use.resize(fit.use.size());
     for (std::size_t i = 0; i < fit.use.size(); ++i)
       clean.use[i] = !fit.use[i];
+    // the baseline is a computed run of the truth's packing: only the drawn
+    // noise parts it from the truth, so its gap is tested against that
     o.detectable =
-      gap_between(library.baseline, clean_fit, noise, bands).significant();
-    o.diagnosis = diagnose(library, candidates, {fit}, noise, bands);
+      gap_between(library.baseline, clean_fit, drawn, bands).significant();
+    o.diagnosis = diagnose(library, candidates, {fit}, noise, drawn, bands);
     o.found = o.diagnosis.found();
     for (const auto &f : o.diagnosis.ranking)
       if (f.effect == o.found)

@@ -47,7 +47,8 @@ namespace torshear::coupling
     Diagnosis diagnosis;
     std::string found;  ///< first of the ranking, or "none"
     double found_value = 0.0, low = 0.0, high = 0.0;
-    bool detectable = false; ///< the noise-free planted gap is significant
+    /// the noise-free planted gap is significant (against the drawn noise)
+    bool detectable = false;
     double heldout_before = 0.0, heldout_after = 0.0; ///< chi2, clean truth
     double recovered = 0.0; ///< 1 - sqrt(after / before) on held-out points
   };
@@ -66,13 +67,29 @@ namespace torshear::coupling
    * not held out, with the planted effect one candidate among the others,
    * and the attributed combination is scored on the held-out amplitudes
    * against the noise-free truth.
+   * @param noise the floor the fits and their ranking divide by
+   * @param drawn the noise drawn on the truth (noisy_truth), and the floor
+   * the baseline's gap is tested against: the baseline is a computed run of
+   * the truth's own packing, so nothing else parts the two
    * @param heldout one flag per amplitude of the truth
    */
   TwinOutcome run_twin(const ResponseLibrary &library,
                        const std::vector<std::string> &candidates,
                        const TwinCase &twin, const GapNoise &noise,
-                       const StrainBands &bands,
+                       const GapNoise &drawn, const StrainBands &bands,
                        const std::vector<bool> &heldout, unsigned int seed);
+
+  /** @brief run_twin with the noise drawn at the floor it divides by. */
+  inline TwinOutcome run_twin(const ResponseLibrary &library,
+                              const std::vector<std::string> &candidates,
+                              const TwinCase &twin, const GapNoise &noise,
+                              const StrainBands &bands,
+                              const std::vector<bool> &heldout,
+                              const unsigned int seed)
+  {
+    return run_twin(library, candidates, twin, noise, noise, bands, heldout,
+                    seed);
+  }
 
   /** @brief Rows: planted (candidates, then none); columns: found. */
   struct ConfusionMatrix

@@ -9,7 +9,8 @@
 # held out, five noise draws each. Checks: the report and tables exist; the
 # planted rolling resistance and apparatus compliance are found first in a
 # majority of the draws (measured, compliance and rolling resistance: 4
-# and 5 of 5 on seed 3, 4 and 5 on seed 4, 5 and 5 on seed 5; the issue's
+# and 5 of 5 on seed 3, 4 and 5 on seed 4, 5 and 5 on seed 5, with the
+# twins' floor drawn; seed 3 again with the lab's spread drawn: 4 and 5; the issue's
 # 80 % is the full diagnosis's target, reported in docs/gap_diagnosis.md);
 # the null twin reports no gap in any; the full baseline's profiles along
 # the height are remade when missing and read into the report.
@@ -65,11 +66,15 @@ awk -F, '$1 ~ /rolling resistance|apparatus compliance/ { n[$1]++; if ($4 == $1)
   END { for (k in n) { printf "%s found in %d of %d draws\n", k, hit[k], n[k]
           if (!(hit[k] > 0.5 * n[k])) bad = 1 }
         exit bad }' $d/twins.csv || exit 1
-# identifiability: the null case's P(detect) is the false-alarm rate, every
-# planted case is scored against its two rivals
+# identifiability: the null case's P(detect) is the false-alarm rate, 5 %
+# (the baseline's gap is tested against the noise drawn, the lab's spread,
+# below the floor the fits divide by: noise_ratio < 1), every planted case
+# is scored against its two rivals
 cat $d/identifiability.csv
 grep -q "What the data can tell apart" $d/report.md || { echo "no identifiability table"; exit 1; }
-awk -F, '!/^#/ && NR > 2 { if ($1 ~ /"none"/) { if ($6 < 0.049 || $6 > 0.051) { print "null P(detect)", $6; bad = 1 } }
+grep -q "noise drawn at the lab's spread" $d/report.md || { echo "the report does not say what noise is drawn"; exit 1; }
+awk -F, '!/^#/ && NR > 2 { if ($13 <= 0 || $13 >= 1) { print "noise ratio", $13; bad = 1 }
+    if ($1 ~ /"none"/) { if ($6 < 0.049 || $6 > 0.051) { print "null P(detect)", $6; bad = 1 } }
     else { n[$1]++; if ($12 < 0 || $12 > 1) bad = 1 } }
   END { for (k in n) if (n[k] != 2) { print k, "has", n[k], "rivals"; bad = 1 }
         exit bad }' $d/identifiability.csv

@@ -75,3 +75,29 @@ TEST(GapEmulationError, TwinFloorIsTheLabAndTheEmulationInQuadrature)
   EXPECT_NEAR(n.sd_damping[2], std::hypot(0.39, 1.5), 1e-15);
   EXPECT_NEAR(n.dem_damping[1], 0.7, 1e-15);
 }
+
+TEST(GapEmulationError, LabSpreadKeepsOnlyTheLabPart)
+{
+  // the noise drawn on a twin's truth: the lab's spreads, floored at the
+  // minima, and no model part at all (not the real data's, not the twins')
+  coupling::GapNoise floor;
+  floor.lab_log_g0 = 0.24;
+  floor.dem_log_g0 = 0.05;
+  floor.sd_log_g0 = std::hypot(0.24, 0.05);
+  floor.lab_shape = {0.015, 0.02, 0.047};
+  floor.dem_shape = {0.035, 0.04, 0.047};
+  floor.lab_damping = {0.43, 0.05, 0.39};
+  floor.dem_damping = {0.71, 0.73, 1.48};
+  const auto n = coupling::lab_spread(floor, 0.016, 0.1);
+  EXPECT_NEAR(n.sd_log_g0, 0.24, 1e-15);
+  EXPECT_NEAR(n.sd_shape[0], 0.016, 1e-15); // the minimum, not 0.015
+  EXPECT_NEAR(n.sd_shape[2], 0.047, 1e-15);
+  EXPECT_NEAR(n.sd_damping[0], 0.43, 1e-15);
+  EXPECT_NEAR(n.sd_damping[1], 0.1, 1e-15); // the minimum
+  EXPECT_EQ(n.dem_log_g0, 0.0);
+  for (unsigned int b = 0; b < 3; ++b)
+    {
+      EXPECT_EQ(n.dem_shape[b], 0.0);
+      EXPECT_EQ(n.dem_damping[b], 0.0);
+    }
+}

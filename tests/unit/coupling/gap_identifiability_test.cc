@@ -173,3 +173,75 @@ TEST(GapIdentifiability, PredictedPairRateMatchesTwinsUnderNoise)
         << "delta chi2 " << delta << ", twins " << first << " of " << draws;
     }
 }
+
+TEST(GapIdentifiability, NoiseDrawnBelowTheFloorScoresDetectionAgainstIt)
+{
+  // noise drawn at k times the floor on every residual: the baseline's gap
+  // is scored against the drawn noise, so its noncentrality is the floor's
+  // divided by k^2 and P(detect) the noncentral chi2's at the threshold;
+  // the rivals are fitted against the floor, their pair noise scaled by k
+  const coupling::StrainBands bands;
+  const double k = 0.6;
+  const auto n = noise(0.03, 0.3), drawn = noise(k * 0.03, k * 0.3);
+  const std::vector<bool> held{false, true, false, true, false, false};
+  coupling::TwinCase stiff;
+  stiff.planted = "stiffness";
+  stiff.value = 0.93;
+  stiff.truth = hyperbolic(0.93, 0.02, 1.0);
+  const auto id =
+    coupling::identifiability(library(), names, stiff, n, drawn, bands, held);
+  const auto at_floor =
+    coupling::identifiability(library(), names, stiff, n, bands, held);
+  EXPECT_NEAR(id.chi2_baseline, at_floor.chi2_baseline / (k * k),
+              1e-9 * id.chi2_baseline);
+  EXPECT_NEAR(id.p_detect,
+              coupling::noncentral_chi2_sf(id.n, id.chi2_baseline, id.threshold),
+              1e-12);
+  EXPECT_GT(id.p_detect, at_floor.p_detect + 0.2); // the lab alone hides less
+  EXPECT_NEAR(id.noise_ratio, k, 1e-12);
+  EXPECT_NEAR(at_floor.noise_ratio, 1.0, 1e-12);
+  ASSERT_FALSE(id.rivals.empty());
+  const double d = id.nearest().delta;
+  EXPECT_NEAR(d, at_floor.nearest().delta, 1e-12); // fitted against the floor
+  EXPECT_NEAR(id.nearest().p_beaten,
+              normal_cdf(std::copysign(0.5 * std::sqrt(std::abs(d)) / k, d)), 1e-12);
+
+  // the twins under noise: the baseline's gap found significant as often as
+  // P(detect) says (400 draws, SE <= 0.025; tolerance 3 SE), and the null
+  // twin's false alarms at the threshold's 5 %
+  unsigned int detected = 0;
+  const unsigned int draws = 400;
+  for (unsigned int s = 0; s < draws; ++s)
+    detected += coupling::run_twin(library(), names, stiff, n, drawn, bands,
+                                   held, 5000 + s)
+                  .diagnosis.gap_significant;
+  EXPECT_NEAR(static_cast<double>(detected) / draws, id.p_detect, 0.075)
+    << detected << " of " << draws << " detected, P(detect) " << id.p_detect;
+  coupling::TwinCase null;
+  null.truth = library().baseline;
+  EXPECT_NEAR(coupling::identifiability(library(), names, null, n, drawn, bands,
+                                        held)
+                .p_detect,
+              0.05, 1e-6);
+}
+
+TEST(GapIdentifiability, TwinsDrawnAtTheFloorAreTheOneNoiseOverload)
+{
+  // drawn at the floor, run_twin is the one-noise overload, draw for draw
+  const coupling::StrainBands bands;
+  const auto n = noise(0.03, 0.3);
+  const std::vector<bool> held{false, true, false, true, false, false};
+  coupling::TwinCase stiff;
+  stiff.planted = "stiffness";
+  stiff.value = 0.9;
+  stiff.truth = hyperbolic(0.9, 0.02, 1.0);
+  for (unsigned int s = 0; s < 5; ++s)
+    {
+      const auto a = coupling::run_twin(library(), names, stiff, n, bands, held, s);
+      const auto b =
+        coupling::run_twin(library(), names, stiff, n, n, bands, held, s);
+      EXPECT_EQ(a.found, b.found);
+      EXPECT_EQ(a.found_value, b.found_value);
+      EXPECT_EQ(a.diagnosis.gap_significant, a.diagnosis.before.significant());
+    }
+}
