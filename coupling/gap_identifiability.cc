@@ -102,8 +102,19 @@ namespace torshear::coupling
     if (twin.planted == "none")
       return id;
 
-    id.chi2_self =
-      fit_effect(library, {}, twin.planted, {truth}, noise, bands).after.chi2;
+    const EffectFit self =
+      fit_effect(library, {}, twin.planted, {truth}, noise, bands);
+    id.chi2_self = self.after.chi2;
+    // the fit's own test: chi2 lowered by more than 3.84 against the floor.
+    // On noisy data the gain is G - 2 eps.(m_A - m_0) (the noise's own sum
+    // of squares cancels), to first order normal with SD 2 k sqrt(G)
+    id.fit_gain = self.delta_chi2;
+    id.p_fit = id.fit_gain > 0.0 ?
+                 0.5 * std::erfc(-(id.fit_gain - chi2_quantile_95(1)) /
+                                 (2.0 * std::max(id.noise_ratio, 1e-12) *
+                                  std::sqrt(id.fit_gain)) /
+                                 std::sqrt(2.0)) :
+                 0.0;
     for (const auto &c : candidates)
       {
         if (c == twin.planted)

@@ -47,6 +47,10 @@ namespace torshear::coupling
     /// floor's (1 when the noise is drawn at the floor)
     double noise_ratio = 1.0;
     double chi2_self = 0.0;   ///< the planted effect's own best fit (emulation error)
+    /// the planted effect's fit: chi2 gained on the baseline against the
+    /// floor, noise-free, and the probability that under noise the gain
+    /// passes the fit's test (3.84): Phi((G - 3.84) / (2 k sqrt(G)))
+    double fit_gain = 0.0, p_fit = 0.0;
     std::vector<RivalFit> rivals; ///< every other candidate, nearest first
     /** @brief The nearest rival (empty effect name when there is none). */
     RivalFit nearest() const;

@@ -51,9 +51,11 @@ namespace torshear::coupling
       csv << "# noise-free chi2 on the twins' fitting amplitudes; p_detect: "
              "P(noisy baseline chi2 > threshold); p_beaten: P(the planted "
              "effect's fit beats the rival's); noise_ratio: RMS of the drawn "
-             "noise's SD over the floor's\nplanted,planted_value,n,"
-             "chi2_baseline,threshold,p_detect,chi2_self,rival,rival_value,"
-             "rival_chi2,delta_chi2,p_beaten,noise_ratio\n";
+             "noise's SD over the floor's; fit_gain, p_fit: the planted "
+             "effect's chi2 gain on the baseline and P(gain > 3.84)\nplanted,"
+             "planted_value,n,chi2_baseline,threshold,p_detect,chi2_self,rival,"
+             "rival_value,rival_chi2,delta_chi2,p_beaten,noise_ratio,fit_gain,"
+             "p_fit\n";
       md << "### What the data can tell apart (noise-free)\n\nFor each "
             "twin case, on the fitting amplitudes and in the diagnosis's own "
             "chi2: the baseline against the noise-free truth (its noncentrality; "
@@ -72,8 +74,9 @@ namespace torshear::coupling
             "within a few units of delta chi2 is one these data cannot tell "
             "from the planted effect: no ranking can, whatever the draws.\n\n"
             "| planted | value | chi2 baseline (n, threshold) | P(detect) | "
-            "nearest rival (fitted) | delta chi2 | P(planted beats it) | "
-            "found first under noise |\n|---|---|---|---|---|---|---|---|\n";
+            "its fit's gain (P > 3.84) | nearest rival (fitted) | delta chi2 | "
+            "P(planted beats it) | predicted first | found first under noise "
+            "|\n|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto &id : R.identifiability)
         {
           unsigned int k = 0, n = 0;
@@ -88,22 +91,34 @@ namespace torshear::coupling
              << (id.planted == "none" ? std::string("-") : f(id.value, 4)) << " | "
              << f(id.chi2_baseline, 3) << " (" << id.n << ", " << f(id.threshold, 3)
              << ") | " << f(id.p_detect, 2) << " | "
+             << (r.effect.empty() ? std::string("-") :
+                                    f(id.fit_gain, 3) + " (" + f(id.p_fit, 2) + ")")
+             << " | "
              << (r.effect.empty() ? std::string("-") : r.effect + " " + f(r.value, 3))
              << " | " << (r.effect.empty() ? std::string("-") : f(r.delta, 3))
              << " | " << (r.effect.empty() ? std::string("-") : f(r.p_beaten, 2))
+             << " | "
+             << (r.effect.empty() ?
+                   std::string("-") :
+                   (n * id.p_detect * id.p_fit * r.p_beaten < 0.005 ?
+                      std::string("0") :
+                      f(n * id.p_detect * id.p_fit * r.p_beaten, 2)) +
+                     " of " + std::to_string(n))
              << " | " << k << " of " << n << " |\n";
           if (id.rivals.empty())
             csv << '"' << id.planted << "\"," << id.value << ',' << id.n << ','
                 << id.chi2_baseline << ',' << id.threshold << ',' << id.p_detect
-                << ",0,\"\",0,0,0,0," << id.noise_ratio << '\n';
+                << ",0,\"\",0,0,0,0," << id.noise_ratio << ",0,0\n";
           for (const auto &rv : id.rivals)
             csv << '"' << id.planted << "\"," << id.value << ',' << id.n << ','
                 << id.chi2_baseline << ',' << id.threshold << ',' << id.p_detect
                 << ',' << id.chi2_self << ",\"" << rv.effect << "\"," << rv.value
                 << ',' << rv.chi2 << ',' << rv.delta << ',' << rv.p_beaten << ','
-                << id.noise_ratio << '\n';
+                << id.noise_ratio << ',' << id.fit_gain << ',' << id.p_fit << '\n';
         }
-      md << "\n(For \"none\", P(detect) is the false-alarm rate. "
+      md << "\n(Predicted first: draws x P(detect) x P(fit's gain > 3.84) x "
+            "P(planted beats the nearest rival), the three taken as "
+            "independent. For \"none\", P(detect) is the false-alarm rate. "
             "`identifiability.csv` has every rival.)\n\n";
     }
 

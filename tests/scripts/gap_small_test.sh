@@ -74,6 +74,7 @@ cat $d/identifiability.csv
 grep -q "What the data can tell apart" $d/report.md || { echo "no identifiability table"; exit 1; }
 grep -q "noise drawn at the lab's spread" $d/report.md || { echo "the report does not say what noise is drawn"; exit 1; }
 awk -F, '!/^#/ && NR > 2 { if ($13 <= 0 || $13 >= 1) { print "noise ratio", $13; bad = 1 }
+    if ($15 < 0 || $15 > 1) { print "p_fit", $15; bad = 1 }
     if ($1 ~ /"none"/) { if ($6 < 0.049 || $6 > 0.051) { print "null P(detect)", $6; bad = 1 } }
     else { n[$1]++; if ($12 < 0 || $12 > 1) bad = 1 } }
   END { for (k in n) if (n[k] != 2) { print k, "has", n[k], "rivals"; bad = 1 }

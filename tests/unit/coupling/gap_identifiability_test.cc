@@ -209,14 +209,25 @@ TEST(GapIdentifiability, NoiseDrawnBelowTheFloorScoresDetectionAgainstIt)
   // the twins under noise: the baseline's gap found significant as often as
   // P(detect) says (400 draws, SE <= 0.025; tolerance 3 SE), and the null
   // twin's false alarms at the threshold's 5 %
-  unsigned int detected = 0;
+  // and the planted effect's own fit passing its 3.84 as often as p_fit
+  // says (first order; tolerance 0.08). Measured: 343 of 400 detected
+  // against 0.836, 319 of 400 fits significant against 0.756
+  EXPECT_GT(id.p_fit, 0.3);
+  EXPECT_LT(id.p_fit, 0.95);
+  unsigned int detected = 0, fit_passed = 0;
   const unsigned int draws = 400;
   for (unsigned int s = 0; s < draws; ++s)
-    detected += coupling::run_twin(library(), names, stiff, n, drawn, bands,
-                                   held, 5000 + s)
-                  .diagnosis.gap_significant;
+    {
+      const auto o = coupling::run_twin(library(), names, stiff, n, drawn,
+                                        bands, held, 5000 + s);
+      detected += o.diagnosis.gap_significant;
+      for (const auto &f : o.diagnosis.ranking)
+        fit_passed += f.effect == "stiffness" && f.significant;
+    }
   EXPECT_NEAR(static_cast<double>(detected) / draws, id.p_detect, 0.075)
     << detected << " of " << draws << " detected, P(detect) " << id.p_detect;
+  EXPECT_NEAR(static_cast<double>(fit_passed) / draws, id.p_fit, 0.08)
+    << fit_passed << " of " << draws << " fits significant, p_fit " << id.p_fit;
   coupling::TwinCase null;
   null.truth = library().baseline;
   EXPECT_NEAR(coupling::identifiability(library(), names, null, n, drawn, bands,
