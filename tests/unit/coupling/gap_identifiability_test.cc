@@ -34,6 +34,18 @@ namespace
       }
     return r;
   }
+  // stiffness planted at v on the analytic model: only G0 moves
+  coupling::TwinCase stiffness_twin(const double v)
+  {
+    coupling::TwinCase t;
+    t.planted = "stiffness";
+    t.value = v;
+    t.truth = hyperbolic(v, 0.02, 1.0);
+    return t;
+  }
+
+  // the second and fourth of the six amplitudes held out
+  std::vector<bool> held_out() { return {false, true, false, true, false, false}; }
 } // namespace
 
 TEST(NoncentralChi2, CentralCaseIsTheQuantile)
@@ -81,11 +93,8 @@ TEST(GapIdentifiability, SeparableEffectAndNullCase)
 {
   const coupling::StrainBands bands;
   const auto n = noise(0.03, 0.3);
-  const std::vector<bool> held{false, true, false, true, false, false};
-  coupling::TwinCase stiff;
-  stiff.planted = "stiffness";
-  stiff.value = 0.7;
-  stiff.truth = hyperbolic(0.7, 0.02, 1.0);
+  const std::vector<bool> held = held_out();
+  coupling::TwinCase stiff = stiffness_twin(0.7);
   const auto id = coupling::identifiability(library(), names, stiff, n, bands, held);
   // only the level moves: chi2 = (ln 0.7 / 0.03)^2 in the Gmax term
   EXPECT_NEAR(id.chi2_baseline, std::pow(std::log(0.7) / 0.03, 2), 1e-6);
@@ -183,11 +192,8 @@ TEST(GapIdentifiability, NoiseDrawnBelowTheFloorScoresDetectionAgainstIt)
   const coupling::StrainBands bands;
   const double k = 0.6;
   const auto n = noise(0.03, 0.3), drawn = noise(k * 0.03, k * 0.3);
-  const std::vector<bool> held{false, true, false, true, false, false};
-  coupling::TwinCase stiff;
-  stiff.planted = "stiffness";
-  stiff.value = 0.93;
-  stiff.truth = hyperbolic(0.93, 0.02, 1.0);
+  const std::vector<bool> held = held_out();
+  coupling::TwinCase stiff = stiffness_twin(0.93);
   const auto id =
     coupling::identifiability(library(), names, stiff, n, drawn, bands, held);
   const auto at_floor =
@@ -241,11 +247,8 @@ TEST(GapIdentifiability, TwinsDrawnAtTheFloorAreTheOneNoiseOverload)
   // drawn at the floor, run_twin is the one-noise overload, draw for draw
   const coupling::StrainBands bands;
   const auto n = noise(0.03, 0.3);
-  const std::vector<bool> held{false, true, false, true, false, false};
-  coupling::TwinCase stiff;
-  stiff.planted = "stiffness";
-  stiff.value = 0.9;
-  stiff.truth = hyperbolic(0.9, 0.02, 1.0);
+  const std::vector<bool> held = held_out();
+  coupling::TwinCase stiff = stiffness_twin(0.9);
   for (unsigned int s = 0; s < 5; ++s)
     {
       const auto a = coupling::run_twin(library(), names, stiff, n, bands, held, s);
