@@ -46,7 +46,7 @@ namespace torshear::coupling
    * the minima; no model part): the noise drawn on a twin's truth with
    * 'twin drawn noise = lab spread'. A twin's truth is a separate DEM run,
    * so it differs from its emulation by the library's own error already;
-   * the chi2 divides by the whole twins' floor.
+   * the fits divide by the whole twins' floor.
    */
   GapNoise lab_spread(const GapNoise &floor, double min_log = 0.01,
                       double min_damping = 0.1);

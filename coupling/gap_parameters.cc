@@ -125,10 +125,10 @@ namespace torshear::coupling
                       "where the recovered fraction of the planted gap is "
                       "measured [-].");
     prm.declare_entry("twin noise seed", "1", Integer(0),
-                      "Seed of the noise drawn at the noise floor [-].");
+                      "Seed of the noise drawn on the twins' truths [-].");
     prm.declare_entry("twin model noise", "emulation error",
                       Selection("emulation error|model scatter"),
-                      "The model's part of the twins' noise floor (the chi2's "
+                      "The model's part of the twins' noise floor (the fits' "
                       "divisor; drawn on the truth too only with 'twin drawn "
                       "noise = twin floor'), added to the lab's "
                       "spread in quadrature. emulation error: the response "

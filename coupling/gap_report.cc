@@ -87,6 +87,7 @@ namespace torshear::coupling
                 k += o.found == o.planted;
               }
           const RivalFit r = id.nearest();
+          const double predicted = n * id.p_detect * id.p_fit * r.p_beaten;
           md << "| " << id.planted << " | "
              << (id.planted == "none" ? std::string("-") : f(id.value, 4)) << " | "
              << f(id.chi2_baseline, 3) << " (" << id.n << ", " << f(id.threshold, 3)
@@ -100,9 +101,7 @@ namespace torshear::coupling
              << " | "
              << (r.effect.empty() ?
                    std::string("-") :
-                   (n * id.p_detect * id.p_fit * r.p_beaten < 0.005 ?
-                      std::string("0") :
-                      f(n * id.p_detect * id.p_fit * r.p_beaten, 2)) +
+                   (predicted < 0.005 ? std::string("0") : f(predicted, 2)) +
                      " of " + std::to_string(n))
              << " | " << k << " of " << n << " |\n";
           if (id.rivals.empty())
