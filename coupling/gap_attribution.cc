@@ -109,14 +109,38 @@ namespace torshear::coupling
                      std::numeric_limits<double>::quiet_NaN();
   }
 
+  const GapNoise &FitNoise::of(const ResponseLibrary &library,
+                               const EffectSettings &settings) const
+  {
+    if (!by_level || settings.empty())
+      return emulated;
+    for (const auto &s : settings)
+      if (library.effect(s.first).spec.level != EffectLevel::measurement)
+        return emulated;
+    return exact;
+  }
+
   EffectFit fit_effect(const ResponseLibrary &library,
                        const EffectSettings &fixed, const std::string &effect,
                        const std::vector<TargetCurve> &targets,
                        const GapNoise &noise, const StrainBands &bands)
   {
+    return fit_effect(library, fixed, effect, targets, FitNoise{noise, noise, false},
+                      bands);
+  }
+
+  EffectFit fit_effect(const ResponseLibrary &library,
+                       const EffectSettings &fixed, const std::string &effect,
+                       const std::vector<TargetCurve> &targets,
+                       const FitNoise &fit_noise, const StrainBands &bands)
+  {
     const auto &r = library.effect(effect);
+    EffectSettings with = fixed;
+    with[effect] = r.spec.baseline;
+    const GapNoise &noise = fit_noise.of(library, with);
     EffectFit f;
     f.effect = effect;
+    f.exact = &noise == &fit_noise.exact && fit_noise.by_level;
     f.before = total_gap(emulate(library, fixed), targets, noise, bands);
     const unsigned int n = 401;
     std::vector<double> x(n), chi(n);
@@ -144,8 +168,27 @@ namespace torshear::coupling
     s[effect] = f.value;
     f.after = total_gap(emulate(library, s), targets, noise, bands);
     f.delta_chi2 = f.before.chi2 - f.after.chi2;
+    f.score = f.after.chi2;
+    if (fit_noise.by_level)
+      {
+        // a candidate that moves the strain axis may cover other target
+        // points than the baseline: the gain counts the points both cover
+        const auto on = common_keys({&f.before, &f.after});
+        f.delta_chi2 = f.before.chi2_on(on) - f.after.chi2_on(on);
+        f.score = f.after.deviance();
+      }
     f.significant = f.delta_chi2 > chi2_one_dof_95;
     return f;
+  }
+
+  void score_on_common_points(std::vector<EffectFit> &fits)
+  {
+    std::vector<const Gap *> gaps;
+    for (const auto &f : fits)
+      gaps.push_back(&f.after);
+    const auto on = common_keys(gaps);
+    for (auto &f : fits)
+      f.score = f.after.deviance_on(on);
   }
 
   std::string Diagnosis::found() const
@@ -169,15 +212,27 @@ namespace torshear::coupling
                      const GapNoise &noise, const GapNoise &detection,
                      const StrainBands &bands)
   {
+    return diagnose(library, candidates, targets, FitNoise{noise, noise, false},
+                    detection, bands);
+  }
+
+  Diagnosis diagnose(const ResponseLibrary &library,
+                     const std::vector<std::string> &candidates,
+                     const std::vector<TargetCurve> &targets,
+                     const FitNoise &noise, const GapNoise &detection,
+                     const StrainBands &bands)
+  {
     Diagnosis d;
-    d.before = total_gap(library.baseline, targets, noise, bands);
+    d.before = total_gap(library.baseline, targets, noise.emulated, bands);
     d.gap_significant =
       total_gap(library.baseline, targets, detection, bands).significant();
     for (const auto &c : candidates)
       d.ranking.push_back(fit_effect(library, {}, c, targets, noise, bands));
+    if (noise.by_level)
+      score_on_common_points(d.ranking);
     std::stable_sort(d.ranking.begin(), d.ranking.end(),
                      [](const EffectFit &a, const EffectFit &b) {
-                       return a.after.chi2 < b.after.chi2;
+                       return a.score < b.score;
                      });
     if (!d.gap_significant)
       return d;
@@ -187,9 +242,11 @@ namespace torshear::coupling
         std::vector<EffectFit> trial;
         for (const auto &c : rest)
           trial.push_back(fit_effect(library, d.attributed, c, targets, noise, bands));
+        if (noise.by_level)
+          score_on_common_points(trial);
         const auto best = std::min_element(
           trial.begin(), trial.end(), [](const EffectFit &a, const EffectFit &b) {
-            return a.after.chi2 < b.after.chi2;
+            return a.score < b.score;
           });
         if (!best->significant)
           break;

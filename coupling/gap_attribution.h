@@ -48,6 +48,25 @@ namespace torshear::coupling
   Gap total_gap(const ModelCurve &model, const std::vector<TargetCurve> &targets,
                 const GapNoise &noise, const StrainBands &bands);
 
+  /**
+   * @brief What each fit divides by (docs/theory/gap_diagnosis.md section
+   * 8). A fit whose every effect is measurement-level predicts with the
+   * baseline run itself through the measurement chain, exact on the
+   * library; any other fit's prediction is emulated from DEM runs.
+   * by_level: the exact fits divide by `exact` and the emulated ones by
+   * `emulated`, and fits are ranked by -2 ln L (chi2 + sum of ln sigma^2),
+   * which compares fits with different floors; otherwise every fit divides
+   * by `emulated` and fits are ranked by chi2.
+   */
+  struct FitNoise
+  {
+    GapNoise emulated, exact;
+    bool by_level = false;
+    /** @brief The floor of a fit with these settings. */
+    const GapNoise &of(const ResponseLibrary &library,
+                       const EffectSettings &settings) const;
+  };
+
   /** @brief One effect fitted on top of fixed settings. */
   struct EffectFit
   {
@@ -57,6 +76,12 @@ namespace torshear::coupling
     Gap before, after;
     double delta_chi2 = 0.0;        ///< before - after
     bool significant = false;       ///< delta_chi2 > 3.84
+    /// what the ranking sorts by: chi2 after, or with by_level -2 ln L
+    /// after on the target points every fit of the ranking covers
+    /// (score_on_common_points; the gain delta_chi2 then counts the points
+    /// both the fit and its start cover)
+    double score = 0.0;
+    bool exact = false; ///< divided by FitNoise::exact
     /** @brief 1 - chi2_after / chi2_before of a band (NaN if no gap). */
     double explained(const std::string &band) const;
   };
@@ -69,6 +94,19 @@ namespace torshear::coupling
                        const EffectSettings &fixed, const std::string &effect,
                        const std::vector<TargetCurve> &targets,
                        const GapNoise &noise, const StrainBands &bands);
+
+  /** @brief fit_effect dividing by the floor `noise` gives its settings. */
+  EffectFit fit_effect(const ResponseLibrary &library,
+                       const EffectSettings &fixed, const std::string &effect,
+                       const std::vector<TargetCurve> &targets,
+                       const FitNoise &noise, const StrainBands &bands);
+
+  /**
+   * @brief Sets every fit's score to its -2 ln L on the residuals all of
+   * them have: a candidate that moves the strain axis can lose or gain an
+   * end point of the target, and fits are compared on the same points.
+   */
+  void score_on_common_points(std::vector<EffectFit> &fits);
 
   /** @brief The answer: ranking, greedy combination, attributed settings. */
   struct Diagnosis
@@ -107,6 +145,17 @@ namespace torshear::coupling
                      const std::vector<std::string> &candidates,
                      const std::vector<TargetCurve> &targets,
                      const GapNoise &noise, const GapNoise &detection,
+                     const StrainBands &bands);
+
+  /**
+   * @brief diagnose with each fit's floor from `noise` (FitNoise): for a
+   * twin, a fit by measurement-level effects alone predicts with the
+   * truth's own baseline run and misses it by the drawn noise only.
+   */
+  Diagnosis diagnose(const ResponseLibrary &library,
+                     const std::vector<std::string> &candidates,
+                     const std::vector<TargetCurve> &targets,
+                     const FitNoise &noise, const GapNoise &detection,
                      const StrainBands &bands);
 } // namespace torshear::coupling
 

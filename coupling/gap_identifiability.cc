@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 namespace torshear::coupling
 {
@@ -67,11 +69,87 @@ namespace torshear::coupling
         }
       return std::sqrt(ss / m);
     }
+
+    // the drawn noise's SD of a residual (its key: quantity and point)
+    double drawn_sd(const long long key, const GapNoise &drawn,
+                    const StrainBands &bands, const TargetCurve &truth)
+    {
+      const long long quantity = (key / 1000000LL) % 100LL;
+      const auto point = static_cast<std::size_t>(key % 1000000LL);
+      const unsigned int b = bands.band_of(truth.gamma_percent[point]);
+      return quantity == 0 ? drawn.sd_log_g0 :
+             quantity == 1 ? drawn.sd_shape[b] :
+                             drawn.sd_damping[b];
+    }
+
+    // Mean and SD of score(b) - score(a) when the truth carries the drawn
+    // noise eps (residual u - eps): per residual the difference is
+    // c - 2 eps beta + eps^2 alpha, alpha = 1/s_b^2 - 1/s_a^2, beta = u_b/s_b^2
+    // - u_a/s_a^2 (a residual one model lacks counts 0 for it), so the mean
+    // is sum c + d^2 alpha (+ the log-determinants with by_level) and the
+    // variance sum 4 d^2 beta^2 + 2 d^4 alpha^2
+    void score_difference(const Gap &a, const Gap &b, const bool with_log_det,
+                          const std::set<long long> *on, const GapNoise &drawn,
+                          const StrainBands &bands, const TargetCurve &truth,
+                          double &mean, double &sd)
+    {
+      struct Pair
+      {
+        double u_a = 0.0, w_a = 0.0, u_b = 0.0, w_b = 0.0; // w = 1/s^2
+      };
+      std::map<long long, Pair> pairs;
+      const auto counted = [on](const long long key) {
+        return on == nullptr || on->count(key) > 0;
+      };
+      for (std::size_t i = 0; i < a.keys.size(); ++i)
+        {
+          if (!counted(a.keys[i]))
+            continue;
+          auto &p = pairs[a.keys[i]];
+          p.u_a = a.residuals[i];
+          p.w_a = 1.0 / (a.sigmas[i] * a.sigmas[i]);
+        }
+      for (std::size_t i = 0; i < b.keys.size(); ++i)
+        {
+          if (!counted(b.keys[i]))
+            continue;
+          auto &p = pairs[b.keys[i]];
+          p.u_b = b.residuals[i];
+          p.w_b = 1.0 / (b.sigmas[i] * b.sigmas[i]);
+        }
+      mean = 0.0;
+      double var = 0.0;
+      for (const auto &[key, p] : pairs)
+        {
+          const double d2 = std::pow(drawn_sd(key, drawn, bands, truth), 2);
+          const double alpha = p.w_b - p.w_a,
+                       beta = p.u_b * p.w_b - p.u_a * p.w_a;
+          mean += p.u_b * p.u_b * p.w_b - p.u_a * p.u_a * p.w_a + d2 * alpha;
+          // ln sigma^2 = -ln w, of a residual the model has
+          if (with_log_det)
+            mean += (p.w_b > 0.0 ? -std::log(p.w_b) : 0.0) -
+                    (p.w_a > 0.0 ? -std::log(p.w_a) : 0.0);
+          var += 4.0 * d2 * beta * beta + 2.0 * d2 * d2 * alpha * alpha;
+        }
+      sd = std::sqrt(var);
+      // two fits that agree to rounding (an effect and its copy) differ by
+      // nothing: rounding is not information
+      if (sd < 1e-9 && std::abs(mean) < 1e-9)
+        mean = sd = 0.0;
+    }
+
+    // P(a normal with this mean and SD is above x)
+    double above(const double mean, const double sd, const double x)
+    {
+      if (!(sd > 0.0))
+        return mean > x ? 1.0 : (mean < x ? 0.0 : 0.5);
+      return 0.5 * std::erfc(-(mean - x) / sd / std::sqrt(2.0));
+    }
   } // namespace
 
   Identifiability identifiability(const ResponseLibrary &library,
                                   const std::vector<std::string> &candidates,
-                                  const TwinCase &twin, const GapNoise &noise,
+                                  const TwinCase &twin, const FitNoise &noise,
                                   const GapNoise &drawn,
                                   const StrainBands &bands,
                                   const std::vector<bool> &heldout)
@@ -98,41 +176,57 @@ namespace torshear::coupling
     id.chi2_baseline = before.chi2;
     id.threshold = chi2_quantile_95(before.n);
     id.p_detect = noncentral_chi2_sf(id.n, id.chi2_baseline, id.threshold);
-    id.noise_ratio = noise_ratio(noise, drawn, bands, truth);
+    id.noise_ratio = noise_ratio(noise.emulated, drawn, bands, truth);
     if (twin.planted == "none")
       return id;
 
     const EffectFit self =
       fit_effect(library, {}, twin.planted, {truth}, noise, bands);
-    id.chi2_self = self.after.chi2;
-    // the fit's own test: chi2 lowered by more than 3.84 against the floor.
-    // On noisy data the gain is G - 2 eps.(m_A - m_0) (the noise's own sum
-    // of squares cancels), to first order normal with SD 2 k sqrt(G)
-    id.fit_gain = self.delta_chi2;
-    id.p_fit = id.fit_gain > 0.0 ?
-                 0.5 * std::erfc(-(id.fit_gain - chi2_quantile_95(1)) /
-                                 (2.0 * std::max(id.noise_ratio, 1e-12) *
-                                  std::sqrt(id.fit_gain)) /
-                                 std::sqrt(2.0)) :
-                 0.0;
+    std::vector<EffectFit> rivals;
     for (const auto &c : candidates)
+      if (c != twin.planted)
+        rivals.push_back(fit_effect(library, {}, c, {truth}, noise, bands));
+    // by level the ranking scores every fit on the points all of them
+    // cover (score_on_common_points), and the fit's gain on the points it
+    // and the baseline cover
+    std::set<long long> ranked, gained;
+    {
+      std::vector<const Gap *> all{&self.after};
+      for (const auto &f : rivals)
+        all.push_back(&f.after);
+      ranked = common_keys(all);
+      gained = common_keys({&self.before, &self.after});
+    }
+    const std::set<long long> *on_ranked = noise.by_level ? &ranked : nullptr,
+                              *on_gained = noise.by_level ? &gained : nullptr;
+    const auto score = [&](const EffectFit &f) {
+      return noise.by_level ? f.after.deviance_on(ranked) : f.after.chi2;
+    };
+    id.chi2_self = self.after.chi2;
+    id.exact = self.exact;
+    // the fit's own test: chi2 lowered by more than 3.84 against its floor;
+    // on noisy data the gain is G - 2 eps.(m_A - m_0) (the noise's own sum
+    // of squares cancels: one floor for both)
+    id.fit_gain = self.delta_chi2;
+    {
+      double mean, sd;
+      score_difference(self.after, self.before, false, on_gained, drawn, bands,
+                       truth, mean, sd);
+      id.p_fit = id.fit_gain > 0.0 ? above(mean, sd, chi2_quantile_95(1)) : 0.0;
+    }
+    for (const auto &f : rivals)
       {
-        if (c == twin.planted)
-          continue;
-        const EffectFit f = fit_effect(library, {}, c, {truth}, noise, bands);
         RivalFit r;
-        r.effect = c;
+        r.effect = f.effect;
         r.value = f.value;
         r.chi2 = f.after.chi2;
-        r.delta = r.chi2 - id.chi2_self;
-        // chi2_B - chi2_A on noisy data = delta - 2 eps.(m_B - m_A), whose
-        // SD is 2 sqrt(delta) to first order (times the drawn noise's ratio
-        // to the floor); a negative delta (the rival fits the truth better
-        // than the planted effect's emulation) keeps its sign
-        const double z = std::copysign(
-          0.5 * std::sqrt(std::abs(r.delta)) / std::max(id.noise_ratio, 1e-12),
-          r.delta);
-        r.p_beaten = 0.5 * std::erfc(-z / std::sqrt(2.0));
+        r.delta = score(f) - score(self);
+        // a negative delta (the rival fits the truth better than the
+        // planted effect's emulation) keeps its sign in the mean
+        double mean, sd;
+        score_difference(self.after, f.after, noise.by_level, on_ranked, drawn,
+                         bands, truth, mean, sd);
+        r.p_beaten = above(mean, sd, 0.0);
         id.rivals.push_back(r);
       }
     std::stable_sort(id.rivals.begin(), id.rivals.end(),

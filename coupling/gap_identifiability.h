@@ -21,10 +21,13 @@ namespace torshear::coupling
     std::string effect;
     double value = 0.0;  ///< its best fit
     double chi2 = 0.0;   ///< noise-free, on the fitting amplitudes
-    double delta = 0.0;  ///< chi2 - the planted effect's own chi2
-    /// probability that the planted effect's fit beats this one under
-    /// noise at the floor: Phi(sign(delta) sqrt(|delta|) / 2)
-    /// (docs/theory/gap_diagnosis.md)
+    /// noise-free score (EffectFit::score: chi2, or -2 ln L by level) minus
+    /// the planted effect's own
+    double delta = 0.0;
+    /// probability that the planted effect's fit scores below this one
+    /// under the drawn noise: Phi(mean / SD) of the score difference, its
+    /// two moments summed residual by residual
+    /// (docs/theory/gap_diagnosis.md section 8)
     double p_beaten = 0.0;
   };
 
@@ -47,10 +50,13 @@ namespace torshear::coupling
     /// floor's (1 when the noise is drawn at the floor)
     double noise_ratio = 1.0;
     double chi2_self = 0.0;   ///< the planted effect's own best fit (emulation error)
-    /// the planted effect's fit: chi2 gained on the baseline against the
-    /// floor, noise-free, and the probability that under noise the gain
-    /// passes the fit's test (3.84): Phi((G - 3.84) / (2 k sqrt(G)))
+    /// the planted effect's fit: chi2 gained on the baseline against its
+    /// floor, noise-free, and the probability that under the drawn noise
+    /// the gain passes the fit's test (3.84): Phi((G - 3.84) / SD), the SD
+    /// summed residual by residual (2 k sqrt(G) when the noise is drawn at
+    /// k times the floor everywhere and the fit meets the truth)
     double fit_gain = 0.0, p_fit = 0.0;
+    bool exact = false; ///< the planted effect's fit divides by FitNoise::exact
     std::vector<RivalFit> rivals; ///< every other candidate, nearest first
     /** @brief The nearest rival (empty effect name when there is none). */
     RivalFit nearest() const;
@@ -63,16 +69,30 @@ namespace torshear::coupling
    * The baseline's gap is scored against `drawn` (as run_twin tests it),
    * so P(detect) is the noncentral chi2's survival at the threshold; for
    * the null case (planted "none") the rivals are empty and p_detect is
-   * the false-alarm rate, 0.05 by construction. The rivals are fitted
-   * against `noise` (the floor), and their pair probabilities scale the
-   * noise term by noise_ratio (first order).
+   * the false-alarm rate, 0.05 by construction. The planted effect and
+   * the rivals are fitted against their floors of `noise`, and ranked by
+   * its score; their pair probabilities take the drawn noise residual by
+   * residual (the linear and the quadratic term of the noise; the refit
+   * under noise is left out).
    */
   Identifiability identifiability(const ResponseLibrary &library,
                                   const std::vector<std::string> &candidates,
-                                  const TwinCase &twin, const GapNoise &noise,
+                                  const TwinCase &twin, const FitNoise &noise,
                                   const GapNoise &drawn,
                                   const StrainBands &bands,
                                   const std::vector<bool> &heldout);
+
+  /** @brief identifiability with every fit dividing by the floor `noise`. */
+  inline Identifiability
+  identifiability(const ResponseLibrary &library,
+                  const std::vector<std::string> &candidates,
+                  const TwinCase &twin, const GapNoise &noise,
+                  const GapNoise &drawn, const StrainBands &bands,
+                  const std::vector<bool> &heldout)
+  {
+    return identifiability(library, candidates, twin,
+                           FitNoise{noise, noise, false}, drawn, bands, heldout);
+  }
 
   /** @brief identifiability with the noise drawn at the floor. */
   inline Identifiability

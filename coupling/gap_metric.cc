@@ -111,6 +111,49 @@ namespace torshear::coupling
     return 0.5 * (lo + hi);
   }
 
+  namespace
+  {
+    // residual keys: target * 1e8 + quantity * 1e6 + point
+    constexpr long long key_stride_target = 100000000LL;
+    constexpr long long key_stride_quantity = 1000000LL;
+  } // namespace
+
+  double Gap::chi2_on(const std::set<long long> &on) const
+  {
+    double s = 0.0;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (on.count(keys[i]))
+        s += std::pow(residuals[i] / sigmas[i], 2);
+    return s;
+  }
+
+  double Gap::deviance_on(const std::set<long long> &on) const
+  {
+    double s = 0.0;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (on.count(keys[i]))
+        s += std::pow(residuals[i] / sigmas[i], 2) + std::log(sigmas[i] * sigmas[i]);
+    return s;
+  }
+
+  std::set<long long> common_keys(const std::vector<const Gap *> &gaps)
+  {
+    std::set<long long> c;
+    if (gaps.empty())
+      return c;
+    c.insert(gaps.front()->keys.begin(), gaps.front()->keys.end());
+    for (std::size_t k = 1; k < gaps.size(); ++k)
+      {
+        const std::set<long long> o(gaps[k]->keys.begin(), gaps[k]->keys.end());
+        std::set<long long> both;
+        for (const auto key : c)
+          if (o.count(key))
+            both.insert(key);
+        c.swap(both);
+      }
+    return c;
+  }
+
   bool Gap::significant() const
   {
     return n > 0 && chi2 > chi2_quantile_95(n);
@@ -144,6 +187,12 @@ namespace torshear::coupling
       }
     chi2 += o.chi2;
     n += o.n;
+    log_det += o.log_det;
+    residuals.insert(residuals.end(), o.residuals.begin(), o.residuals.end());
+    sigmas.insert(sigmas.end(), o.sigmas.begin(), o.sigmas.end());
+    for (const auto k : o.keys)
+      keys.push_back(k + key_stride_target * n_targets);
+    n_targets += o.n_targets;
   }
 
   void interpolate_model(const ModelCurve &model, const double gamma_percent,
@@ -163,6 +212,15 @@ namespace torshear::coupling
                    const bool pointwise)
   {
     Gap g;
+    g.n_targets = 1;
+    const auto count = [&g](const double r, const double sigma,
+                            const long long quantity, const std::size_t point) {
+      g.residuals.push_back(r);
+      g.sigmas.push_back(sigma);
+      g.keys.push_back(quantity * key_stride_quantity +
+                       static_cast<long long>(point));
+      g.log_det += std::log(sigma * sigma);
+    };
     const unsigned int nb = bands.n_bands();
     g.terms.push_back({"Gmax", "Gmax", 0, 0.0, 0.0});
     for (const std::string q : {pointwise ? "G" : "G/G0", "D"})
@@ -215,6 +273,7 @@ namespace torshear::coupling
         g.terms[0].n = 1;
         g.terms[0].mean_residual = r;
         g.terms[0].chi2 = std::pow(r / noise.sd_log_g0, 2);
+        count(r, noise.sd_log_g0, 0, p0.i);
       }
     for (std::size_t k = 0; k < pts.size(); ++k)
       {
@@ -227,9 +286,11 @@ namespace torshear::coupling
             const double r = p.log_g_model - std::log(target.modulus[p.i]);
             auto &t = g.terms[1 + b];
             t.mean_residual += r;
-            t.chi2 += r * r / (std::pow(noise.sd_log_g0, 2) +
-                               std::pow(noise.sd_shape[b], 2));
+            const double var = std::pow(noise.sd_log_g0, 2) +
+                               std::pow(noise.sd_shape[b], 2);
+            t.chi2 += r * r / var;
             ++t.n;
+            count(r, std::sqrt(var), 1, p.i);
           }
         else if (k > 0)
           {
@@ -239,12 +300,14 @@ namespace torshear::coupling
             t.mean_residual += r;
             t.chi2 += std::pow(r / noise.sd_shape[b], 2);
             ++t.n;
+            count(r, noise.sd_shape[b], 1, p.i);
           }
         const double rd = p.d_model - target.damping_percent[p.i];
         auto &t = g.terms[1 + nb + b];
         t.mean_residual += rd;
         t.chi2 += std::pow(rd / noise.sd_damping[b], 2);
         ++t.n;
+        count(rd, noise.sd_damping[b], 2, p.i);
       }
     for (auto &t : g.terms)
       {

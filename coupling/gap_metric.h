@@ -3,6 +3,7 @@
 
 #include "coupling/curve_comparison.h"
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,19 @@ namespace torshear::coupling
     std::vector<GapTerm> terms; ///< Gmax, then G/G0 per band, D per band
     double chi2 = 0.0;
     unsigned int n = 0;
+    /// every counted residual (model - target; ln units or pp), the SD it
+    /// was divided by, and a key (target, quantity, point) that pairs it
+    /// with the same residual of another model against the same targets
+    std::vector<double> residuals, sigmas;
+    std::vector<long long> keys;
+    unsigned int n_targets = 0;
+    double log_det = 0.0; ///< sum of ln(sigma^2) over the residuals
+    /** @brief -2 ln L of Gaussian residuals up to a constant: chi2 + log_det. */
+    double deviance() const { return chi2 + log_det; }
+    /** @brief chi2 over the residuals whose key is in `keys`. */
+    double chi2_on(const std::set<long long> &keys) const;
+    /** @brief chi2 + log_det over the residuals whose key is in `keys`. */
+    double deviance_on(const std::set<long long> &keys) const;
     /** @brief chi2 above the 95 % quantile of chi2 with n dof. */
     bool significant() const;
     /** @brief chi2 of the terms of one band (Gmax counts as "Gmax"). */
@@ -71,6 +85,9 @@ namespace torshear::coupling
     /** @brief Adds another target's terms (same bands). */
     void add(const Gap &other);
   };
+
+  /** @brief The residual keys every one of `gaps` has. */
+  std::set<long long> common_keys(const std::vector<const Gap *> &gaps);
 
   /** @brief CDF of chi2 with `dof` degrees of freedom at x (series of the
    * regularised lower incomplete gamma; 1 at x >= 0 for dof = 0). */

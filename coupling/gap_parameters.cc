@@ -150,6 +150,18 @@ namespace torshear::coupling
                       "twin floor: the whole twins' floor, lab and model "
                       "parts, for both (the earlier design, which draws the "
                       "model part a second time) [-].");
+    prm.declare_entry("twin fit noise", "by level",
+                      Selection("by level|twin floor"),
+                      "What a twin's fits divide by. twin floor: every fit "
+                      "divides by the twins' floor (lab and model parts) and "
+                      "the fits are ranked by chi2; by level: a fit whose "
+                      "effects are all measurement-level predicts with the "
+                      "truth's own baseline run through the measurement "
+                      "chain, exact on the library, and divides by the noise "
+                      "drawn ('twin drawn noise'), a fit with a DEM-level "
+                      "effect by the twins' floor, and the fits are ranked by "
+                      "-2 ln L (chi2 + sum of ln sigma^2), which compares "
+                      "floors [-].");
     prm.declare_entry("twin noise draws", "5", Integer(1, 100),
                       "Noise realisations per planted case (seeds: noise seed "
                       "+ 1000 draw + case); the confusion matrix counts every "
@@ -251,6 +263,7 @@ namespace torshear::coupling
     twin_noise_draws = prm.get_integer("twin noise draws");
     twin_model_noise = prm.get("twin model noise");
     twin_drawn_noise = prm.get("twin drawn noise");
+    twin_fit_noise = prm.get("twin fit noise");
     confirm_top = prm.get_integer("confirm on full specimen");
     effect_settle_time = prm.get_double("effect settle time");
     unsteadiness_limit = prm.get_double("response unsteadiness limit");

@@ -56,25 +56,33 @@ namespace torshear::coupling
              "planted_value,n,chi2_baseline,threshold,p_detect,chi2_self,rival,"
              "rival_value,rival_chi2,delta_chi2,p_beaten,noise_ratio,fit_gain,"
              "p_fit\n";
+      const bool by_level = R.parameters.twin_fit_noise == "by level";
       md << "### What the data can tell apart (noise-free)\n\nFor each "
             "twin case, on the fitting amplitudes and in the diagnosis's own "
-            "chi2: the baseline against the noise-free truth (its noncentrality; "
-            "P(detect) is the chance that the noisy baseline's chi2 exceeds the "
-            "95 % threshold) and every other candidate fitted alone to that "
-            "truth (delta chi2 above the planted effect's own fit; the planted "
-            "fit wins a pair with probability Phi(sqrt(delta) / (2 s)), s the "
-            "RMS over the fitting residuals of the drawn noise's SD over the "
-            "floor's: "
+            "units: the baseline against the noise-free truth (its chi2 is the "
+            "noncentrality; P(detect) is the chance that the noisy baseline's "
+            "chi2 exceeds the 95 % threshold) and every other candidate fitted "
+            "alone to that truth (delta: its "
+         << (by_level ? "score, -2 ln L (chi2 + sum of ln sigma^2, each fit "
+                        "divided by its own floor: the drawn noise for "
+                        "measurement-level fits, exact on the truth's "
+                        "baseline run, the twins' floor for DEM-level ones)," :
+                        "chi2")
+         << " above the planted effect's own fit; the planted fit wins a pair "
+            "with probability Phi(mean / SD) of the score difference under the "
+            "drawn noise, summed residual by residual; s is the RMS over the "
+            "fitting residuals of the drawn noise's SD over the twins' "
+            "floor: "
          << (R.parameters.twin_drawn_noise == "lab spread" ?
                "the noise is drawn at the lab's spread, below the floor, and "
                "the baseline's gap, its chi2 and P(detect) are scored against "
                "it (the baseline is a computed run of the truth's packing)" :
                "the noise is drawn at the floor, s = 1")
          << "). A rival "
-            "within a few units of delta chi2 is one these data cannot tell "
+            "within a few units of delta is one these data cannot tell "
             "from the planted effect: no ranking can, whatever the draws.\n\n"
             "| planted | value | chi2 baseline (n, threshold) | P(detect) | "
-            "its fit's gain (P > 3.84) | nearest rival (fitted) | delta chi2 | "
+            "its fit's gain (P > 3.84) | nearest rival (fitted) | delta | "
             "P(planted beats it) | predicted first | found first under noise "
             "|\n|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto &id : R.identifiability)
@@ -559,8 +567,13 @@ namespace torshear::coupling
               "real run at that value), noise drawn at "
            << (R.parameters.twin_drawn_noise == "lab spread" ?
                  "the lab's spread (the baseline's gap is tested against it, "
-                 "the fits divide by the twins' floor) " :
-                 "the twins' floor ")
+                 "the fits divide by the twins' floor" :
+                 "the twins' floor (the fits divide by it too")
+           << (R.parameters.twin_fit_noise == "by level" ?
+                 "; a fit by measurement-level effects alone, exact on the "
+                 "truth's own baseline run, divides by the drawn noise, and "
+                 "the fits are ranked by -2 ln L) " :
+                 "; the fits are ranked by chi2) ")
            << R.parameters.twin_noise_draws << " times per case (seed "
            << R.parameters.twin_noise_seed << " + 1000 draw + case); the diagnosis "
               "fits on the amplitudes not held out (held out: ";

@@ -453,11 +453,15 @@ namespace torshear::coupling
         TwinCase null;
         null.truth = R.screening_baseline;
         R.twin_cases.push_back(null);
+        // each fit's floor: exact fits (measurement-level effects on the
+        // truth's own baseline run) miss the truth by the drawn noise alone
+        const FitNoise fit_noise{R.twin_noise, R.twin_drawn,
+                                 gp.twin_fit_noise == "by level"};
         // what the fitting amplitudes can tell, before any noise is drawn
         for (const auto &tc : R.twin_cases)
           {
             R.identifiability.push_back(
-              identifiability(R.screening, gp.candidates, tc, R.twin_noise,
+              identifiability(R.screening, gp.candidates, tc, fit_noise,
                               R.twin_drawn, R.bands, R.twin_heldout));
             const auto &id = R.identifiability.back();
             log << "[gap] identifiability: " << tc.planted << " detected with p "
@@ -475,7 +479,7 @@ namespace torshear::coupling
               const unsigned int seed =
                 gp.twin_noise_seed + 1000u * r + static_cast<unsigned int>(k);
               R.twins.push_back(run_twin(R.screening, gp.candidates,
-                                         R.twin_cases[k], R.twin_noise,
+                                         R.twin_cases[k], fit_noise,
                                          R.twin_drawn, R.bands,
                                          R.twin_heldout, seed));
               R.twins.back().noise_seed = seed;

@@ -57,11 +57,12 @@ namespace torshear::coupling
 
   TwinOutcome run_twin(const ResponseLibrary &library,
                        const std::vector<std::string> &candidates,
-                       const TwinCase &twin, const GapNoise &noise,
+                       const TwinCase &twin, const FitNoise &fit_noise,
                        const GapNoise &drawn, const StrainBands &bands,
                        const std::vector<bool> &heldout,
                        const unsigned int seed)
   {
+    const GapNoise &noise = fit_noise.emulated;
     TwinOutcome o;
     o.planted = twin.planted;
     o.planted_value = twin.value;
@@ -82,7 +83,7 @@ namespace torshear::coupling
     // noise parts it from the truth, so its gap is tested against that
     o.detectable =
       gap_between(library.baseline, clean_fit, drawn, bands).significant();
-    o.diagnosis = diagnose(library, candidates, {fit}, noise, drawn, bands);
+    o.diagnosis = diagnose(library, candidates, {fit}, fit_noise, drawn, bands);
     o.found = o.diagnosis.found();
     for (const auto &f : o.diagnosis.ranking)
       if (f.effect == o.found)

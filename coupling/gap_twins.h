@@ -67,7 +67,7 @@ namespace torshear::coupling
    * not held out, with the planted effect one candidate among the others,
    * and the attributed combination is scored on the held-out amplitudes
    * against the noise-free truth.
-   * @param noise the floor the fits and their ranking divide by
+   * @param noise the floors the fits and their ranking divide by
    * @param drawn the noise drawn on the truth (noisy_truth), and the floor
    * the baseline's gap is tested against: the baseline is a computed run of
    * the truth's own packing, so nothing else parts the two
@@ -75,9 +75,21 @@ namespace torshear::coupling
    */
   TwinOutcome run_twin(const ResponseLibrary &library,
                        const std::vector<std::string> &candidates,
-                       const TwinCase &twin, const GapNoise &noise,
+                       const TwinCase &twin, const FitNoise &noise,
                        const GapNoise &drawn, const StrainBands &bands,
                        const std::vector<bool> &heldout, unsigned int seed);
+
+  /** @brief run_twin with every fit dividing by the floor `noise`. */
+  inline TwinOutcome run_twin(const ResponseLibrary &library,
+                              const std::vector<std::string> &candidates,
+                              const TwinCase &twin, const GapNoise &noise,
+                              const GapNoise &drawn, const StrainBands &bands,
+                              const std::vector<bool> &heldout,
+                              const unsigned int seed)
+  {
+    return run_twin(library, candidates, twin, FitNoise{noise, noise, false},
+                    drawn, bands, heldout, seed);
+  }
 
   /** @brief run_twin with the noise drawn at the floor it divides by. */
   inline TwinOutcome run_twin(const ResponseLibrary &library,

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -209,8 +210,11 @@ TEST(GapIdentifiability, NoiseDrawnBelowTheFloorScoresDetectionAgainstIt)
   ASSERT_FALSE(id.rivals.empty());
   const double d = id.nearest().delta;
   EXPECT_NEAR(d, at_floor.nearest().delta, 1e-12); // fitted against the floor
+  // the score difference's moments, summed residual by residual, against
+  // the first-order closed form Phi(sqrt(delta) / (2 k)), which they meet
+  // when the planted fit meets the truth (measured 0.97876 against 0.97809)
   EXPECT_NEAR(id.nearest().p_beaten,
-              normal_cdf(std::copysign(0.5 * std::sqrt(std::abs(d)) / k, d)), 1e-12);
+              normal_cdf(std::copysign(0.5 * std::sqrt(std::abs(d)) / k, d)), 0.003);
 
   // the twins under noise: the baseline's gap found significant as often as
   // P(detect) says (400 draws, SE <= 0.025; tolerance 3 SE), and the null
@@ -258,4 +262,123 @@ TEST(GapIdentifiability, TwinsDrawnAtTheFloorAreTheOneNoiseOverload)
       EXPECT_EQ(a.found_value, b.found_value);
       EXPECT_EQ(a.diagnosis.gap_significant, a.diagnosis.before.significant());
     }
+}
+
+TEST(GapIdentifiability, ExactFitsDivideByTheDrawnNoiseAndRankByLikelihood)
+{
+  // the damping floor made a measurement-level effect: with by_level its
+  // fit alone divides by the exact floor (the drawn noise), a fit with a
+  // DEM-level effect in it by the emulated one, and every fit is scored by
+  // chi2 + sum of ln sigma^2; without by_level it is the one-floor diagnosis
+  auto lib = library();
+  for (auto &e : lib.effects)
+    if (e.spec.name == "damping floor")
+      e.spec.level = coupling::EffectLevel::measurement;
+  const coupling::StrainBands bands;
+  const double k = 0.6;
+  const auto floor = noise(0.03, 0.3), drawn = noise(k * 0.03, k * 0.3);
+  const coupling::FitNoise by_level{floor, drawn, true}, one{floor, drawn, false};
+  coupling::TwinCase t;
+  t.planted = "damping floor";
+  t.value = 1.25;
+  t.truth = hyperbolic(1.0, 0.02, 1.25);
+  const auto truth = target(t.truth);
+
+  const auto exact = coupling::fit_effect(lib, {}, "damping floor", {truth}, by_level, bands);
+  EXPECT_TRUE(exact.exact);
+  ASSERT_FALSE(exact.after.sigmas.empty());
+  for (std::size_t i = 0; i < exact.after.keys.size(); ++i)
+    EXPECT_DOUBLE_EQ(exact.after.sigmas[i], exact.after.keys[i] / 1000000 == 2 ?
+                                              k * 0.3 : k * 0.03);
+  EXPECT_NEAR(exact.score, exact.after.chi2 + exact.after.log_det, 1e-12);
+  // a DEM-level effect, alone or under it, divides by the floor
+  const auto dem = coupling::fit_effect(lib, {}, "stiffness", {truth}, by_level, bands);
+  EXPECT_FALSE(dem.exact);
+  const auto under = coupling::fit_effect(lib, {{"stiffness", 0.9}}, "damping floor",
+                                          {truth}, by_level, bands);
+  EXPECT_FALSE(under.exact);
+  for (const double s : under.after.sigmas)
+    EXPECT_TRUE(s == 0.03 || s == 0.3);
+  // the same fit against the drawn noise gains 1/k^2 as much chi2
+  const auto plain = coupling::fit_effect(lib, {}, "damping floor", {truth}, one, bands);
+  EXPECT_FALSE(plain.exact);
+  EXPECT_NEAR(exact.delta_chi2, plain.delta_chi2 / (k * k), 1e-9 * exact.delta_chi2);
+  EXPECT_EQ(plain.score, plain.after.chi2);
+
+  // the planted effect's fit passes its test as often as p_fit says (300
+  // twins, SE <= 0.03; tolerance 0.08, first order), and it is named first
+  // at least as often as the product of the three probabilities (taken as
+  // independent; detection and the fit's gain grow with the same noise, so
+  // the product is low) and at most as often as the rarer of detection and
+  // the fit's test, which naming needs both of. Measured: 241 of 300 fits
+  // significant against p_fit 0.757; named 122 of 300 against the product
+  // 0.332
+  const std::vector<bool> held = held_out();
+  const auto id = coupling::identifiability(lib, names, t, by_level, drawn, bands, held);
+  EXPECT_TRUE(id.exact);
+  EXPECT_GT(id.p_fit, 0.2);
+  EXPECT_LT(id.p_fit, 0.95);
+  unsigned int fit_passed = 0, first = 0;
+  const unsigned int draws = 300;
+  for (unsigned int s = 0; s < draws; ++s)
+    {
+      const auto o = coupling::run_twin(lib, names, t, by_level, drawn, bands,
+                                        held, 7000 + s);
+      for (const auto &f : o.diagnosis.ranking)
+        fit_passed += f.effect == "damping floor" && f.significant;
+      first += o.found == "damping floor";
+    }
+  const double predicted = id.p_detect * id.p_fit * id.nearest().p_beaten;
+  EXPECT_NEAR(static_cast<double>(fit_passed) / draws, id.p_fit, 0.08)
+    << fit_passed << " of " << draws << ", p_fit " << id.p_fit;
+  EXPECT_GT(static_cast<double>(first) / draws, predicted - 0.05)
+    << first << " of " << draws << " first, predicted " << predicted;
+  EXPECT_LT(static_cast<double>(first) / draws,
+            std::min(id.p_detect, id.p_fit) + 0.05)
+    << first << " of " << draws << " first, P(detect) " << id.p_detect;
+}
+
+TEST(GapMetric, ResidualKeysPairTheSamePointsOfTwoModels)
+{
+  // every counted residual carries its SD and a key; chi2 and -2 ln L can
+  // be taken over the keys two gaps share
+  const coupling::StrainBands bands;
+  const auto n = noise(0.03, 0.3);
+  const auto t = target(hyperbolic(0.9, 0.02, 1.2));
+  auto a = coupling::gap_between(hyperbolic(1.0, 0.02, 1.0), t, n, bands);
+  auto b = coupling::gap_between(hyperbolic(1.0, 0.03, 1.0), t, n, bands);
+  ASSERT_EQ(a.residuals.size(), a.n);
+  EXPECT_EQ(a.n, 12u); // Gmax, 5 shape and 6 damping points
+  double chi2 = 0.0, log_det = 0.0;
+  for (std::size_t i = 0; i < a.n; ++i)
+    {
+      chi2 += std::pow(a.residuals[i] / a.sigmas[i], 2);
+      log_det += std::log(a.sigmas[i] * a.sigmas[i]);
+    }
+  EXPECT_NEAR(chi2, a.chi2, 1e-9 * a.chi2);
+  EXPECT_NEAR(log_det, a.log_det, 1e-12 * std::abs(log_det));
+  // the same points: the shared keys are all of them
+  const auto all = coupling::common_keys({&a, &b});
+  EXPECT_EQ(all.size(), a.n);
+  EXPECT_NEAR(a.chi2_on(all), a.chi2, 1e-9 * a.chi2);
+  // b without its largest strain: the shared keys lose that point's shape
+  // and damping residuals, and chi2 over them drops by exactly their terms
+  auto short_t = t;
+  short_t.use.assign(t.gamma_percent.size(), true);
+  short_t.use.back() = false;
+  const auto c = coupling::gap_between(hyperbolic(1.0, 0.03, 1.0), short_t, n, bands);
+  const auto shared = coupling::common_keys({&a, &c});
+  EXPECT_EQ(shared.size(), a.n - 2);
+  // residuals run Gmax, then point by point its shape (not at the first)
+  // and its damping
+  const double last_shape = a.residuals[a.n - 2] / a.sigmas[a.n - 2],
+               last_damping = a.residuals.back() / a.sigmas.back();
+  EXPECT_NEAR(a.chi2_on(shared),
+              a.chi2 - last_shape * last_shape - last_damping * last_damping,
+              1e-9 * a.chi2);
+  // two targets: the second target's keys do not meet the first's
+  coupling::Gap two = a;
+  two.add(a);
+  EXPECT_EQ(coupling::common_keys({&two, &a}).size(), a.n);
+  EXPECT_EQ(two.keys.size(), 2 * a.n);
 }
