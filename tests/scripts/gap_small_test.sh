@@ -10,7 +10,8 @@
 # planted rolling resistance and apparatus compliance are found first in a
 # majority of the draws (measured, compliance and rolling resistance: 4
 # and 5 of 5 on seed 3, 4 and 5 on seed 4, 5 and 5 on seed 5, with the
-# twins' floor drawn; seed 3 again with the lab's spread drawn: 4 and 5; the issue's
+# twins' floor drawn; seed 3 again with the lab's spread drawn: 4 and 5,
+# and with each fit divided by its own floor, the default: 5 and 5; the issue's
 # 80 % is the full diagnosis's target, reported in docs/gap_diagnosis.md);
 # the null twin reports no gap in any; the full baseline's profiles along
 # the height are remade when missing and read into the report.
