@@ -223,7 +223,9 @@ namespace torshear::coupling
                      const StrainBands &bands)
   {
     Diagnosis d;
-    d.before = total_gap(library.baseline, targets, noise.emulated, bands);
+    // the baseline is a computed run: with by_level it is exact
+    d.before = total_gap(library.baseline, targets,
+                         noise.by_level ? noise.exact : noise.emulated, bands);
     d.gap_significant =
       total_gap(library.baseline, targets, detection, bands).significant();
     for (const auto &c : candidates)

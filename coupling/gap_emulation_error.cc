@@ -91,6 +91,23 @@ namespace torshear::coupling
     return n;
   }
 
+  GapNoise emulated_noise_floor(const GapNoise &floor, const EmulationError &e)
+  {
+    GapNoise n = floor;
+    n.dem_log_g0 = std::hypot(floor.dem_log_g0, e.log_g0);
+    n.sd_log_g0 = std::hypot(floor.sd_log_g0, e.log_g0);
+    for (std::size_t b = 0; b < n.sd_shape.size(); ++b)
+      {
+        const double es = b < e.shape.size() ? e.shape[b] : 0.0,
+                     ed = b < e.damping.size() ? e.damping[b] : 0.0;
+        n.dem_shape[b] = std::hypot(floor.dem_shape[b], es);
+        n.dem_damping[b] = std::hypot(floor.dem_damping[b], ed);
+        n.sd_shape[b] = std::hypot(floor.sd_shape[b], es);
+        n.sd_damping[b] = std::hypot(floor.sd_damping[b], ed);
+      }
+    return n;
+  }
+
   GapNoise lab_spread(const GapNoise &floor, const double min_log,
                       const double min_damping)
   {

@@ -42,6 +42,15 @@ namespace torshear::coupling
                             double min_log = 0.01, double min_damping = 0.1);
 
   /**
+   * @brief `floor` with the emulation error added in quadrature to its
+   * model part (dem_* and sd_*): what parts an emulated DEM-level
+   * prediction on the real data's model from the lab, where a
+   * measurement-level one, the model's own run through the measurement
+   * chain, misses by `floor` alone.
+   */
+  GapNoise emulated_noise_floor(const GapNoise &floor, const EmulationError &e);
+
+  /**
    * @brief The lab's part of `floor` alone (its lab_* parts, never below
    * the minima; no model part): the noise drawn on a twin's truth with
    * 'twin drawn noise = lab spread'. A twin's truth is a separate DEM run,

@@ -150,6 +150,16 @@ namespace torshear::coupling
                       "twin floor: the whole twins' floor, lab and model "
                       "parts, for both (the earlier design, which draws the "
                       "model part a second time) [-].");
+    prm.declare_entry("fit noise", "by level", Selection("by level|one floor"),
+                      "What the fits on the real data divide by. by level: a "
+                      "fit with a DEM-level effect, emulated from the "
+                      "screening runs, divides by the noise floor with the "
+                      "screening library's leave-one-out emulation error "
+                      "added in quadrature; a fit by measurement-level effects "
+                      "alone (the full run through the measurement chain) by "
+                      "the floor; fits ranked by -2 ln L on the points every "
+                      "fit covers. one floor: every fit divides by the floor, "
+                      "ranked by chi2 (the earlier design) [-].");
     prm.declare_entry("twin fit noise", "by level",
                       Selection("by level|twin floor"),
                       "What a twin's fits divide by. twin floor: every fit "
@@ -264,6 +274,7 @@ namespace torshear::coupling
     twin_model_noise = prm.get("twin model noise");
     twin_drawn_noise = prm.get("twin drawn noise");
     twin_fit_noise = prm.get("twin fit noise");
+    fit_noise = prm.get("fit noise");
     confirm_top = prm.get_integer("confirm on full specimen");
     effect_settle_time = prm.get_double("effect settle time");
     unsteadiness_limit = prm.get_double("response unsteadiness limit");

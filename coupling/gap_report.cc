@@ -289,7 +289,10 @@ namespace torshear::coupling
                 "the screening library's leave-one-out emulation error" :
                 "cycle to cycle in the screening baseline run, and packings")
           << "), used (quadrature, floored at 0.01 and 0.1 pp); floor 'real' "
-             "with the full model, 'twin' with the screening model (the twins' fits "
+             "with the full model, 'real emulated' the same with the "
+             "screening library's emulation error in the DEM part (what an "
+             "emulated fit on the real data divides by, 'fit noise = by "
+             "level'), 'twin' with the screening model (the twins' DEM-level fits "
              "divide by it), 'twin drawn' the noise drawn on the twins' "
              "truths and the floor of their baselines' gaps\nfloor,"
              "quantity,band,lab,dem,used\n";
@@ -301,7 +304,12 @@ namespace torshear::coupling
          << (R.seed_curves.size() > 1 ?
                " and " + std::to_string(R.seed_curves.size()) + " screening packings" :
                std::string(" (one packing: seed-to-seed spread not measured)"))
-         << ". Real data use the full model's floor. The twins' DEM part is "
+         << ". Real data use the full model's floor"
+         << (R.fit_by_level ?
+               " ('real'; an emulated DEM-level fit divides by it with the "
+               "screening library's emulation error added, 'real emulated')" :
+               "")
+         << ". The twins' DEM part is "
          << (R.twin_floor_from_emulation ?
                "the screening library's leave-one-out emulation error over " +
                  std::to_string(R.emulation.left_out.size()) +
@@ -322,9 +330,12 @@ namespace torshear::coupling
             "used |\n|---|---|---|---|---|---|\n";
       for (const auto &[name, n] :
            {std::pair<std::string, const GapNoise *>{"real", &R.noise},
+            {"real emulated", &R.noise_emulated},
             {"twin", &R.twin_noise},
             {"twin drawn", &R.twin_drawn}})
         {
+          if (name == "real emulated" && !R.fit_by_level)
+            continue;
           md << "| " << name << " | ln G0 | - | " << f(n->lab_log_g0) << " | "
              << f(n->dem_log_g0) << " | " << f(n->sd_log_g0) << " |\n";
           csv << name << ",lnG0,-," << n->lab_log_g0 << ',' << n->dem_log_g0
@@ -405,9 +416,16 @@ namespace torshear::coupling
         csv << ",explained_" << b;
       csv << '\n';
       md << "## 2. Which effect explains it (fit tests, full model)\n\n"
-            "Each candidate fitted alone over its range; ranked by chi2 after "
-            "the fit; 95 % range where chi2 <= min + 3.84; significant when "
-            "it lowers chi2 by more than 3.84.\n\n| rank | effect | fitted "
+            "Each candidate fitted alone over its range; ranked by "
+         << (R.fit_by_level ?
+               "-2 ln L after the fit (chi2 + sum of ln sigma^2 on the points "
+               "every fit covers: a fit with a DEM-level effect, emulated from "
+               "the screening runs, divides by the floor with the library's "
+               "emulation error added, 'real emulated' in the noise floor "
+               "table; a measurement-level one by the floor)" :
+               "chi2 after the fit")
+         << "; 95 % range where chi2 <= min + 3.84; significant when "
+            "it lowers chi2 by more than 3.84 (each against its own floor).\n\n| rank | effect | fitted "
             "value | 95 % range | chi2 before | after | significant |";
       for (const auto &b : bands.names)
         md << " explained " << b << " |";

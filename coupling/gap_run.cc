@@ -331,9 +331,16 @@ namespace torshear::coupling
         R.full.effects.push_back(rf);
       }
 
-    // 3. the diagnosis of the fit tests on the full model
-    R.diagnosis =
-      diagnose(R.full, gp.candidates, R.fit_targets, R.noise, R.bands);
+    // 3. the diagnosis of the fit tests on the full model; by level, an
+    // emulated (DEM-level) fit also misses by the screening library's own
+    // error, which the leave-one-out check measures
+    R.emulation = emulation_error(R.screening, R.bands);
+    R.fit_by_level = gp.fit_noise == "by level" && !R.emulation.left_out.empty();
+    R.noise_emulated = R.fit_by_level ? emulated_noise_floor(R.noise, R.emulation) :
+                                        R.noise;
+    R.diagnosis = diagnose(R.full, gp.candidates, R.fit_targets,
+                           FitNoise{R.noise_emulated, R.noise, R.fit_by_level},
+                           R.noise, R.bands);
     log << "[gap] fit tests: chi2 " << R.diagnosis.before.chi2 << " on "
         << R.diagnosis.before.n << " residuals; first of the ranking: "
         << R.diagnosis.found() << std::endl;
@@ -403,7 +410,6 @@ namespace torshear::coupling
 
     // 6. twins on the screening model; their floor: the lab's spread and
     // what parts a truth run from its emulation ('twin model noise')
-    R.emulation = emulation_error(R.screening, R.bands);
     R.twin_floor_from_emulation = gp.twin_model_noise == "emulation error" &&
                                   !R.emulation.left_out.empty();
     if (R.twin_floor_from_emulation)

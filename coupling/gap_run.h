@@ -39,6 +39,10 @@ namespace torshear::coupling
     std::string full_twist_directory; ///< its profiles.csv: along the height
     std::vector<ModelCurve> seed_curves;        ///< screening packings
     GapNoise noise;       ///< lab + full model (cycles, packings): real data
+    /// the real data's floor with the emulation error added: what an
+    /// emulated (DEM-level) fit divides by when fit_by_level
+    GapNoise noise_emulated;
+    bool fit_by_level = false; ///< 'fit noise = by level' with an error measured
     GapNoise twin_noise;  ///< lab + screening model: the twins
     GapNoise twin_drawn;  ///< the noise drawn on the twins' truths
     EmulationError emulation; ///< leave-one-out ('twin model noise')
