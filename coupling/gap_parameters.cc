@@ -150,7 +150,7 @@ namespace torshear::coupling
                       "twin floor: the whole twins' floor, lab and model "
                       "parts, for both (the earlier design, which draws the "
                       "model part a second time) [-].");
-    prm.declare_entry("fit noise", "by level", Selection("by level|one floor"),
+    prm.declare_entry("fit noise", "one floor", Selection("by level|one floor"),
                       "What the fits on the real data divide by. by level: a "
                       "fit with a DEM-level effect, emulated from the "
                       "screening runs, divides by the noise floor with the "
@@ -159,7 +159,9 @@ namespace torshear::coupling
                       "alone (the full run through the measurement chain) by "
                       "the floor; fits ranked by -2 ln L on the points every "
                       "fit covers. one floor: every fit divides by the floor, "
-                      "ranked by chi2 (the earlier design) [-].");
+                      "ranked by chi2; the floor's DEM part (packings and "
+                      "cycles) already holds the run-to-run scatter that the "
+                      "emulation error also measures [-].");
     prm.declare_entry("twin fit noise", "by level",
                       Selection("by level|twin floor"),
                       "What a twin's fits divide by. twin floor: every fit "

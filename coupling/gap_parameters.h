@@ -46,7 +46,7 @@ namespace torshear::coupling
     std::string twin_model_noise = "emulation error";
     std::string twin_drawn_noise = "lab spread"; ///< or "twin floor"
     std::string twin_fit_noise = "by level";     ///< or "twin floor"
-    std::string fit_noise = "by level";          ///< or "one floor"
+    std::string fit_noise = "one floor";         ///< or "by level"
     unsigned int confirm_top = 1;
     double effect_settle_time = 0.02; ///< at rest before a DEM-effect twist [s]
     double unsteadiness_limit = 0.5; ///< quality gate of effect runs [-]

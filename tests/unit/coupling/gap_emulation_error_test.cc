@@ -101,3 +101,40 @@ TEST(GapEmulationError, LabSpreadKeepsOnlyTheLabPart)
       EXPECT_EQ(n.dem_damping[b], 0.0);
     }
 }
+
+TEST(GapEmulationError, EmulatedFloorAddsTheErrorToTheModelPart)
+{
+  // what an emulated fit on the real data divides by: the floor with the
+  // library's error in quadrature, in the model part and the total, the
+  // lab part untouched (a 3-4-5 triangle in every term)
+  coupling::GapNoise floor;
+  floor.lab_log_g0 = 0.2;
+  floor.dem_log_g0 = 0.3;
+  floor.sd_log_g0 = 0.3;
+  floor.lab_shape = {0.1, 0.1};
+  floor.dem_shape = {0.3, 0.6};
+  floor.sd_shape = {0.3, 0.6};
+  floor.lab_damping = {1.0, 1.0};
+  floor.dem_damping = {3.0, 6.0};
+  floor.sd_damping = {3.0, 6.0};
+  coupling::EmulationError e;
+  e.log_g0 = 0.4;
+  e.shape = {0.4, 0.8};
+  e.damping = {4.0, 8.0};
+  const auto n = coupling::emulated_noise_floor(floor, e);
+  EXPECT_NEAR(n.sd_log_g0, 0.5, 1e-15);
+  EXPECT_NEAR(n.dem_log_g0, 0.5, 1e-15);
+  EXPECT_EQ(n.lab_log_g0, 0.2);
+  for (unsigned int b = 0; b < 2; ++b)
+    {
+      EXPECT_NEAR(n.sd_shape[b], 0.5 * (b + 1), 1e-15);
+      EXPECT_NEAR(n.dem_shape[b], 0.5 * (b + 1), 1e-15);
+      EXPECT_NEAR(n.sd_damping[b], 5.0 * (b + 1), 1e-14);
+      EXPECT_EQ(n.lab_damping[b], 1.0);
+    }
+  // no error measured: the floor itself
+  const auto same = coupling::emulated_noise_floor(floor, coupling::EmulationError{});
+  EXPECT_EQ(same.sd_log_g0, floor.sd_log_g0);
+  EXPECT_EQ(same.sd_shape, floor.sd_shape);
+  EXPECT_EQ(same.sd_damping, floor.sd_damping);
+}
