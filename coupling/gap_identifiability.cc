@@ -101,22 +101,18 @@ namespace torshear::coupling
       const auto counted = [on](const long long key) {
         return on == nullptr || on->count(key) > 0;
       };
-      for (std::size_t i = 0; i < a.keys.size(); ++i)
-        {
-          if (!counted(a.keys[i]))
-            continue;
-          auto &p = pairs[a.keys[i]];
-          p.u_a = a.residuals[i];
-          p.w_a = 1.0 / (a.sigmas[i] * a.sigmas[i]);
-        }
-      for (std::size_t i = 0; i < b.keys.size(); ++i)
-        {
-          if (!counted(b.keys[i]))
-            continue;
-          auto &p = pairs[b.keys[i]];
-          p.u_b = b.residuals[i];
-          p.w_b = 1.0 / (b.sigmas[i] * b.sigmas[i]);
-        }
+      // each model's residual and weight, by key (u_a, w_a or u_b, w_b)
+      const auto collect = [&](const Gap &g, double Pair::*u, double Pair::*w) {
+        for (std::size_t i = 0; i < g.keys.size(); ++i)
+          if (counted(g.keys[i]))
+            {
+              auto &p = pairs[g.keys[i]];
+              p.*u = g.residuals[i];
+              p.*w = 1.0 / (g.sigmas[i] * g.sigmas[i]);
+            }
+      };
+      collect(a, &Pair::u_a, &Pair::w_a);
+      collect(b, &Pair::u_b, &Pair::w_b);
       mean = 0.0;
       double var = 0.0;
       for (const auto &[key, p] : pairs)
