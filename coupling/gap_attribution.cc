@@ -150,7 +150,10 @@ namespace torshear::coupling
         x[k] = r.spec.low + (r.spec.high - r.spec.low) * k / (n - 1.0);
         EffectSettings s = fixed;
         s[effect] = x[k];
-        chi[k] = total_gap(emulate(library, s), targets, noise, bands).chi2;
+        const ModelCurve m = emulate(library, s);
+        chi[k] = 0.0;
+        for (const auto &t : targets)
+          chi[k] += chi2_between(m, t, noise, bands);
         if (chi[k] < best)
           {
             best = chi[k];

@@ -209,12 +209,15 @@ namespace torshear::coupling
   {
     Gap internal_gap(const ModelCurve &model, const TargetCurve &target,
                    const GapNoise &noise, const StrainBands &bands,
-                   const bool pointwise)
+                   const bool pointwise, const bool record = true)
   {
     Gap g;
     g.n_targets = 1;
-    const auto count = [&g](const double r, const double sigma,
-                            const long long quantity, const std::size_t point) {
+    const auto count = [&g, record](const double r, const double sigma,
+                                    const long long quantity,
+                                    const std::size_t point) {
+      if (!record)
+        return;
       g.residuals.push_back(r);
       g.sigmas.push_back(sigma);
       g.keys.push_back(quantity * key_stride_quantity +
@@ -324,6 +327,12 @@ namespace torshear::coupling
                   const GapNoise &noise, const StrainBands &bands)
   {
     return internal_gap(model, target, noise, bands, false);
+  }
+
+  double chi2_between(const ModelCurve &model, const TargetCurve &target,
+                      const GapNoise &noise, const StrainBands &bands)
+  {
+    return internal_gap(model, target, noise, bands, false, false).chi2;
   }
 
   Gap pointwise_gap(const ModelCurve &model, const TargetCurve &target,

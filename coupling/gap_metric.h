@@ -109,6 +109,13 @@ namespace torshear::coupling
                   const GapNoise &noise, const StrainBands &bands);
 
   /**
+   * @brief gap_between's chi2 alone, without recording the residuals (the
+   * fits' 401-value scans).
+   */
+  double chi2_between(const ModelCurve &model, const TargetCurve &target,
+                      const GapNoise &noise, const StrainBands &bands);
+
+  /**
    * @brief The same at isolated points (held-out amplitudes of a twin):
    * absolute ln G against sqrt(sd_lnG0^2 + sd_shape^2) in the place of the
    * Gmax and shape terms (quantity "G"), D as before.
