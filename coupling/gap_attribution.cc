@@ -109,15 +109,21 @@ namespace torshear::coupling
                      std::numeric_limits<double>::quiet_NaN();
   }
 
+  bool FitNoise::is_exact(const ResponseLibrary &library,
+                          const EffectSettings &settings) const
+  {
+    if (!by_level)
+      return false;
+    for (const auto &s : settings)
+      if (library.effect(s.first).spec.level != EffectLevel::measurement)
+        return false;
+    return true;
+  }
+
   const GapNoise &FitNoise::of(const ResponseLibrary &library,
                                const EffectSettings &settings) const
   {
-    if (!by_level || settings.empty())
-      return emulated;
-    for (const auto &s : settings)
-      if (library.effect(s.first).spec.level != EffectLevel::measurement)
-        return emulated;
-    return exact;
+    return is_exact(library, settings) ? exact : emulated;
   }
 
   EffectFit fit_effect(const ResponseLibrary &library,
@@ -140,7 +146,7 @@ namespace torshear::coupling
     const GapNoise &noise = fit_noise.of(library, with);
     EffectFit f;
     f.effect = effect;
-    f.exact = &noise == &fit_noise.exact && fit_noise.by_level;
+    f.exact = fit_noise.is_exact(library, with);
     f.before = total_gap(emulate(library, fixed), targets, noise, bands);
     const unsigned int n = 401;
     std::vector<double> x(n), chi(n);
@@ -174,10 +180,15 @@ namespace torshear::coupling
     f.score = f.after.chi2;
     if (fit_noise.by_level)
       {
-        // a candidate that moves the strain axis may cover other target
-        // points than the baseline: the gain counts the points both cover
-        const auto on = common_keys({&f.before, &f.after});
-        f.delta_chi2 = f.before.chi2_on(on) - f.after.chi2_on(on);
+        // the gain is the likelihood ratio against the start (the fixed
+        // settings under their own floor: the baseline run is exact), so
+        // the test and the ranking compare floors alike; a candidate that
+        // moves the strain axis may cover other target points than the
+        // start: the gain counts the points both cover
+        f.start = total_gap(emulate(library, fixed), targets,
+                            fit_noise.of(library, fixed), bands);
+        const auto on = common_keys({&f.start, &f.after});
+        f.delta_chi2 = f.start.deviance_on(on) - f.after.deviance_on(on);
         f.score = f.after.deviance();
       }
     f.significant = f.delta_chi2 > chi2_one_dof_95;

@@ -54,8 +54,10 @@ namespace torshear::coupling
    * baseline run itself through the measurement chain, exact on the
    * library; any other fit's prediction is emulated from DEM runs.
    * by_level: the exact fits divide by `exact` and the emulated ones by
-   * `emulated`, and fits are ranked by -2 ln L (chi2 + sum of ln sigma^2),
-   * which compares fits with different floors; otherwise every fit divides
+   * `emulated`, fits are ranked by -2 ln L (chi2 + sum of ln sigma^2),
+   * which compares fits with different floors, and a fit is significant on
+   * the same score, its start (the baseline run: exact) against it;
+   * otherwise every fit divides
    * by `emulated` and fits are ranked by chi2.
    */
   struct FitNoise
@@ -65,6 +67,12 @@ namespace torshear::coupling
     /** @brief The floor of a fit with these settings. */
     const GapNoise &of(const ResponseLibrary &library,
                        const EffectSettings &settings) const;
+    /**
+     * @brief by_level and every effect of `settings` measurement-level (no
+     * setting: the baseline run itself).
+     */
+    bool is_exact(const ResponseLibrary &library,
+                  const EffectSettings &settings) const;
   };
 
   /** @brief One effect fitted on top of fixed settings. */
@@ -73,8 +81,13 @@ namespace torshear::coupling
     std::string effect;
     double value = 0.0;             ///< best fit
     double low = 0.0, high = 0.0;   ///< chi2 <= min + 3.84 (95 %, 1 dof)
-    Gap before, after;
-    double delta_chi2 = 0.0;        ///< before - after
+    Gap before, after; ///< the start and the fit, under the fit's floor
+    /// by_level: the start under its own floor (FitNoise::of the fixed
+    /// settings; the baseline run is exact)
+    Gap start;
+    /// before - after; by_level the likelihood ratio, -2 ln L of start
+    /// minus that of after on the points both cover
+    double delta_chi2 = 0.0;
     bool significant = false;       ///< delta_chi2 > 3.84
     /// what the ranking sorts by: chi2 after, or with by_level -2 ln L
     /// after on the target points every fit of the ranking covers

@@ -191,7 +191,7 @@ namespace torshear::coupling
       for (const auto &f : rivals)
         all.push_back(&f.after);
       ranked = common_keys(all);
-      gained = common_keys({&self.before, &self.after});
+      gained = common_keys({&(noise.by_level ? self.start : self.before), &self.after});
     }
     const std::set<long long> *on_ranked = noise.by_level ? &ranked : nullptr,
                               *on_gained = noise.by_level ? &gained : nullptr;
@@ -206,7 +206,8 @@ namespace torshear::coupling
     id.fit_gain = self.delta_chi2;
     {
       double mean, sd;
-      score_difference(self.after, self.before, false, on_gained, drawn, bands,
+      score_difference(self.after, noise.by_level ? self.start : self.before,
+                       noise.by_level, on_gained, drawn, bands,
                        truth, mean, sd);
       id.p_fit = id.fit_gain > 0.0 ? above(mean, sd, chi2_quantile_95(1)) : 0.0;
     }

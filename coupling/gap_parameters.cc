@@ -158,7 +158,9 @@ namespace torshear::coupling
                       "added in quadrature; a fit by measurement-level effects "
                       "alone (the full run through the measurement chain) by "
                       "the floor; fits ranked by -2 ln L on the points every "
-                      "fit covers. one floor: every fit divides by the floor, "
+                      "fit covers, a fit significant when its -2 ln L is "
+                      "3.84 below its start's (the likelihood ratio). one "
+                      "floor: every fit divides by the floor, "
                       "ranked by chi2; the floor's DEM part (packings and "
                       "cycles) already holds the run-to-run scatter that the "
                       "emulation error also measures [-].");
@@ -173,7 +175,9 @@ namespace torshear::coupling
                       "drawn ('twin drawn noise'), a fit with a DEM-level "
                       "effect by the twins' floor, and the fits are ranked by "
                       "-2 ln L (chi2 + sum of ln sigma^2), which compares "
-                      "floors [-].");
+                      "floors; a fit is significant when its -2 ln L is 3.84 "
+                      "below its start's (the baseline, exact: the drawn "
+                      "noise), the likelihood ratio [-].");
     prm.declare_entry("twin noise draws", "5", Integer(1, 100),
                       "Noise realisations per planted case (seeds: noise seed "
                       "+ 1000 draw + case); the confusion matrix counts every "

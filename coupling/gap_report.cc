@@ -52,7 +52,9 @@ namespace torshear::coupling
              "P(noisy baseline chi2 > threshold); p_beaten: P(the planted "
              "effect's fit beats the rival's); noise_ratio: RMS of the drawn "
              "noise's SD over the floor's; fit_gain, p_fit: the planted "
-             "effect's chi2 gain on the baseline and P(gain > 3.84)\nplanted,"
+             "effect's gain on the baseline (chi2, or by level the "
+             "likelihood ratio, -2 ln L of the exact baseline minus the "
+             "fit's) and P(gain > 3.84)\nplanted,"
              "planted_value,n,chi2_baseline,threshold,p_detect,chi2_self,rival,"
              "rival_value,rival_chi2,delta_chi2,p_beaten,noise_ratio,fit_gain,"
              "p_fit\n";
@@ -589,8 +591,9 @@ namespace torshear::coupling
                  "the twins' floor (the fits divide by it too")
            << (R.parameters.twin_fit_noise == "by level" ?
                  "; a fit by measurement-level effects alone, exact on the "
-                 "truth's own baseline run, divides by the drawn noise, and "
-                 "the fits are ranked by -2 ln L) " :
+                 "truth's own baseline run, divides by the drawn noise, "
+                 "the fits are ranked by -2 ln L, and a fit is significant "
+                 "by its likelihood ratio against the baseline, exact) " :
                  "; the fits are ranked by chi2) ")
            << R.parameters.twin_noise_draws << " times per case (seed "
            << R.parameters.twin_noise_seed << " + 1000 draw + case); the diagnosis "

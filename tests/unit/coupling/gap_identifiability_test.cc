@@ -338,6 +338,77 @@ TEST(GapIdentifiability, ExactFitsDivideByTheDrawnNoiseAndRankByLikelihood)
     << first << " of " << draws << " first, P(detect) " << id.p_detect;
 }
 
+TEST(GapIdentifiability, AnEmulatedFitIsTestedByItsLikelihoodRatioAgainstTheExactBaseline)
+{
+  // by level, the baseline is a computed run (exact: the drawn noise) and
+  // a DEM-level fit divides by the floor; its gain is -2 ln L of the
+  // baseline minus its own, the score the ranking uses, so the wider
+  // floor's ln sigma^2 counts against the fit
+  const auto lib = library();
+  const coupling::StrainBands bands;
+  const double k = 0.5;
+  const auto floor = noise(0.03, 0.3), drawn = noise(k * 0.03, k * 0.3);
+  const coupling::FitNoise by_level{floor, drawn, true};
+  coupling::TwinCase t;
+  t.planted = "damping floor";
+  t.value = 1.3;
+  t.truth = hyperbolic(1.0, 0.02, 1.3);
+  const auto f = coupling::fit_effect(lib, {}, "damping floor", {target(t.truth)},
+                                      by_level, bands);
+  EXPECT_FALSE(f.exact);
+  ASSERT_EQ(f.start.n, f.after.n);
+  double start = 0.0, after = 0.0;
+  for (std::size_t i = 0; i < f.start.n; ++i)
+    {
+      const bool d = f.start.keys[i] / 1000000 % 100 == 2;
+      EXPECT_DOUBLE_EQ(f.start.sigmas[i], d ? k * 0.3 : k * 0.03);
+      EXPECT_DOUBLE_EQ(f.after.sigmas[i], d ? 0.3 : 0.03);
+      start += std::pow(f.start.residuals[i] / f.start.sigmas[i], 2) +
+               std::log(f.start.sigmas[i] * f.start.sigmas[i]);
+      after += std::pow(f.after.residuals[i] / f.after.sigmas[i], 2) +
+               std::log(f.after.sigmas[i] * f.after.sigmas[i]);
+    }
+  EXPECT_NEAR(f.delta_chi2, start - after, 1e-9 * std::abs(start - after));
+  // the same baseline residuals: 1/k^2 the chi2 on the fit's floor, and
+  // the gain is the chi2 gain on that floor plus what the exact floor adds
+  // to the baseline's chi2, less the 12 residuals' ln(1/k^2)
+  EXPECT_NEAR(f.start.chi2, f.before.chi2 / (k * k), 1e-9 * f.start.chi2);
+  EXPECT_NEAR(f.delta_chi2,
+              f.before.chi2 - f.after.chi2 + (f.start.chi2 - f.before.chi2) -
+                12.0 * std::log(1.0 / (k * k)),
+              1e-9 * f.start.chi2);
+
+  // on noisy truths the test passes as often as p_fit (the exact moments
+  // with both floors) says: 300 twins, SE <= 0.03, tolerance 0.08; with
+  // no effect planted a DEM-level fit is significant less often than the
+  // 5 % of a chi2 test on one floor (the wider floor's ln sigma^2
+  // outweighs what it absorbs): the bound is 0.05 on 900 fits (SE 0.007).
+  // Measured: 239 of 300 against p_fit 0.796; 12 of 900 null fits
+  const std::vector<bool> held = held_out();
+  const auto id = coupling::identifiability(lib, names, t, by_level, drawn, bands, held);
+  EXPECT_GT(id.p_fit, 0.2);
+  EXPECT_LT(id.p_fit, 0.95);
+  coupling::TwinCase null;
+  null.truth = lib.baseline;
+  unsigned int passed = 0, null_passed = 0;
+  const unsigned int draws = 300;
+  for (unsigned int s = 0; s < draws; ++s)
+    {
+      const auto o = coupling::run_twin(lib, names, t, by_level, drawn, bands,
+                                        held, 9000 + s);
+      for (const auto &e : o.diagnosis.ranking)
+        passed += e.effect == "damping floor" && e.significant;
+      const auto n = coupling::run_twin(lib, names, null, by_level, drawn, bands,
+                                        held, 9000 + s);
+      for (const auto &e : n.diagnosis.ranking)
+        null_passed += e.significant;
+    }
+  EXPECT_NEAR(static_cast<double>(passed) / draws, id.p_fit, 0.08)
+    << passed << " of " << draws << ", p_fit " << id.p_fit;
+  EXPECT_LT(static_cast<double>(null_passed) / (3.0 * draws), 0.05)
+    << null_passed << " of " << 3 * draws << " null fits significant";
+}
+
 TEST(GapMetric, ResidualKeysPairTheSamePointsOfTwoModels)
 {
   // every counted residual carries its SD and a key; chi2 and -2 ln L can
