@@ -47,6 +47,31 @@ namespace
 
   // the second and fourth of the six amplitudes held out
   std::vector<bool> held_out() { return {false, true, false, true, false, false}; }
+
+  // over `draws` twins from seed0 (amplitudes held out as held_out()): the
+  // significant fits of `effect` ("" for any), and how often the planted
+  // effect was named first
+  struct TwinTally
+  {
+    unsigned int passed = 0, first = 0;
+  };
+  TwinTally tally(const coupling::ResponseLibrary &lib, const coupling::TwinCase &t,
+                  const coupling::FitNoise &noise, const coupling::GapNoise &drawn,
+                  const std::string &effect, const unsigned int seed0,
+                  const unsigned int draws)
+  {
+    const coupling::StrainBands bands;
+    TwinTally n;
+    for (unsigned int s = 0; s < draws; ++s)
+      {
+        const auto o = coupling::run_twin(lib, names, t, noise, drawn, bands,
+                                          held_out(), seed0 + s);
+        for (const auto &f : o.diagnosis.ranking)
+          n.passed += f.significant && (effect.empty() || f.effect == effect);
+        n.first += o.found == t.planted;
+      }
+    return n;
+  }
 } // namespace
 
 TEST(NoncentralChi2, CentralCaseIsTheQuantile)
@@ -318,16 +343,9 @@ TEST(GapIdentifiability, ExactFitsDivideByTheDrawnNoiseAndRankByLikelihood)
   EXPECT_TRUE(id.exact);
   EXPECT_GT(id.p_fit, 0.2);
   EXPECT_LT(id.p_fit, 0.95);
-  unsigned int fit_passed = 0, first = 0;
   const unsigned int draws = 300;
-  for (unsigned int s = 0; s < draws; ++s)
-    {
-      const auto o = coupling::run_twin(lib, names, t, by_level, drawn, bands,
-                                        held, 7000 + s);
-      for (const auto &f : o.diagnosis.ranking)
-        fit_passed += f.effect == "damping floor" && f.significant;
-      first += o.found == "damping floor";
-    }
+  const auto n = tally(lib, t, by_level, drawn, "damping floor", 7000, draws);
+  const unsigned int fit_passed = n.passed, first = n.first;
   const double predicted = id.p_detect * id.p_fit * id.nearest().p_beaten;
   EXPECT_NEAR(static_cast<double>(fit_passed) / draws, id.p_fit, 0.08)
     << fit_passed << " of " << draws << ", p_fit " << id.p_fit;
@@ -390,19 +408,10 @@ TEST(GapIdentifiability, AnEmulatedFitIsTestedByItsLikelihoodRatioAgainstTheExac
   EXPECT_LT(id.p_fit, 0.95);
   coupling::TwinCase null;
   null.truth = lib.baseline;
-  unsigned int passed = 0, null_passed = 0;
   const unsigned int draws = 300;
-  for (unsigned int s = 0; s < draws; ++s)
-    {
-      const auto o = coupling::run_twin(lib, names, t, by_level, drawn, bands,
-                                        held, 9000 + s);
-      for (const auto &e : o.diagnosis.ranking)
-        passed += e.effect == "damping floor" && e.significant;
-      const auto n = coupling::run_twin(lib, names, null, by_level, drawn, bands,
-                                        held, 9000 + s);
-      for (const auto &e : n.diagnosis.ranking)
-        null_passed += e.significant;
-    }
+  const unsigned int passed =
+    tally(lib, t, by_level, drawn, "damping floor", 9000, draws).passed;
+  const unsigned int null_passed = tally(lib, null, by_level, drawn, "", 9000, draws).passed;
   EXPECT_NEAR(static_cast<double>(passed) / draws, id.p_fit, 0.08)
     << passed << " of " << draws << ", p_fit " << id.p_fit;
   EXPECT_LT(static_cast<double>(null_passed) / (3.0 * draws), 0.05)
