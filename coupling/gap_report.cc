@@ -411,7 +411,12 @@ namespace torshear::coupling
     {
       std::ofstream csv(out + "/ranking.csv");
       csv << "# each candidate fitted alone on the fit tests (full model); "
-             "explained = 1 - chi2_after/chi2_before per band\nrank,effect,"
+             "explained = 1 - chi2_after/chi2_before per band"
+          << (R.fit_by_level ?
+                "; delta_chi2: the likelihood ratio, -2 ln L of the baseline "
+                "(exact, the floor) minus the fit's (its own floor)" :
+                "")
+          << "\nrank,effect,"
              "value,low95,high95,chi2_before,chi2_after,delta_chi2,"
              "significant";
       for (const auto &b : bands.names)
@@ -427,7 +432,12 @@ namespace torshear::coupling
                "table; a measurement-level one by the floor)" :
                "chi2 after the fit")
          << "; 95 % range where chi2 <= min + 3.84; significant when "
-            "it lowers chi2 by more than 3.84 (each against its own floor).\n\n| rank | effect | fitted "
+         << (R.fit_by_level ?
+               "its -2 ln L is more than 3.84 below the baseline's (the "
+               "likelihood ratio; the baseline, a computed run, against the "
+               "floor)" :
+               "it lowers chi2 by more than 3.84")
+         << " (each against its own floor).\n\n| rank | effect | fitted "
             "value | 95 % range | chi2 before | after | significant |";
       for (const auto &b : bands.names)
         md << " explained " << b << " |";
