@@ -185,8 +185,10 @@ namespace torshear::coupling
         // the test and the ranking compare floors alike; a candidate that
         // moves the strain axis may cover other target points than the
         // start: the gain counts the points both cover
-        f.start = total_gap(emulate(library, fixed), targets,
-                            fit_noise.of(library, fixed), bands);
+        const GapNoise &start_noise = fit_noise.of(library, fixed);
+        f.start = &start_noise == &noise ?
+                    f.before :
+                    total_gap(emulate(library, fixed), targets, start_noise, bands);
         const auto on = common_keys({&f.start, &f.after});
         f.delta_chi2 = f.start.deviance_on(on) - f.after.deviance_on(on);
         f.score = f.after.deviance();
