@@ -102,6 +102,16 @@ namespace torshear::coupling
     return g;
   }
 
+  Gap total_gap(const std::vector<FitCondition> &data,
+                const EffectSettings &settings, const GapNoise &noise,
+                const StrainBands &bands)
+  {
+    Gap g;
+    for (const auto &c : data)
+      g.add(total_gap(emulate(*c.library, settings), c.targets, noise, bands));
+    return g;
+  }
+
   double EffectFit::explained(const std::string &band) const
   {
     const double b = before.band_chi2(band);
@@ -140,6 +150,17 @@ namespace torshear::coupling
                        const std::vector<TargetCurve> &targets,
                        const FitNoise &fit_noise, const StrainBands &bands)
   {
+    return fit_effect(std::vector<FitCondition>{{&library, targets}}, fixed,
+                      effect, fit_noise, bands);
+  }
+
+  EffectFit fit_effect(const std::vector<FitCondition> &data,
+                       const EffectSettings &fixed, const std::string &effect,
+                       const FitNoise &fit_noise, const StrainBands &bands)
+  {
+    if (data.empty())
+      throw InputError("fit_effect: no fitting data.");
+    const ResponseLibrary &library = *data.front().library;
     const auto &r = library.effect(effect);
     EffectSettings with = fixed;
     with[effect] = r.spec.baseline;
@@ -147,7 +168,7 @@ namespace torshear::coupling
     EffectFit f;
     f.effect = effect;
     f.exact = fit_noise.is_exact(library, with);
-    f.before = total_gap(emulate(library, fixed), targets, noise, bands);
+    f.before = total_gap(data, fixed, noise, bands);
     const unsigned int n = 401;
     std::vector<double> x(n), chi(n);
     double best = std::numeric_limits<double>::infinity();
@@ -156,10 +177,13 @@ namespace torshear::coupling
         x[k] = r.spec.low + (r.spec.high - r.spec.low) * k / (n - 1.0);
         EffectSettings s = fixed;
         s[effect] = x[k];
-        const ModelCurve m = emulate(library, s);
         chi[k] = 0.0;
-        for (const auto &t : targets)
-          chi[k] += chi2_between(m, t, noise, bands);
+        for (const auto &c : data)
+          {
+            const ModelCurve m = emulate(*c.library, s);
+            for (const auto &t : c.targets)
+              chi[k] += chi2_between(m, t, noise, bands);
+          }
         if (chi[k] < best)
           {
             best = chi[k];
@@ -175,7 +199,7 @@ namespace torshear::coupling
         }
     EffectSettings s = fixed;
     s[effect] = f.value;
-    f.after = total_gap(emulate(library, s), targets, noise, bands);
+    f.after = total_gap(data, s, noise, bands);
     f.delta_chi2 = f.before.chi2 - f.after.chi2;
     f.score = f.after.chi2;
     if (fit_noise.by_level)
@@ -186,9 +210,8 @@ namespace torshear::coupling
         // moves the strain axis may cover other target points than the
         // start: the gain counts the points both cover
         const GapNoise &start_noise = fit_noise.of(library, fixed);
-        f.start = &start_noise == &noise ?
-                    f.before :
-                    total_gap(emulate(library, fixed), targets, start_noise, bands);
+        f.start = &start_noise == &noise ? f.before :
+                                           total_gap(data, fixed, start_noise, bands);
         const auto on = common_keys({&f.start, &f.after});
         f.delta_chi2 = f.start.deviance_on(on) - f.after.deviance_on(on);
         f.score = f.after.deviance();
@@ -238,14 +261,22 @@ namespace torshear::coupling
                      const FitNoise &noise, const GapNoise &detection,
                      const StrainBands &bands)
   {
+    return diagnose(std::vector<FitCondition>{{&library, targets}}, candidates,
+                    noise, detection, bands);
+  }
+
+  Diagnosis diagnose(const std::vector<FitCondition> &data,
+                     const std::vector<std::string> &candidates,
+                     const FitNoise &noise, const GapNoise &detection,
+                     const StrainBands &bands)
+  {
     Diagnosis d;
     // the baseline is a computed run: with by_level it is exact
-    d.before = total_gap(library.baseline, targets,
-                         noise.by_level ? noise.exact : noise.emulated, bands);
-    d.gap_significant =
-      total_gap(library.baseline, targets, detection, bands).significant();
+    d.before =
+      total_gap(data, {}, noise.by_level ? noise.exact : noise.emulated, bands);
+    d.gap_significant = total_gap(data, {}, detection, bands).significant();
     for (const auto &c : candidates)
-      d.ranking.push_back(fit_effect(library, {}, c, targets, noise, bands));
+      d.ranking.push_back(fit_effect(data, {}, c, noise, bands));
     if (noise.by_level)
       score_on_common_points(d.ranking);
     std::stable_sort(d.ranking.begin(), d.ranking.end(),
@@ -259,7 +290,7 @@ namespace torshear::coupling
       {
         std::vector<EffectFit> trial;
         for (const auto &c : rest)
-          trial.push_back(fit_effect(library, d.attributed, c, targets, noise, bands));
+          trial.push_back(fit_effect(data, d.attributed, c, noise, bands));
         if (noise.by_level)
           score_on_common_points(trial);
         const auto best = std::min_element(

@@ -49,6 +49,27 @@ namespace torshear::coupling
                 const GapNoise &noise, const StrainBands &bands);
 
   /**
+   * @brief One condition of the fitting data, for example one confining
+   * pressure: the model's responses there and the targets measured there.
+   * An effect's value is one for every condition (a contact law, an
+   * apparatus), its response is each condition's own.
+   */
+  struct FitCondition
+  {
+    const ResponseLibrary *library = nullptr;
+    std::vector<TargetCurve> targets;
+  };
+
+  /**
+   * @brief The gap of the settings, emulated on each condition's library,
+   * against that condition's targets, summed over the conditions (the
+   * residual keys of a later condition follow the earlier ones' targets).
+   */
+  Gap total_gap(const std::vector<FitCondition> &data,
+                const EffectSettings &settings, const GapNoise &noise,
+                const StrainBands &bands);
+
+  /**
    * @brief What each fit divides by (docs/theory/gap_diagnosis.md section
    * 8). A fit whose every effect is measurement-level predicts with the
    * baseline run itself through the measurement chain, exact on the
@@ -115,6 +136,16 @@ namespace torshear::coupling
                        const FitNoise &noise, const StrainBands &bands);
 
   /**
+   * @brief fit_effect on several conditions at once: one value of the
+   * effect, the chi2 summed over the conditions (each fit's floor and
+   * level from the first condition's library; every library has the same
+   * candidates).
+   */
+  EffectFit fit_effect(const std::vector<FitCondition> &data,
+                       const EffectSettings &fixed, const std::string &effect,
+                       const FitNoise &noise, const StrainBands &bands);
+
+  /**
    * @brief Sets every fit's score to its -2 ln L on the residuals all of
    * them have: a candidate that moves the strain axis can lose or gain an
    * end point of the target, and fits are compared on the same points.
@@ -168,6 +199,16 @@ namespace torshear::coupling
   Diagnosis diagnose(const ResponseLibrary &library,
                      const std::vector<std::string> &candidates,
                      const std::vector<TargetCurve> &targets,
+                     const FitNoise &noise, const GapNoise &detection,
+                     const StrainBands &bands);
+
+  /**
+   * @brief diagnose on several conditions at once (fit_effect on
+   * `data`): the baseline's gap is every condition's baseline against its
+   * targets.
+   */
+  Diagnosis diagnose(const std::vector<FitCondition> &data,
+                     const std::vector<std::string> &candidates,
                      const FitNoise &noise, const GapNoise &detection,
                      const StrainBands &bands);
 } // namespace torshear::coupling

@@ -1,5 +1,7 @@
 #include "coupling/gap_identifiability.h"
 
+#include "dem/errors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -47,13 +49,18 @@ namespace torshear::coupling
     // RMS of drawn / floor SD over the residuals of the used points: the
     // level once, the shape at every point but the first, D at every point
     double noise_ratio(const GapNoise &noise, const GapNoise &drawn,
-                       const StrainBands &bands, const TargetCurve &truth)
+                       const StrainBands &bands,
+                       const std::vector<TargetCurve> &truths)
     {
       const auto sq = [](const double a, const double b) {
         return b > 0.0 ? (a / b) * (a / b) : 1.0;
       };
-      double ss = sq(drawn.sd_log_g0, noise.sd_log_g0);
-      unsigned int m = 1;
+      double ss = 0.0;
+      unsigned int m = 0;
+      for (const auto &truth : truths)
+      {
+      ss += sq(drawn.sd_log_g0, noise.sd_log_g0);
+      ++m;
       for (std::size_t i = 0; i < truth.gamma_percent.size(); ++i)
         {
           if (!truth.use[i])
@@ -67,15 +74,20 @@ namespace torshear::coupling
           ss += sq(drawn.sd_damping[b], noise.sd_damping[b]);
           ++m;
         }
+      }
       return std::sqrt(ss / m);
     }
 
-    // the drawn noise's SD of a residual (its key: quantity and point)
+    // the drawn noise's SD of a residual (its key: target, quantity and
+    // point; one truth per condition, so the target is the condition)
     double drawn_sd(const long long key, const GapNoise &drawn,
-                    const StrainBands &bands, const TargetCurve &truth)
+                    const StrainBands &bands,
+                    const std::vector<TargetCurve> &truths)
     {
+      const auto target = static_cast<std::size_t>(key / 100000000LL);
       const long long quantity = (key / 1000000LL) % 100LL;
       const auto point = static_cast<std::size_t>(key % 1000000LL);
+      const auto &truth = truths.at(target);
       const unsigned int b = bands.band_of(truth.gamma_percent[point]);
       return quantity == 0 ? drawn.sd_log_g0 :
              quantity == 1 ? drawn.sd_shape[b] :
@@ -90,7 +102,8 @@ namespace torshear::coupling
     // variance sum 4 d^2 beta^2 + 2 d^4 alpha^2
     void score_difference(const Gap &a, const Gap &b, const bool with_log_det,
                           const std::set<long long> *on, const GapNoise &drawn,
-                          const StrainBands &bands, const TargetCurve &truth,
+                          const StrainBands &bands,
+                          const std::vector<TargetCurve> &truths,
                           double &mean, double &sd)
     {
       struct Pair
@@ -117,7 +130,7 @@ namespace torshear::coupling
       double var = 0.0;
       for (const auto &[key, p] : pairs)
         {
-          const double d2 = std::pow(drawn_sd(key, drawn, bands, truth), 2);
+          const double d2 = std::pow(drawn_sd(key, drawn, bands, truths), 2);
           const double alpha = p.w_b - p.w_a,
                        beta = p.u_b * p.w_b - p.u_a * p.w_a;
           mean += p.u_b * p.u_b * p.w_b - p.u_a * p.u_a * p.w_a + d2 * alpha;
@@ -150,38 +163,61 @@ namespace torshear::coupling
                                   const StrainBands &bands,
                                   const std::vector<bool> &heldout)
   {
+    return identifiability(std::vector<const ResponseLibrary *>{&library},
+                           candidates, twin, noise, drawn, bands, heldout);
+  }
+
+  Identifiability
+  identifiability(const std::vector<const ResponseLibrary *> &libraries,
+                  const std::vector<std::string> &candidates,
+                  const TwinCase &twin, const FitNoise &noise,
+                  const GapNoise &drawn, const StrainBands &bands,
+                  const std::vector<bool> &heldout)
+  {
+    if (libraries.empty() || twin.other_truths.size() + 1 != libraries.size())
+      throw InputError("identifiability of twin " + twin.planted + ": " +
+                       std::to_string(twin.other_truths.size() + 1) +
+                       " truths for " + std::to_string(libraries.size()) +
+                       " conditions.");
     Identifiability id;
     id.planted = twin.planted;
     id.value = twin.value;
-    TargetCurve truth;
-    truth.label = "noise-free truth " + twin.planted;
-    truth.gamma_percent = twin.truth.gamma_percent;
-    truth.modulus = twin.truth.modulus;
-    truth.damping_percent = twin.truth.damping_percent;
-    truth.use.resize(truth.gamma_percent.size());
-    for (std::size_t i = 0; i < truth.use.size(); ++i)
-      truth.use[i] = i >= heldout.size() || !heldout[i];
-
-    // detection: the baseline's gap is tested against the drawn noise (it
-    // is a computed run of the truth's packing), and every residual
-    // normalised by it carries unit normal noise, so the baseline's chi2
-    // against the noisy truth is noncentral chi2 with n dof and this
-    // noncentrality
-    const Gap before = gap_between(library.baseline, truth, drawn, bands);
+    std::vector<TargetCurve> truths;
+    std::vector<FitCondition> data;
+    Gap before;
+    for (std::size_t k = 0; k < libraries.size(); ++k)
+      {
+        const ModelCurve &t = k == 0 ? twin.truth : twin.other_truths[k - 1];
+        TargetCurve truth;
+        truth.label = "noise-free truth " + twin.planted;
+        truth.gamma_percent = t.gamma_percent;
+        truth.modulus = t.modulus;
+        truth.damping_percent = t.damping_percent;
+        truth.use.resize(truth.gamma_percent.size());
+        for (std::size_t i = 0; i < truth.use.size(); ++i)
+          truth.use[i] = i >= heldout.size() || !heldout[i];
+        // detection: the baseline's gap is tested against the drawn noise
+        // (it is a computed run of the truth's packing), and every residual
+        // normalised by it carries unit normal noise, so the baseline's
+        // chi2 against the noisy truth is noncentral chi2 with n dof and
+        // this noncentrality
+        before.add(gap_between(libraries[k]->baseline, truth, drawn, bands));
+        truths.push_back(truth);
+        data.push_back({libraries[k], {truth}});
+      }
     id.n = before.n;
     id.chi2_baseline = before.chi2;
     id.threshold = chi2_quantile_95(before.n);
     id.p_detect = noncentral_chi2_sf(id.n, id.chi2_baseline, id.threshold);
-    id.noise_ratio = noise_ratio(noise.emulated, drawn, bands, truth);
+    id.noise_ratio = noise_ratio(noise.emulated, drawn, bands, truths);
     if (twin.planted == "none")
       return id;
 
-    const EffectFit self =
-      fit_effect(library, {}, twin.planted, {truth}, noise, bands);
+    const EffectFit self = fit_effect(data, {}, twin.planted, noise, bands);
     std::vector<EffectFit> rivals;
     for (const auto &c : candidates)
       if (c != twin.planted)
-        rivals.push_back(fit_effect(library, {}, c, {truth}, noise, bands));
+        rivals.push_back(fit_effect(data, {}, c, noise, bands));
     // by level the ranking scores every fit on the points all of them
     // cover (score_on_common_points), and the fit's gain on the points it
     // and the baseline cover
@@ -208,7 +244,7 @@ namespace torshear::coupling
       double mean, sd;
       score_difference(self.after, noise.by_level ? self.start : self.before,
                        noise.by_level, on_gained, drawn, bands,
-                       truth, mean, sd);
+                       truths, mean, sd);
       id.p_fit = id.fit_gain > 0.0 ? above(mean, sd, chi2_quantile_95(1)) : 0.0;
     }
     for (const auto &f : rivals)
@@ -222,7 +258,7 @@ namespace torshear::coupling
         // planted effect's emulation) keeps its sign in the mean
         double mean, sd;
         score_difference(self.after, f.after, noise.by_level, on_ranked, drawn,
-                         bands, truth, mean, sd);
+                         bands, truths, mean, sd);
         r.p_beaten = above(mean, sd, 0.0);
         id.rivals.push_back(r);
       }

@@ -55,6 +55,14 @@ namespace torshear::coupling
     return t;
   }
 
+  unsigned int condition_seed(const unsigned int seed,
+                              const std::size_t condition)
+  {
+    // another stream per condition, far from the seeds of other draws
+    // (seed + 1000 r + k)
+    return seed + 7919u * 104729u * static_cast<unsigned int>(condition);
+  }
+
   TwinOutcome run_twin(const ResponseLibrary &library,
                        const std::vector<std::string> &candidates,
                        const TwinCase &twin, const FitNoise &fit_noise,
@@ -62,28 +70,54 @@ namespace torshear::coupling
                        const std::vector<bool> &heldout,
                        const unsigned int seed)
   {
+    return run_twin(std::vector<const ResponseLibrary *>{&library}, candidates,
+                    twin, fit_noise, drawn, bands, heldout, seed);
+  }
+
+  TwinOutcome run_twin(const std::vector<const ResponseLibrary *> &libraries,
+                       const std::vector<std::string> &candidates,
+                       const TwinCase &twin, const FitNoise &fit_noise,
+                       const GapNoise &drawn, const StrainBands &bands,
+                       const std::vector<bool> &heldout,
+                       const unsigned int seed)
+  {
+    if (libraries.empty() || twin.other_truths.size() + 1 != libraries.size())
+      throw InputError("twin " + twin.planted + ": " +
+                       std::to_string(twin.other_truths.size() + 1) +
+                       " truths for " + std::to_string(libraries.size()) +
+                       " conditions.");
     const GapNoise &noise = fit_noise.emulated;
     TwinOutcome o;
     o.planted = twin.planted;
     o.planted_value = twin.value;
-    TargetCurve fit = noisy_truth(twin.truth, drawn, bands, seed,
-                                  "twin " + twin.planted);
-    fit.use.resize(fit.gamma_percent.size());
-    for (std::size_t i = 0; i < fit.use.size(); ++i)
-      fit.use[i] = i >= heldout.size() || !heldout[i];
-    TargetCurve clean = noisy_truth(twin.truth, drawn, bands, seed, "clean");
-    clean.modulus = twin.truth.modulus;
-    clean.damping_percent = twin.truth.damping_percent;
-    TargetCurve clean_fit = clean;
-    clean_fit.use = fit.use;
-    clean.use.resize(fit.use.size());
-    for (std::size_t i = 0; i < fit.use.size(); ++i)
-      clean.use[i] = !fit.use[i];
-    // the baseline is a computed run of the truth's packing: only the drawn
-    // noise parts it from the truth, so its gap is tested against that
-    o.detectable =
-      gap_between(library.baseline, clean_fit, drawn, bands).significant();
-    o.diagnosis = diagnose(library, candidates, {fit}, fit_noise, drawn, bands);
+    std::vector<FitCondition> data;
+    Gap detect, before, after;
+    std::vector<TargetCurve> cleans;
+    for (std::size_t k = 0; k < libraries.size(); ++k)
+      {
+        const ModelCurve &truth = k == 0 ? twin.truth : twin.other_truths[k - 1];
+        const unsigned int s = condition_seed(seed, k);
+        TargetCurve fit = noisy_truth(truth, drawn, bands, s, "twin " + twin.planted);
+        fit.use.resize(fit.gamma_percent.size());
+        for (std::size_t i = 0; i < fit.use.size(); ++i)
+          fit.use[i] = i >= heldout.size() || !heldout[i];
+        TargetCurve clean = noisy_truth(truth, drawn, bands, s, "clean");
+        clean.modulus = truth.modulus;
+        clean.damping_percent = truth.damping_percent;
+        TargetCurve clean_fit = clean;
+        clean_fit.use = fit.use;
+        clean.use.resize(fit.use.size());
+        for (std::size_t i = 0; i < fit.use.size(); ++i)
+          clean.use[i] = !fit.use[i];
+        // the baseline is a computed run of the truth's packing: only the
+        // drawn noise parts it from the truth, so its gap is tested
+        // against that
+        detect.add(gap_between(libraries[k]->baseline, clean_fit, drawn, bands));
+        data.push_back({libraries[k], {fit}});
+        cleans.push_back(clean);
+      }
+    o.detectable = detect.significant();
+    o.diagnosis = diagnose(data, candidates, fit_noise, drawn, bands);
     o.found = o.diagnosis.found();
     for (const auto &f : o.diagnosis.ranking)
       if (f.effect == o.found)
@@ -92,10 +126,15 @@ namespace torshear::coupling
           o.low = f.low;
           o.high = f.high;
         }
-    o.heldout_before = pointwise_gap(library.baseline, clean, noise, bands).chi2;
-    o.heldout_after =
-      pointwise_gap(emulate(library, o.diagnosis.attributed), clean, noise, bands)
-        .chi2;
+    for (std::size_t k = 0; k < libraries.size(); ++k)
+      {
+        o.heldout_before +=
+          pointwise_gap(libraries[k]->baseline, cleans[k], noise, bands).chi2;
+        o.heldout_after += pointwise_gap(emulate(*libraries[k],
+                                                 o.diagnosis.attributed),
+                                         cleans[k], noise, bands)
+                             .chi2;
+      }
     o.recovered = o.heldout_before > 0.0 ?
                     1.0 - std::sqrt(o.heldout_after / o.heldout_before) :
                     0.0;

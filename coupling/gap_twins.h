@@ -14,6 +14,9 @@ namespace torshear::coupling
     std::string planted = "none"; ///< effect name, "none" for the null twin
     double value = 0.0;           ///< the planted value (not told)
     ModelCurve truth;             ///< the model run with it, noise-free
+    /// the same at the other conditions of the fitting data (e.g. the
+    /// other confining pressures): one per library after the first
+    std::vector<ModelCurve> other_truths;
   };
 
   /** @brief Where a twin's planted fraction is counted from. */
@@ -78,6 +81,23 @@ namespace torshear::coupling
                        const TwinCase &twin, const FitNoise &noise,
                        const GapNoise &drawn, const StrainBands &bands,
                        const std::vector<bool> &heldout, unsigned int seed);
+
+  /**
+   * @brief run_twin on several conditions (libraries[0] is the truth's,
+   * libraries[c] the other_truths[c - 1]'s): each condition's truth gets
+   * its own noise draw (another specimen: its own level), the fits and the
+   * baseline's gap sum over the conditions, and the held-out amplitudes
+   * are held out at every condition. One library: run_twin above, draw
+   * for draw.
+   */
+  TwinOutcome run_twin(const std::vector<const ResponseLibrary *> &libraries,
+                       const std::vector<std::string> &candidates,
+                       const TwinCase &twin, const FitNoise &noise,
+                       const GapNoise &drawn, const StrainBands &bands,
+                       const std::vector<bool> &heldout, unsigned int seed);
+
+  /** @brief The seed of condition `condition`'s noise draw (0: `seed`). */
+  unsigned int condition_seed(unsigned int seed, std::size_t condition);
 
   /** @brief run_twin with every fit dividing by the floor `noise`. */
   inline TwinOutcome run_twin(const ResponseLibrary &library,
