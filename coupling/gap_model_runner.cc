@@ -130,6 +130,8 @@ namespace torshear::coupling
 
   double GapModelRunner::reference_modulus()
   {
+    if (reference_modulus_ > 0.0)
+      return reference_modulus_;
     const auto &b = run({});
     const auto r = analyse_twist_series(b.series, b.twist.segments,
                                         case_.test.cycles,

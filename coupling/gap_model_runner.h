@@ -69,8 +69,14 @@ namespace torshear::coupling
 
     const std::vector<EffectSpec> &catalogue() const { return catalogue_; }
     const std::string &label() const { return label_; }
-    /** @brief The baseline's small-strain G (fixes the compliance spring). */
+    /** @brief The baseline's small-strain G (fixes the compliance spring),
+     * or the one set by set_reference_modulus. */
     double reference_modulus();
+    /**
+     * @brief Fixes G_ref of the compliance ratio to another model's (the
+     * same apparatus at another confinement: the same spring k_b) [Pa].
+     */
+    void set_reference_modulus(double modulus) { reference_modulus_ = modulus; }
     const CyclicTwist &baseline_twist();
     /** @brief Seconds spent stepping in this object, runs made. */
     double seconds() const { return seconds_; }
@@ -107,6 +113,7 @@ namespace torshear::coupling
     std::map<std::string, Run> runs_;
     double seconds_ = 0.0;
     unsigned int n_runs_ = 0;
+    double reference_modulus_ = 0.0; ///< > 0: set_reference_modulus
   };
 } // namespace torshear::coupling
 

@@ -124,6 +124,17 @@ namespace torshear::coupling
                       "Amplitudes [%] of the twins not used in their fit: "
                       "where the recovered fraction of the planted gap is "
                       "measured [-].");
+    prm.declare_entry("twin confinements", "", List(Double(1.0, 1.0e5), 0, 4),
+                      "Other confining pressures [kPa] at which the twins' "
+                      "data are also made: the screening specimen built and "
+                      "confined at each, every candidate's responses and "
+                      "every planted truth run there, and each twin fitted "
+                      "on all confinements at once (one value per effect; "
+                      "apparatus compliance keeps the spring of the "
+                      "screening case's own confinement). Empty: the "
+                      "screening case's confinement alone, as the lab data "
+                      "of the fit. Each must differ from it; range [1, "
+                      "1e5] kPa, at most 4 [-].");
     prm.declare_entry("twin noise seed", "1", Integer(0),
                       "Seed of the noise drawn on the twins' truths [-].");
     prm.declare_entry("twin model noise", "emulation error",
@@ -275,6 +286,9 @@ namespace torshear::coupling
     twin_heldout_amplitudes.clear();
     for (const auto &s : list(prm.get("twin held-out amplitudes")))
       twin_heldout_amplitudes.push_back(std::stod(s));
+    twin_confinements_kpa.clear();
+    for (const auto &s : list(prm.get("twin confinements")))
+      twin_confinements_kpa.push_back(std::stod(s));
     twin_noise_seed = prm.get_integer("twin noise seed");
     twin_noise_draws = prm.get_integer("twin noise draws");
     twin_model_noise = prm.get("twin model noise");

@@ -40,6 +40,9 @@ namespace torshear::coupling
     double twin_planted_fraction = 0.63;
     std::string twin_planted_from = "baseline"; ///< or "range low"
     std::vector<double> twin_heldout_amplitudes{4e-4, 4e-3}; ///< [%]
+    /// other confining pressures of the twins' fitting data [kPa] (empty:
+    /// the screening case's own alone)
+    std::vector<double> twin_confinements_kpa;
     unsigned int twin_noise_seed = 1;
     unsigned int twin_noise_draws = 5; ///< noise realisations per twin
     /// "emulation error" or "model scatter" (cycles and packings)

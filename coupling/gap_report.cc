@@ -612,7 +612,21 @@ namespace torshear::coupling
           md << a << " % ";
         md << ") with every candidate, and the recovered fraction of the "
               "planted gap is 1 - sqrt(chi2 after / chi2 before) on the "
-              "held-out amplitudes against the noise-free truth.\n\n"
+              "held-out amplitudes against the noise-free truth.";
+        if (!R.twin_conditions.empty())
+          {
+            md << " Fitting data at the screening case's own confinement "
+                  "and at";
+            for (const auto &L : R.twin_conditions)
+              md << " " << L.model.substr(L.model.find(' ') + 1);
+            md << " ('twin confinements': the screening specimen built and "
+                  "confined there, every candidate and every truth run there, "
+                  "each confinement's truth with its own noise draw, one value "
+                  "per effect fitted on all of them; compliance keeps the "
+                  "spring of the first confinement; the floors are the first "
+                  "confinement's, its lab spread and its emulation error).";
+          }
+        md << "\n\n"
               "| planted | value | noise seed | found | fitted | 95 % range | planted gap "
               "significant | recovered (held out) |\n|---|---|---|---|---|---|---|---|\n";
         for (const auto &o : R.twins)

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 namespace torshear::coupling
@@ -68,6 +69,33 @@ namespace torshear::coupling
               v.end());
       return v;
     }
+    // "200kPa": the name of a twin confinement's runs
+    std::string confinement_tag(const double kpa)
+    {
+      std::ostringstream t;
+      t << kpa << "kPa";
+      return t.str();
+    }
+
+    std::string confinement_runs(const GapParameters &gp, const double kpa)
+    {
+      return gp.output_directory + "/screening_" + confinement_tag(kpa) + "_runs";
+    }
+
+    // the screening case at another confining pressure: its own specimen,
+    // built and confined there (its baseline), its runs beside it
+    TorsionCase confined_at(const TorsionCase &screening, const GapParameters &gp,
+                            const double kpa)
+    {
+      TorsionCase c = screening;
+      c.specimen.confining_pressure = 1e3 * kpa;
+      c.test.specimen_from.clear();
+      c.base.output_directory = confinement_runs(gp, kpa) + "/baseline";
+      c.parameters_text += "\n# gap diagnosis: the screening case confined at " +
+                           confinement_tag(kpa) + "\n";
+      return c;
+    }
+
     // every DEM run the diagnosis will need before its first fit (the
     // baselines if missing, the screening responses, the twins' truths, the
     // other packings) made at the same time by child processes of one
@@ -80,6 +108,7 @@ namespace torshear::coupling
     unsigned int prefetch_runs(const GapParameters &gp,
                        const std::vector<EffectSpec> &catalogue,
                        const GapModelRunner &scr, const GapModelRunner &ful,
+                       const std::vector<std::pair<std::string, const GapModelRunner *>> &others,
                        const GapChildCommand &child, std::ostream &log)
     {
       struct Request
@@ -88,39 +117,50 @@ namespace torshear::coupling
         double value;
         std::string directory;
         double weight; // relative cost: the longest first
-        bool needs_screening_baseline;
+        std::string after; // the model whose baseline it twists ("": none)
       };
       std::vector<Request> req;
       if (!ful.has_run({}))
-        req.push_back({"full", "none", 0.0, ful.directory({}), 1e9, false});
-      if (!scr.has_run({}))
-        req.push_back(
-          {"screening", "none", 0.0, scr.directory({}), 1e8, false});
-      const auto add = [&](const EffectSpec &e, const double v) {
+        req.push_back({"full", "none", 0.0, ful.directory({}), 1e9, ""});
+      // the screening model at its own confinement, then at the twins' others
+      std::vector<std::pair<std::string, const GapModelRunner *>> models{
+        {"screening", &scr}};
+      models.insert(models.end(), others.begin(), others.end());
+      for (const auto &[name, m] : models)
+        if (!m->has_run({}))
+          req.push_back({name, "none", 0.0, m->directory({}), 1e8, ""});
+      const auto add = [&](const std::string &name, const GapModelRunner &m,
+                           const EffectSpec &e, const double v) {
         const EffectSettings s{{e.name, v}};
-        if (e.level != EffectLevel::dem || scr.has_run(s))
+        if (e.level != EffectLevel::dem || m.has_run(s))
           return;
         for (const auto &r : req)
-          if (r.directory == scr.directory(s))
+          if (r.directory == m.directory(s))
             return;
         // scheduling only: a larger period factor simulates longer
         const double w = e.name == "loading rate" ? v / e.baseline : 1.0;
-        req.push_back({"screening", e.name, v, scr.directory(s), w, true});
+        req.push_back({name, e.name, v, m.directory(s), w, name});
       };
-      for (const auto &e : catalogue)
-        for (const double v : effect_values(e))
-          if (v != e.baseline)
-            add(e, v);
-      if (gp.twins)
-        for (const auto &e : catalogue)
-          add(e, planted_value(e, gp.twin_planted_fraction,
-                               planted_from(gp.twin_planted_from)));
+      for (const auto &[name, m] : models)
+        {
+          if (m != &scr && !gp.twins)
+            continue;
+          for (const auto &e : catalogue)
+            for (const double v : effect_values(e))
+              if (v != e.baseline)
+                add(name, *m, e, v);
+          if (gp.twins)
+            for (const auto &e : catalogue)
+              add(name, *m, e,
+                  planted_value(e, gp.twin_planted_fraction,
+                                planted_from(gp.twin_planted_from)));
+        }
       for (std::size_t k = 1; k < gp.screening_seeds.size(); ++k)
         {
           const unsigned int seed = gp.screening_seeds[k];
           const std::string dir = scr.seed_directory(seed);
           if (seed != scr.case_seed() && !fs::exists(dir + "/twist.h5"))
-            req.push_back({"screening", "seed", double(seed), dir, 3.0, false});
+            req.push_back({"screening", "seed", double(seed), dir, 3.0, ""});
         }
       if (req.empty())
         return 0;
@@ -128,10 +168,13 @@ namespace torshear::coupling
                        [](const Request &a, const Request &b) {
                          return a.weight > b.weight;
                        });
-      int baseline_job = -1;
-      for (std::size_t k = 0; k < req.size(); ++k)
-        if (req[k].model == "screening" && req[k].effect == "none")
-          baseline_job = static_cast<int>(k);
+      // each model's baseline job (-1: finished before)
+      const auto baseline_job = [&req](const std::string &model) {
+        for (std::size_t k = 0; k < req.size(); ++k)
+          if (req[k].model == model && req[k].effect == "none")
+            return static_cast<int>(k);
+        return -1;
+      };
       std::vector<ChildJob> jobs;
       for (const auto &r : req)
         {
@@ -142,7 +185,7 @@ namespace torshear::coupling
             label << " = " << r.value;
           jobs.push_back({label.str(), child(r.model, r.effect, r.value),
                           r.directory + "/process.log",
-                          r.needs_screening_baseline ? baseline_job : -1});
+                          r.after.empty() ? -1 : baseline_job(r.after)});
         }
       log << "[gap] " << jobs.size() << " DEM runs, " << gp.parallel_runs
           << " side by side of one thread each ('parallel runs')" << std::endl;
@@ -161,17 +204,37 @@ namespace torshear::coupling
                        const std::string &effect, const double value,
                        std::ostream &log)
   {
-    if (model != "screening" && model != "full")
+    // "screening@200": the screening case confined at 200 kPa (a twin
+    // confinement)
+    const std::string at = "screening@";
+    const bool confined = model.rfind(at, 0) == 0;
+    if (model != "screening" && model != "full" && !confined)
       throw InputError("--one-run: model '" + model +
-                       "' must be 'screening' or 'full'.");
+                       "' must be 'screening', 'full' or 'screening@KPA'.");
+    double kpa = 0.0;
+    if (confined)
+      {
+        try
+          {
+            kpa = std::stod(model.substr(at.size()));
+          }
+        catch (const std::exception &)
+          {
+          }
+        if (!(kpa >= 1.0 && kpa <= 1.0e5))
+          throw InputError("--one-run: model '" + model + "': the confining "
+                           "pressure must be a number of kPa in [1, 1e5].");
+      }
     // one thread: side by side, two-thread runs would share two cores and
     // spin in each other's barriers (measured 3x slower each). The numbers
     // do not depend on the thread count ('force partitions'), so a child's
     // run is bitwise the run the case's threads would make.
-    TorsionCase c = model == "screening" ? screening : full;
+    TorsionCase c = confined ? confined_at(screening, gp, kpa) :
+                    model == "screening" ? screening : full;
     c.base.n_threads = 1;
-    GapModelRunner r(c, gp.output_directory + "/" + model + "_runs", model, log,
-                     gp.effect_settle_time, gp.unsteadiness_limit);
+    GapModelRunner r(c, confined ? confinement_runs(gp, kpa) :
+                                   gp.output_directory + "/" + model + "_runs",
+                     model, log, gp.effect_settle_time, gp.unsteadiness_limit);
     if (effect == "none")
       r.curve({});
     else if (effect == "seed")
@@ -226,6 +289,29 @@ namespace torshear::coupling
                        gp.effect_settle_time, gp.unsteadiness_limit);
     GapModelRunner ful(full, out + "/full_runs", "full", log,
                        gp.effect_settle_time, gp.unsteadiness_limit);
+    // the twins' other confinements: the screening case confined there
+    std::vector<std::unique_ptr<GapModelRunner>> confined;
+    std::vector<std::pair<std::string, const GapModelRunner *>> confined_models;
+    for (const double kpa : gp.twin_confinements_kpa)
+      {
+        if (std::abs(1e3 * kpa - screening.specimen.confining_pressure) <=
+            1e-9 * screening.specimen.confining_pressure)
+          throw InputError("'gap diagnosis/twin confinements': " +
+                           std::to_string(kpa) + " kPa is the screening case's "
+                           "own confining pressure (" + screening.file +
+                           "); give other ones.");
+        for (const auto &m : confined)
+          if (m->label() == "screening " + confinement_tag(kpa))
+            throw InputError("'gap diagnosis/twin confinements': " +
+                             std::to_string(kpa) + " kPa is given twice.");
+        std::ostringstream name;
+        name << "screening@" << kpa;
+        confined.push_back(std::make_unique<GapModelRunner>(
+          confined_at(screening, gp, kpa), confinement_runs(gp, kpa),
+          "screening " + confinement_tag(kpa), log, gp.effect_settle_time,
+          gp.unsteadiness_limit));
+        confined_models.push_back({name.str(), confined.back().get()});
+      }
     for (const auto &name : gp.candidates)
       {
         EffectSpec e = find_effect(scr.catalogue(), name);
@@ -253,7 +339,7 @@ namespace torshear::coupling
       {
         const auto t_pool = std::chrono::steady_clock::now();
         R.runs_side_by_side =
-          prefetch_runs(gp, R.catalogue, scr, ful, child, log);
+          prefetch_runs(gp, R.catalogue, scr, ful, confined_models, child, log);
         R.seconds_side_by_side =
           std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                         t_pool)
@@ -330,6 +416,30 @@ namespace torshear::coupling
         R.screening.effects.push_back(rs);
         R.full.effects.push_back(rf);
       }
+
+    // 2b. the twins' data at their other confinements: every candidate's
+    // responses there; compliance keeps this confinement's spring
+    if (gp.twins)
+      for (auto &m : confined)
+        {
+          m->set_reference_modulus(scr.reference_modulus());
+          ResponseLibrary L;
+          L.model = m->label();
+          log << "[gap] " << L.model << ": the baseline and every candidate's "
+              << "responses (a twin confinement)" << std::endl;
+          L.baseline = m->curve({});
+          for (const auto &e : R.catalogue)
+            {
+              EffectResponse r{e, {}, {}};
+              for (const double v : effect_values(e))
+                {
+                  r.values.push_back(v);
+                  r.curves.push_back(m->curve({{e.name, v}}));
+                }
+              L.effects.push_back(r);
+            }
+          R.twin_conditions.push_back(L);
+        }
 
     // 3. the diagnosis of the fit tests on the full model; by level, an
     // emulated (DEM-level) fit also misses by the screening library's own
@@ -454,11 +564,19 @@ namespace torshear::coupling
                                      planted_from(gp.twin_planted_from));
             log << "[gap] twin: " << e.name << " planted" << std::endl;
             tc.truth = scr.curve({{e.name, tc.value}});
+            for (auto &m : confined)
+              tc.other_truths.push_back(m->curve({{e.name, tc.value}}));
             R.twin_cases.push_back(tc);
           }
         TwinCase null;
         null.truth = R.screening_baseline;
+        for (const auto &L : R.twin_conditions)
+          null.other_truths.push_back(L.baseline);
         R.twin_cases.push_back(null);
+        // the fitting data's conditions: this confinement, then the others
+        std::vector<const ResponseLibrary *> libraries{&R.screening};
+        for (const auto &L : R.twin_conditions)
+          libraries.push_back(&L);
         // each fit's floor: exact fits (measurement-level effects on the
         // truth's own baseline run) miss the truth by the drawn noise alone
         const FitNoise fit_noise{R.twin_noise, R.twin_drawn,
@@ -467,7 +585,7 @@ namespace torshear::coupling
         for (const auto &tc : R.twin_cases)
           {
             R.identifiability.push_back(
-              identifiability(R.screening, gp.candidates, tc, fit_noise,
+              identifiability(libraries, gp.candidates, tc, fit_noise,
                               R.twin_drawn, R.bands, R.twin_heldout));
             const auto &id = R.identifiability.back();
             log << "[gap] identifiability: " << tc.planted << " detected with p "
@@ -484,7 +602,7 @@ namespace torshear::coupling
             {
               const unsigned int seed =
                 gp.twin_noise_seed + 1000u * r + static_cast<unsigned int>(k);
-              R.twins.push_back(run_twin(R.screening, gp.candidates,
+              R.twins.push_back(run_twin(libraries, gp.candidates,
                                          R.twin_cases[k], fit_noise,
                                          R.twin_drawn, R.bands,
                                          R.twin_heldout, seed));
@@ -496,7 +614,10 @@ namespace torshear::coupling
             << "in " << R.confusion.n_null_gap << " of " << R.confusion.n_null
             << " draws" << std::endl;
       }
-    for (const auto *m : {&scr, &ful})
+    std::vector<const GapModelRunner *> runners{&scr, &ful};
+    for (const auto &m : confined)
+      runners.push_back(m.get());
+    for (const auto *m : runners)
       for (auto q : m->quality())
         {
           q.run = m->label() + " " + q.run;
@@ -505,6 +626,11 @@ namespace torshear::coupling
     R.seconds_screening = scr.seconds();
     R.seconds_full = ful.seconds();
     R.runs_screening = scr.n_runs();
+    for (const auto &m : confined)
+      {
+        R.seconds_screening += m->seconds();
+        R.runs_screening += m->n_runs();
+      }
     R.runs_full = ful.n_runs();
     R.seconds_total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start)

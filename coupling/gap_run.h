@@ -54,6 +54,9 @@ namespace torshear::coupling
     bool has_confirmed = false;
     ModelCurve confirmed_curve;                 ///< full specimen with effects
     EffectSettings confirmed_settings;
+    /// the screening model's responses at the twins' other confinements
+    /// ('twin confinements', in that order)
+    std::vector<ResponseLibrary> twin_conditions;
     std::vector<TwinCase> twin_cases;
     std::vector<TwinOutcome> twins;
     std::vector<bool> twin_heldout;
