@@ -77,6 +77,14 @@ namespace torshear::coupling
       return t.str();
     }
 
+    // "100 kPa": a confinement in a message
+    std::string kpa_text(const double kpa)
+    {
+      std::ostringstream t;
+      t << kpa << " kPa";
+      return t.str();
+    }
+
     std::string confinement_runs(const GapParameters &gp, const double kpa)
     {
       return gp.output_directory + "/screening_" + confinement_tag(kpa) + "_runs";
@@ -297,13 +305,13 @@ namespace torshear::coupling
         if (std::abs(1e3 * kpa - screening.specimen.confining_pressure) <=
             1e-9 * screening.specimen.confining_pressure)
           throw InputError("'gap diagnosis/twin confinements': " +
-                           std::to_string(kpa) + " kPa is the screening case's "
+                           kpa_text(kpa) + " is the screening case's "
                            "own confining pressure (" + screening.file +
                            "); give other ones.");
         for (const auto &m : confined)
           if (m->label() == "screening " + confinement_tag(kpa))
             throw InputError("'gap diagnosis/twin confinements': " +
-                             std::to_string(kpa) + " kPa is given twice.");
+                             kpa_text(kpa) + " is given twice.");
         std::ostringstream name;
         name << "screening@" << kpa;
         confined.push_back(std::make_unique<GapModelRunner>(

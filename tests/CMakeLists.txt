@@ -36,7 +36,8 @@ add_test(NAME cli_bad_input_exits_2_and_writes_nothing
     ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:torshear>
     ${PROJECT_SOURCE_DIR}/tests/data/bad_friction.prm)
 set_tests_properties(cli_bad_input_exits_2_and_writes_nothing PROPERTIES LABELS unit)
-# torshear gap: an unknown candidate and a range without the baseline stop
+# torshear gap: an unknown candidate, a range without the baseline and a twin
+# confinement equal to the case's own stop
 # before anything is written, naming the entry.
 add_test(NAME cli_gap_bad_candidate_exits_2
   COMMAND bash -c "cd \"$0\" && rm -rf gap_bad_output_must_not_exist; \
@@ -52,8 +53,15 @@ add_test(NAME cli_gap_bad_range_exits_2
     test ! -e gap_bad_output_must_not_exist"
     ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:torshear>
     ${PROJECT_SOURCE_DIR}/tests/data/gap_bad_range.prm)
+add_test(NAME cli_gap_bad_confinement_exits_2
+  COMMAND bash -c "cd \"$0\" && rm -rf gap_bad_output_must_not_exist; \
+    \"$1\" gap \"$2\" 2> err_gap_confinement.txt; status=$?; cat err_gap_confinement.txt; \
+    test $status -eq 2 && grep -q \"'gap diagnosis/twin confinements': 100 kPa is the screening case's own\" err_gap_confinement.txt && \
+    test ! -e gap_bad_output_must_not_exist"
+    ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:torshear>
+    ${PROJECT_SOURCE_DIR}/tests/data/gap_bad_confinement.prm)
 set_tests_properties(cli_gap_bad_candidate_exits_2 cli_gap_bad_range_exits_2
-  PROPERTIES LABELS unit)
+  cli_gap_bad_confinement_exits_2 PROPERTIES LABELS unit)
 
 # torshear loops: one row per complete cycle of a closed-form Masing record
 # (gamma_a = 1e-4, gamma_r = 6e-4: D = 3.268 % from science notes 3.5), and
