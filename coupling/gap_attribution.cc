@@ -55,6 +55,40 @@ namespace torshear::coupling
     }
   } // namespace
 
+  namespace
+  {
+    // what condition c's fit with `settings` divides by: its own floors,
+    // or those the fit is given
+    const GapNoise &floor_of(const FitCondition &c, const FitNoise &given,
+                             const EffectSettings &settings)
+    {
+      return (c.floors != nullptr ? *c.floors : given).of(*c.library, settings);
+    }
+
+    // the gap of the settings over every condition, each under its floor
+    Gap gap_over(const std::vector<FitCondition> &data,
+                 const EffectSettings &settings,
+                 const std::vector<const GapNoise *> &floors,
+                 const StrainBands &bands)
+    {
+      Gap g;
+      for (std::size_t k = 0; k < data.size(); ++k)
+        g.add(total_gap(emulate(*data[k].library, settings), data[k].targets,
+                        *floors[k], bands));
+      return g;
+    }
+
+    std::vector<const GapNoise *> floors_of(const std::vector<FitCondition> &data,
+                                            const FitNoise &given,
+                                            const EffectSettings &settings)
+    {
+      std::vector<const GapNoise *> f;
+      for (const auto &c : data)
+        f.push_back(&floor_of(c, given, settings));
+      return f;
+    }
+  } // namespace
+
   const EffectResponse &ResponseLibrary::effect(const std::string &name) const
   {
     for (const auto &e : effects)
@@ -164,11 +198,11 @@ namespace torshear::coupling
     const auto &r = library.effect(effect);
     EffectSettings with = fixed;
     with[effect] = r.spec.baseline;
-    const GapNoise &noise = fit_noise.of(library, with);
+    const auto noise = floors_of(data, fit_noise, with);
     EffectFit f;
     f.effect = effect;
     f.exact = fit_noise.is_exact(library, with);
-    f.before = total_gap(data, fixed, noise, bands);
+    f.before = gap_over(data, fixed, noise, bands);
     const unsigned int n = 401;
     std::vector<double> x(n), chi(n);
     double best = std::numeric_limits<double>::infinity();
@@ -178,11 +212,11 @@ namespace torshear::coupling
         EffectSettings s = fixed;
         s[effect] = x[k];
         chi[k] = 0.0;
-        for (const auto &c : data)
+        for (std::size_t c = 0; c < data.size(); ++c)
           {
-            const ModelCurve m = emulate(*c.library, s);
-            for (const auto &t : c.targets)
-              chi[k] += chi2_between(m, t, noise, bands);
+            const ModelCurve m = emulate(*data[c].library, s);
+            for (const auto &t : data[c].targets)
+              chi[k] += chi2_between(m, t, *noise[c], bands);
           }
         if (chi[k] < best)
           {
@@ -199,7 +233,7 @@ namespace torshear::coupling
         }
     EffectSettings s = fixed;
     s[effect] = f.value;
-    f.after = total_gap(data, s, noise, bands);
+    f.after = gap_over(data, s, noise, bands);
     f.delta_chi2 = f.before.chi2 - f.after.chi2;
     f.score = f.after.chi2;
     if (fit_noise.by_level)
@@ -209,9 +243,9 @@ namespace torshear::coupling
         // the test and the ranking compare floors alike; a candidate that
         // moves the strain axis may cover other target points than the
         // start: the gain counts the points both cover
-        const GapNoise &start_noise = fit_noise.of(library, fixed);
-        f.start = &start_noise == &noise ? f.before :
-                                           total_gap(data, fixed, start_noise, bands);
+        const auto start_noise = floors_of(data, fit_noise, fixed);
+        f.start = start_noise == noise ? f.before :
+                                         gap_over(data, fixed, start_noise, bands);
         const auto on = common_keys({&f.start, &f.after});
         f.delta_chi2 = f.start.deviance_on(on) - f.after.deviance_on(on);
         f.score = f.after.deviance();
@@ -272,8 +306,15 @@ namespace torshear::coupling
   {
     Diagnosis d;
     // the baseline is a computed run: with by_level it is exact
-    d.before =
-      total_gap(data, {}, noise.by_level ? noise.exact : noise.emulated, bands);
+    {
+      std::vector<const GapNoise *> floors;
+      for (const auto &c : data)
+        {
+          const FitNoise &n = c.floors != nullptr ? *c.floors : noise;
+          floors.push_back(noise.by_level ? &n.exact : &n.emulated);
+        }
+      d.before = gap_over(data, {}, floors, bands);
+    }
     d.gap_significant = total_gap(data, {}, detection, bands).significant();
     for (const auto &c : candidates)
       d.ranking.push_back(fit_effect(data, {}, c, noise, bands));

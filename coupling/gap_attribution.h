@@ -49,27 +49,6 @@ namespace torshear::coupling
                 const GapNoise &noise, const StrainBands &bands);
 
   /**
-   * @brief One condition of the fitting data, for example one confining
-   * pressure: the model's responses there and the targets measured there.
-   * An effect's value is one for every condition (a contact law, an
-   * apparatus), its response is each condition's own.
-   */
-  struct FitCondition
-  {
-    const ResponseLibrary *library = nullptr;
-    std::vector<TargetCurve> targets;
-  };
-
-  /**
-   * @brief The gap of the settings, emulated on each condition's library,
-   * against that condition's targets, summed over the conditions (the
-   * residual keys of a later condition follow the earlier ones' targets).
-   */
-  Gap total_gap(const std::vector<FitCondition> &data,
-                const EffectSettings &settings, const GapNoise &noise,
-                const StrainBands &bands);
-
-  /**
    * @brief What each fit divides by (docs/theory/gap_diagnosis.md section
    * 8). A fit whose every effect is measurement-level predicts with the
    * baseline run itself through the measurement chain, exact on the
@@ -95,6 +74,30 @@ namespace torshear::coupling
     bool is_exact(const ResponseLibrary &library,
                   const EffectSettings &settings) const;
   };
+
+  /**
+   * @brief One condition of the fitting data, for example one confining
+   * pressure: the model's responses there and the targets measured there.
+   * An effect's value is one for every condition (a contact law, an
+   * apparatus), its response is each condition's own.
+   */
+  struct FitCondition
+  {
+    const ResponseLibrary *library = nullptr;
+    std::vector<TargetCurve> targets;
+    /// this condition's floors (its own emulation error); null: those the
+    /// fit is given
+    const FitNoise *floors = nullptr;
+  };
+
+  /**
+   * @brief The gap of the settings, emulated on each condition's library,
+   * against that condition's targets, summed over the conditions (the
+   * residual keys of a later condition follow the earlier ones' targets).
+   */
+  Gap total_gap(const std::vector<FitCondition> &data,
+                const EffectSettings &settings, const GapNoise &noise,
+                const StrainBands &bands);
 
   /** @brief One effect fitted on top of fixed settings. */
   struct EffectFit

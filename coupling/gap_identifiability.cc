@@ -48,8 +48,8 @@ namespace torshear::coupling
   {
     // RMS of drawn / floor SD over the residuals of the used points: the
     // level once, the shape at every point but the first, D at every point
-    double noise_ratio(const GapNoise &noise, const GapNoise &drawn,
-                       const StrainBands &bands,
+    double noise_ratio(const std::vector<const GapNoise *> &floors,
+                       const GapNoise &drawn, const StrainBands &bands,
                        const std::vector<TargetCurve> &truths)
     {
       const auto sq = [](const double a, const double b) {
@@ -57,8 +57,10 @@ namespace torshear::coupling
       };
       double ss = 0.0;
       unsigned int m = 0;
-      for (const auto &truth : truths)
+      for (std::size_t k = 0; k < truths.size(); ++k)
       {
+      const TargetCurve &truth = truths[k];
+      const GapNoise &noise = *floors[k];
       ss += sq(drawn.sd_log_g0, noise.sd_log_g0);
       ++m;
       for (std::size_t i = 0; i < truth.gamma_percent.size(); ++i)
@@ -172,8 +174,13 @@ namespace torshear::coupling
                   const std::vector<std::string> &candidates,
                   const TwinCase &twin, const FitNoise &noise,
                   const GapNoise &drawn, const StrainBands &bands,
-                  const std::vector<bool> &heldout)
+                  const std::vector<bool> &heldout,
+                  const std::vector<const FitNoise *> &floors)
   {
+    if (!floors.empty() && floors.size() != libraries.size())
+      throw InputError("identifiability of twin " + twin.planted + ": " +
+                       std::to_string(floors.size()) + " floors for " +
+                       std::to_string(libraries.size()) + " conditions.");
     if (libraries.empty() || twin.other_truths.size() + 1 != libraries.size())
       throw InputError("identifiability of twin " + twin.planted + ": " +
                        std::to_string(twin.other_truths.size() + 1) +
@@ -203,13 +210,18 @@ namespace torshear::coupling
         // this noncentrality
         before.add(gap_between(libraries[k]->baseline, truth, drawn, bands));
         truths.push_back(truth);
-        data.push_back({libraries[k], {truth}});
+        data.push_back({libraries[k], {truth}, floors.empty() ? nullptr : floors[k]});
       }
     id.n = before.n;
     id.chi2_baseline = before.chi2;
     id.threshold = chi2_quantile_95(before.n);
     id.p_detect = noncentral_chi2_sf(id.n, id.chi2_baseline, id.threshold);
-    id.noise_ratio = noise_ratio(noise.emulated, drawn, bands, truths);
+    {
+      std::vector<const GapNoise *> emulated;
+      for (std::size_t k = 0; k < libraries.size(); ++k)
+        emulated.push_back(floors.empty() ? &noise.emulated : &floors[k]->emulated);
+      id.noise_ratio = noise_ratio(emulated, drawn, bands, truths);
+    }
     if (twin.planted == "none")
       return id;
 

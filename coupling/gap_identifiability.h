@@ -83,15 +83,17 @@ namespace torshear::coupling
                                   const std::vector<bool> &heldout);
 
   /**
-   * @brief identifiability on several conditions (libraries as run_twin's):
-   * detection, the fits and their pairs sum over every condition's truth.
+   * @brief identifiability on several conditions (libraries and floors as
+   * run_twin's): detection, the fits and their pairs sum over every
+   * condition's truth.
    */
   Identifiability
   identifiability(const std::vector<const ResponseLibrary *> &libraries,
                   const std::vector<std::string> &candidates,
                   const TwinCase &twin, const FitNoise &noise,
                   const GapNoise &drawn, const StrainBands &bands,
-                  const std::vector<bool> &heldout);
+                  const std::vector<bool> &heldout,
+                  const std::vector<const FitNoise *> &floors = {});
 
   /** @brief identifiability with every fit dividing by the floor `noise`. */
   inline Identifiability

@@ -135,6 +135,13 @@ namespace torshear::coupling
                       "screening case's confinement alone, as the lab data "
                       "of the fit. Each must differ from it; range [1, "
                       "1e5] kPa, at most 4 [-].");
+    prm.declare_entry("twin confinement floor", "own", Selection("own|first"),
+                      "What a twin's emulated (DEM-level) fit divides by at "
+                      "each of the 'twin confinements': own, the lab's "
+                      "spread and that confinement's own leave-one-out "
+                      "emulation error (with 'twin model noise = emulation "
+                      "error'); first, the screening case's confinement's "
+                      "floor at every confinement [-].");
     prm.declare_entry("twin noise seed", "1", Integer(0),
                       "Seed of the noise drawn on the twins' truths [-].");
     prm.declare_entry("twin model noise", "emulation error",
@@ -289,6 +296,7 @@ namespace torshear::coupling
     twin_confinements_kpa.clear();
     for (const auto &s : list(prm.get("twin confinements")))
       twin_confinements_kpa.push_back(std::stod(s));
+    twin_confinement_floor = prm.get("twin confinement floor");
     twin_noise_seed = prm.get_integer("twin noise seed");
     twin_noise_draws = prm.get_integer("twin noise draws");
     twin_model_noise = prm.get("twin model noise");

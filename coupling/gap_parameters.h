@@ -43,6 +43,9 @@ namespace torshear::coupling
     /// other confining pressures of the twins' fitting data [kPa] (empty:
     /// the screening case's own alone)
     std::vector<double> twin_confinements_kpa;
+    /// "own": each twin confinement's emulated fits divide by its own
+    /// library's emulation error; "first": by the first confinement's
+    std::string twin_confinement_floor = "own";
     unsigned int twin_noise_seed = 1;
     unsigned int twin_noise_draws = 5; ///< noise realisations per twin
     /// "emulation error" or "model scatter" (cycles and packings)

@@ -330,11 +330,18 @@ namespace torshear::coupling
          << ". SDs of ln G0 and of ln(G/G0) (about relative SDs) and of "
             "D in percentage points.\n\n| floor | quantity | band | lab | DEM | "
             "used |\n|---|---|---|---|---|---|\n";
-      for (const auto &[name, n] :
-           {std::pair<std::string, const GapNoise *>{"real", &R.noise},
-            {"real emulated", &R.noise_emulated},
-            {"twin", &R.twin_noise},
-            {"twin drawn", &R.twin_drawn}})
+      std::vector<std::pair<std::string, const GapNoise *>> floors{
+        {"real", &R.noise},
+        {"real emulated", &R.noise_emulated},
+        {"twin", &R.twin_noise},
+        {"twin drawn", &R.twin_drawn}};
+      // the twins' floors at their other confinements (their own
+      // emulation error, 'twin confinement floor = own')
+      for (std::size_t k = 0; k < R.twin_condition_noise.size(); ++k)
+        floors.push_back({"twin " + R.twin_conditions[k].model.substr(
+                                      R.twin_conditions[k].model.find(' ') + 1),
+                          &R.twin_condition_noise[k]});
+      for (const auto &[name, n] : floors)
         {
           if (name == "real emulated" && !R.fit_by_level)
             continue;

@@ -446,7 +446,19 @@ namespace torshear::coupling
                 }
               L.effects.push_back(r);
             }
+          // what an emulated response at this confinement misses a run by
+          const EmulationError err = emulation_error(L, R.bands);
+          log << "[gap] " << L.model << ": emulation error, leave-one-out over "
+              << err.left_out.size() << " runs: ln G0 " << err.log_g0
+              << ", ln(G/G0)";
+          for (const double x : err.shape)
+            log << ' ' << x;
+          log << ", D";
+          for (const double x : err.damping)
+            log << ' ' << x;
+          log << " pp" << std::endl;
           R.twin_conditions.push_back(L);
+          R.twin_condition_errors.push_back(err);
         }
 
     // 3. the diagnosis of the fit tests on the full model; by level, an
@@ -535,7 +547,10 @@ namespace torshear::coupling
     R.twin_drawn = gp.twin_drawn_noise == "lab spread" ? lab_spread(R.twin_noise) :
                                                          R.twin_noise;
     log << "[gap] emulation error, leave-one-out over " << R.emulation.left_out.size()
-        << " screening runs: ln G0 " << R.emulation.log_g0 << ", D";
+        << " screening runs: ln G0 " << R.emulation.log_g0 << ", ln(G/G0)";
+    for (const double x : R.emulation.shape)
+      log << ' ' << x;
+    log << ", D";
     for (const double d : R.emulation.damping)
       log << ' ' << d;
     log << " pp; the twins' floor: lab and "
@@ -589,12 +604,37 @@ namespace torshear::coupling
         // truth's own baseline run) miss the truth by the drawn noise alone
         const FitNoise fit_noise{R.twin_noise, R.twin_drawn,
                                  gp.twin_fit_noise == "by level"};
+        // each other confinement's floors: its own emulation error ('twin
+        // confinement floor = own') or the first's
+        const bool own = gp.twin_confinement_floor == "own" &&
+                         R.twin_floor_from_emulation;
+        std::vector<FitNoise> condition_floors;
+        for (std::size_t k = 0; k < R.twin_conditions.size(); ++k)
+          {
+            const bool measured = !R.twin_condition_errors[k].left_out.empty();
+            R.twin_condition_noise.push_back(
+              own && measured ? twin_noise_floor(R.noise, R.twin_condition_errors[k]) :
+                                R.twin_noise);
+            if (own && !measured)
+              log << "[gap] " << R.twin_conditions[k].model << ": no emulation "
+                  << "error measured; its fits divide by the first confinement's "
+                  << "floor" << std::endl;
+          }
+        for (const auto &n : R.twin_condition_noise)
+          condition_floors.push_back({n, R.twin_drawn, fit_noise.by_level});
+        std::vector<const FitNoise *> floors;
+        if (!R.twin_conditions.empty())
+          {
+            floors.push_back(&fit_noise);
+            for (const auto &n : condition_floors)
+              floors.push_back(&n);
+          }
         // what the fitting amplitudes can tell, before any noise is drawn
         for (const auto &tc : R.twin_cases)
           {
             R.identifiability.push_back(
               identifiability(libraries, gp.candidates, tc, fit_noise,
-                              R.twin_drawn, R.bands, R.twin_heldout));
+                              R.twin_drawn, R.bands, R.twin_heldout, floors));
             const auto &id = R.identifiability.back();
             log << "[gap] identifiability: " << tc.planted << " detected with p "
                 << id.p_detect;
@@ -613,7 +653,7 @@ namespace torshear::coupling
               R.twins.push_back(run_twin(libraries, gp.candidates,
                                          R.twin_cases[k], fit_noise,
                                          R.twin_drawn, R.bands,
-                                         R.twin_heldout, seed));
+                                         R.twin_heldout, seed, floors));
               R.twins.back().noise_seed = seed;
             }
         R.confusion = confusion_matrix(gp.candidates, R.twins);

@@ -57,6 +57,10 @@ namespace torshear::coupling
     /// the screening model's responses at the twins' other confinements
     /// ('twin confinements', in that order)
     std::vector<ResponseLibrary> twin_conditions;
+    /// their leave-one-out emulation errors, and the floors their twins'
+    /// fits divide by ('twin confinement floor')
+    std::vector<EmulationError> twin_condition_errors;
+    std::vector<GapNoise> twin_condition_noise;
     std::vector<TwinCase> twin_cases;
     std::vector<TwinOutcome> twins;
     std::vector<bool> twin_heldout;

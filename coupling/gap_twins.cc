@@ -79,14 +79,21 @@ namespace torshear::coupling
                        const TwinCase &twin, const FitNoise &fit_noise,
                        const GapNoise &drawn, const StrainBands &bands,
                        const std::vector<bool> &heldout,
-                       const unsigned int seed)
+                       const unsigned int seed,
+                       const std::vector<const FitNoise *> &floors)
   {
+    if (!floors.empty() && floors.size() != libraries.size())
+      throw InputError("twin " + twin.planted + ": " +
+                       std::to_string(floors.size()) + " floors for " +
+                       std::to_string(libraries.size()) + " conditions.");
     if (libraries.empty() || twin.other_truths.size() + 1 != libraries.size())
       throw InputError("twin " + twin.planted + ": " +
                        std::to_string(twin.other_truths.size() + 1) +
                        " truths for " + std::to_string(libraries.size()) +
                        " conditions.");
-    const GapNoise &noise = fit_noise.emulated;
+    const auto floor = [&](const std::size_t k) -> const FitNoise & {
+      return floors.empty() ? fit_noise : *floors[k];
+    };
     TwinOutcome o;
     o.planted = twin.planted;
     o.planted_value = twin.value;
@@ -113,7 +120,7 @@ namespace torshear::coupling
         // drawn noise parts it from the truth, so its gap is tested
         // against that
         detect.add(gap_between(libraries[k]->baseline, clean_fit, drawn, bands));
-        data.push_back({libraries[k], {fit}});
+        data.push_back({libraries[k], {fit}, floors.empty() ? nullptr : floors[k]});
         cleans.push_back(clean);
       }
     o.detectable = detect.significant();
@@ -128,6 +135,7 @@ namespace torshear::coupling
         }
     for (std::size_t k = 0; k < libraries.size(); ++k)
       {
+        const GapNoise &noise = floor(k).emulated;
         o.heldout_before +=
           pointwise_gap(libraries[k]->baseline, cleans[k], noise, bands).chi2;
         o.heldout_after += pointwise_gap(emulate(*libraries[k],

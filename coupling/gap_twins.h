@@ -89,12 +89,15 @@ namespace torshear::coupling
    * baseline's gap sum over the conditions, and the held-out amplitudes
    * are held out at every condition. One library: run_twin above, draw
    * for draw.
+   * @param floors one per library, each condition's own floors (its own
+   * emulation error); empty: `noise` at every condition
    */
   TwinOutcome run_twin(const std::vector<const ResponseLibrary *> &libraries,
                        const std::vector<std::string> &candidates,
                        const TwinCase &twin, const FitNoise &noise,
                        const GapNoise &drawn, const StrainBands &bands,
-                       const std::vector<bool> &heldout, unsigned int seed);
+                       const std::vector<bool> &heldout, unsigned int seed,
+                       const std::vector<const FitNoise *> &floors = {});
 
   /** @brief The seed of condition `condition`'s noise draw (0: `seed`). */
   unsigned int condition_seed(unsigned int seed, std::size_t condition);

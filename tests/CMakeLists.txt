@@ -196,6 +196,12 @@ add_test(NAME cli_gap_small_twins
 add_test(NAME cli_gap_effect_signatures
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_signatures_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
-set_tests_properties(cli_gap_small_twins cli_gap_effect_signatures PROPERTIES
+# The twins at a second confinement (50 kPa) on that run: the specimen
+# built again there, every run side by side, both confinements fitted.
+add_test(NAME cli_gap_twin_confinements
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_confinements_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_gap_small_twins cli_gap_effect_signatures
+  cli_gap_twin_confinements PROPERTIES
   LABELS verification PROCESSORS 2 TIMEOUT 400
   FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)

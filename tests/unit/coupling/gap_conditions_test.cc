@@ -121,6 +121,40 @@ TEST(GapConditions, ASecondConditionSeparatesThemAndTheSumsAdd)
   EXPECT_GE(pressure_first, 19u);
 }
 
+TEST(GapConditions, AConditionWithAWideFloorTellsLittle)
+{
+  // the second condition's own floors 1000 times wider: its residuals
+  // weigh 1e-6 of the first's, and the two effects are nearly tied again
+  // (with the first condition's floors at both, delta 28.3: the test above)
+  const coupling::StrainBands bands;
+  const auto n = noise(0.03, 0.3), wide = noise(30.0, 300.0);
+  const auto c1 = condition(1.0), c2 = condition(2.0);
+  const std::vector<const coupling::ResponseLibrary *> both{&c1, &c2};
+  const coupling::FitNoise fit{n, n, false}, wide_fit{wide, wide, false};
+  const auto own = coupling::identifiability(both, candidates, plain_twin(0.7, true),
+                                             fit, n, bands, held_out(),
+                                             {&fit, &wide_fit});
+  const double l = std::log(0.7) / 0.03;
+  ASSERT_EQ(own.nearest().effect, "pressure");
+  // "pressure" stays at the first condition's v = 0.7 and misses the
+  // second's level by ln 0.7 in units of 30: (L / 30)^2 = 1.4e-4
+  EXPECT_NEAR(own.nearest().delta, l * l * 1e-6, 1e-5);
+  // detection is against the noise drawn, the same at both
+  EXPECT_NEAR(own.chi2_baseline, 2.0 * l * l, 1e-6);
+  try
+    {
+      coupling::run_twin(both, candidates, plain_twin(0.7, true), fit, n, bands,
+                         held_out(), 1, {&fit});
+      FAIL() << "no error for one floor on two conditions";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("1 floors for 2 conditions"),
+                std::string::npos)
+        << e.what();
+    }
+}
+
 TEST(GapConditions, EveryConditionNeedsItsTruth)
 {
   const coupling::StrainBands bands;
