@@ -1,7 +1,5 @@
 #include "coupling/gap_identifiability.h"
 
-#include "dem/errors.h"
-
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -177,15 +175,8 @@ namespace torshear::coupling
                   const std::vector<bool> &heldout,
                   const std::vector<const FitNoise *> &floors)
   {
-    if (!floors.empty() && floors.size() != libraries.size())
-      throw InputError("identifiability of twin " + twin.planted + ": " +
-                       std::to_string(floors.size()) + " floors for " +
-                       std::to_string(libraries.size()) + " conditions.");
-    if (libraries.empty() || twin.other_truths.size() + 1 != libraries.size())
-      throw InputError("identifiability of twin " + twin.planted + ": " +
-                       std::to_string(twin.other_truths.size() + 1) +
-                       " truths for " + std::to_string(libraries.size()) +
-                       " conditions.");
+    check_conditions("identifiability of twin", twin, libraries.size(),
+                     floors.size());
     Identifiability id;
     id.planted = twin.planted;
     id.value = twin.value;

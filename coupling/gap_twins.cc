@@ -55,6 +55,19 @@ namespace torshear::coupling
     return t;
   }
 
+  void check_conditions(const std::string &what, const TwinCase &twin,
+                        const std::size_t n_libraries, const std::size_t n_floors)
+  {
+    const std::string who = what + " " + twin.planted + ": ";
+    if (n_floors != 0 && n_floors != n_libraries)
+      throw InputError(who + std::to_string(n_floors) + " floors for " +
+                       std::to_string(n_libraries) + " conditions.");
+    if (n_libraries == 0 || twin.other_truths.size() + 1 != n_libraries)
+      throw InputError(who + std::to_string(twin.other_truths.size() + 1) +
+                       " truths for " + std::to_string(n_libraries) +
+                       " conditions.");
+  }
+
   unsigned int condition_seed(const unsigned int seed,
                               const std::size_t condition)
   {
@@ -82,15 +95,7 @@ namespace torshear::coupling
                        const unsigned int seed,
                        const std::vector<const FitNoise *> &floors)
   {
-    if (!floors.empty() && floors.size() != libraries.size())
-      throw InputError("twin " + twin.planted + ": " +
-                       std::to_string(floors.size()) + " floors for " +
-                       std::to_string(libraries.size()) + " conditions.");
-    if (libraries.empty() || twin.other_truths.size() + 1 != libraries.size())
-      throw InputError("twin " + twin.planted + ": " +
-                       std::to_string(twin.other_truths.size() + 1) +
-                       " truths for " + std::to_string(libraries.size()) +
-                       " conditions.");
+    check_conditions("twin", twin, libraries.size(), floors.size());
     const auto floor = [&](const std::size_t k) -> const FitNoise & {
       return floors.empty() ? fit_noise : *floors[k];
     };

@@ -99,6 +99,14 @@ namespace torshear::coupling
                        const std::vector<bool> &heldout, unsigned int seed,
                        const std::vector<const FitNoise *> &floors = {});
 
+  /**
+   * @brief InputError unless `twin` has one truth per condition (n_libraries
+   * of them, at least one) and `n_floors` is 0 or n_libraries; `what` names
+   * the twin's use in the message.
+   */
+  void check_conditions(const std::string &what, const TwinCase &twin,
+                        std::size_t n_libraries, std::size_t n_floors);
+
   /** @brief The seed of condition `condition`'s noise draw (0: `seed`). */
   unsigned int condition_seed(unsigned int seed, std::size_t condition);
 

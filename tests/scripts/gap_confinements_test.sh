@@ -19,23 +19,7 @@ exe=$1; case_file=$2
 . "$(dirname "$0")/gap_test_common.sh"
 gap_case "$case_file" gap_conf
 rm -rf gap_conf_out
-{ gap_head gap_conf; cat <<PRM
-  set held-out tests = TS1-100-01@0.5
-  set candidates     = rolling resistance, apparatus compliance, strain radius
-  set twin planted fraction    = 0.8
-  set twin held-out amplitudes = 1e-2
-  set twin confinements        = 50
-  set output directory = gap_conf_out
-  subsection rolling resistance
-    set range       = 0, 0.1
-    set grid points = 1
-  end
-  subsection apparatus compliance
-    set range       = 0, 0.5
-  end
-end
-PRM
-} > gap_conf.prm
+gap_three_twins gap_conf '  set twin confinements = 50' > gap_conf.prm
 "$exe" gap gap_conf.prm > gap_conf.log 2>&1 || { tail -30 gap_conf.log; exit 1; }
 d=gap_conf_out
 for f in report.md twins.csv identifiability.csv quality.csv; do

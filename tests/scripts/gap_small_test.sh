@@ -21,22 +21,7 @@ exe=$1; case_file=$2
 . "$(dirname "$0")/gap_test_common.sh"
 gap_case "$case_file" gap_small
 rm -rf gap_small_out
-{ gap_head gap_small; cat <<PRM
-  set held-out tests = TS1-100-01@0.5
-  set candidates     = rolling resistance, apparatus compliance, strain radius
-  set twin planted fraction    = 0.8
-  set twin held-out amplitudes = 1e-2
-  set output directory = gap_small_out
-  subsection rolling resistance
-    set range       = 0, 0.1
-    set grid points = 1
-  end
-  subsection apparatus compliance
-    set range       = 0, 0.5
-  end
-end
-PRM
-} > gap_small.prm
+gap_three_twins gap_small > gap_small.prm
 # the full baseline's own analysis (the main job's profiles and report) is
 # made again when its profiles are missing: taken away here, they must come
 # back byte for byte, and the gap report must read them

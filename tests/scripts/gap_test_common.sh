@@ -25,3 +25,26 @@ subsection gap diagnosis
   set effect settle time = 0.01
 PRM
 }
+# gap_three_twins NAME [LINE]: the whole input of the twins of three
+# candidates on NAME_case.prm (rolling resistance by DEM runs, apparatus
+# compliance and strain radius by the measurement chain; planted 0.8 of the
+# way; 1e-2 % held out; output NAME_out), with LINE added to the subsection
+gap_three_twins() {
+  gap_head "$1"
+  cat <<PRM
+  set held-out tests = TS1-100-01@0.5
+  set candidates     = rolling resistance, apparatus compliance, strain radius
+  set twin planted fraction    = 0.8
+  set twin held-out amplitudes = 1e-2
+${2:-}
+  set output directory = $1_out
+  subsection rolling resistance
+    set range       = 0, 0.1
+    set grid points = 1
+  end
+  subsection apparatus compliance
+    set range       = 0, 0.5
+  end
+end
+PRM
+}
