@@ -15,6 +15,7 @@ add_library(torshear_coupling
   profile_lockin.cc
   torsion_run.cc
   settle_check.cc
+  specimen_end.cc
   measurement_chain.cc
   gap_effects.cc
   gap_metric.cc

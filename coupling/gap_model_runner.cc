@@ -1,11 +1,14 @@
 #include "coupling/gap_model_runner.h"
 
+#include "coupling/specimen_end.h"
+#include "dem/errors.h"
 #include "dem/specimen_builder.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace torshear::coupling
 {
@@ -57,11 +60,32 @@ namespace torshear::coupling
     return runs_.emplace(key, std::move(r)).first->second;
   }
 
+  void GapModelRunner::check_specimen_at_rest() const
+  {
+    if (rest_what_.empty())
+      return;
+    const SpecimenEnd e = specimen_end(case_.base.output_directory);
+    if (!e.found || e.at_rest)
+      return;
+    std::ostringstream m;
+    m << rest_what_ << ": the specimen built in " << case_.base.output_directory
+      << " did not come to rest (its " << e.stage << " ended at t = " << e.time
+      << " s with an rms speed of " << e.rms_speed
+      << " m/s), so its runs would not be the soil's response; " << rest_advice_;
+    throw InputError(m.str());
+  }
+
   const GapModelRunner::Run &GapModelRunner::run(const EffectSettings &settings)
   {
     const std::string key = dem_key(settings, catalogue_);
     if (key == "baseline")
-      return run_case(key, case_);
+      {
+        const Run &b = run_case(key, case_);
+        check_specimen_at_rest();
+        return b;
+      }
+    // the baseline's specimen is what this run twists
+    check_specimen_at_rest();
     TorsionCase c = case_;
     const dem::SpecimenBuilder builder(c.base, c.specimen);
     apply_dem_effects(settings, builder.soil_type(), c.base, c.test);

@@ -77,6 +77,18 @@ namespace torshear::coupling
      * same apparatus at another confinement: the same spring k_b) [Pa].
      */
     void set_reference_modulus(double modulus) { reference_modulus_ = modulus; }
+    /**
+     * @brief The baseline's specimen, built by this runner, must be at rest
+     * at the end of its preparation: the baseline and every run twisting
+     * it stop with InputError otherwise (`what`: the case, `advice`: how
+     * to go on, both in the message).
+     */
+    void require_specimen_at_rest(const std::string &what,
+                                  const std::string &advice)
+    {
+      rest_what_ = what;
+      rest_advice_ = advice;
+    }
     const CyclicTwist &baseline_twist();
     /** @brief Seconds spent stepping in this object, runs made. */
     double seconds() const { return seconds_; }
@@ -114,6 +126,8 @@ namespace torshear::coupling
     double seconds_ = 0.0;
     unsigned int n_runs_ = 0;
     double reference_modulus_ = 0.0; ///< > 0: set_reference_modulus
+    std::string rest_what_, rest_advice_; ///< require_specimen_at_rest
+    void check_specimen_at_rest() const;
   };
 } // namespace torshear::coupling
 

@@ -243,6 +243,10 @@ namespace torshear::coupling
     GapModelRunner r(c, confined ? confinement_runs(gp, kpa) :
                                    gp.output_directory + "/" + model + "_runs",
                      model, log, gp.effect_settle_time, gp.unsteadiness_limit);
+    if (confined)
+      r.require_specimen_at_rest("'gap diagnosis/twin confinements' = " +
+                                   kpa_text(kpa),
+                                 "its runs are not made.");
     if (effect == "none")
       r.curve({});
     else if (effect == "seed")
@@ -318,6 +322,10 @@ namespace torshear::coupling
           confined_at(screening, gp, kpa), confinement_runs(gp, kpa),
           "screening " + confinement_tag(kpa), log, gp.effect_settle_time,
           gp.unsteadiness_limit));
+        confined.back()->require_specimen_at_rest(
+          "'gap diagnosis/twin confinements' = " + kpa_text(kpa),
+          "leave it out, or give the screening case's preparation longer "
+          "('specimen/phase 3/confinement/max time').");
         confined_models.push_back({name.str(), confined.back().get()});
       }
     for (const auto &name : gp.candidates)

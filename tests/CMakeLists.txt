@@ -201,7 +201,11 @@ add_test(NAME cli_gap_effect_signatures
 add_test(NAME cli_gap_twin_confinements
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_confinements_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+# A twin confinement whose specimen is still moving stops the diagnosis.
+add_test(NAME cli_gap_confinement_not_at_rest_exits_2
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_confinement_rest_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
 set_tests_properties(cli_gap_small_twins cli_gap_effect_signatures
-  cli_gap_twin_confinements PROPERTIES
+  cli_gap_twin_confinements cli_gap_confinement_not_at_rest_exits_2 PROPERTIES
   LABELS verification PROCESSORS 2 TIMEOUT 400
   FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)

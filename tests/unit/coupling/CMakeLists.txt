@@ -7,6 +7,7 @@ torshear_add_gtest(coupling_unit_tests unit
   gap_attribution_test.cc
   gap_identifiability_test.cc
   gap_conditions_test.cc
+  specimen_end_test.cc
   gap_emulation_error_test.cc
   response_quality_test.cc
   process_pool_test.cc
