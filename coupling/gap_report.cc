@@ -630,8 +630,15 @@ namespace torshear::coupling
                   "confined there, every candidate and every truth run there, "
                   "each confinement's truth with its own noise draw, one value "
                   "per effect fitted on all of them; compliance keeps the "
-                  "spring of the first confinement; the floors are the first "
-                  "confinement's, its lab spread and its emulation error).";
+                  "spring of the first confinement; the lab spread is the "
+                  "first confinement's at every one, and an emulated fit "
+                  "divides by "
+               << (R.parameters.twin_confinement_floor == "own" &&
+                       R.twin_floor_from_emulation ?
+                     "each confinement's own emulation error (its 'twin "
+                     "<p>kPa' floor in the noise-floor table)" :
+                     "the first confinement's emulation error at every one")
+               << ").";
           }
         md << "\n\n"
               "| planted | value | noise seed | found | fitted | 95 % range | planted gap "
