@@ -311,11 +311,14 @@ namespace torshear::coupling
           throw InputError("'gap diagnosis/twin confinements': " +
                            kpa_text(kpa) + " is the screening case's "
                            "own confining pressure (" + screening.file +
-                           "); give other ones.");
+                           "); allowed: other pressures in [1, 1e5] kPa, "
+                           "each once.");
         for (const auto &m : confined)
           if (m->label() == "screening " + confinement_tag(kpa))
             throw InputError("'gap diagnosis/twin confinements': " +
-                             kpa_text(kpa) + " is given twice.");
+                             kpa_text(kpa) + " is given twice; allowed: "
+                             "other pressures in [1, 1e5] kPa than the "
+                             "screening case's own, each once.");
         std::ostringstream name;
         name << "screening@" << kpa;
         confined.push_back(std::make_unique<GapModelRunner>(
