@@ -72,11 +72,19 @@ namespace torshear::dem
       const double fn =
         std::max(nr.elastic_force - gamma_n * k.normal_velocity,
                  p.normal_force_floor);
-      const double kt = Tangential::stiffness(p.t, k.overlap, k.r_star);
-      const double gamma_t =
-        p.tangential_damping * Damping::coefficient(p.d, kt, k.m_star);
-      const TangentialResult tr =
-        Tangential::evaluate(p.t, k, kt, fn, gamma_t, h.t, dt);
+      // A zero Coulomb limit leaves no tangential force and no history
+      // (what the spring's sliding rule gives; the membrane's contacts are
+      // of this kind): its stiffness, dashpot and sliding rule are skipped.
+      TangentialResult tr{0.0, 0.0, 0.0, 0.0, 0.0};
+      if (Tangential::frictionless(p.t))
+        h.t = typename Tangential::History{};
+      else
+        {
+          const double kt = Tangential::stiffness(p.t, k.overlap, k.r_star);
+          const double gamma_t =
+            p.tangential_damping * Damping::coefficient(p.d, kt, k.m_star);
+          tr = Tangential::evaluate(p.t, k, kt, fn, gamma_t, h.t, dt);
+        }
       const RollingResult rr = Rolling::evaluate(
         p.r, k, nr.elastic_force / k.overlap, fn, h.r, dt);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace torshear::dem
 {
@@ -118,6 +119,7 @@ namespace torshear::dem
   {
     if (kind != Kind::tethered)
       return;
+    update_radial_directions();
     if (target_contact_force > 0.0)
       {
         // eq. (10): outward contact force on the members, relaxed towards
@@ -127,7 +129,7 @@ namespace torshear::dem
           {
             const unsigned int i = index_of_id[member_ids[m]];
             const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
-            const double h = std::hypot(hx, hy);
+            const double h = radial_h_[m];
             if (h > 0.0)
               c += std::max(0.0, (p.fx[i] * hx + p.fy[i] * hy) / h);
           }
@@ -142,10 +144,8 @@ namespace torshear::dem
     for (std::size_t m = 0; m < member_ids.size(); ++m)
       {
         const unsigned int i = index_of_id[member_ids[m]];
-        const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
-        const double h = std::hypot(hx, hy);
         // eq. (9): tether spring, drag and inward radial force
-        const double ex = h > 0.0 ? hx / h : 0.0, ey = h > 0.0 ? hy / h : 0.0;
+        const double ex = radial_ex_[m], ey = radial_ey_[m];
         double sx = -tether_stiffness * (p.x[i] - x_ref[m]);
         double sy = -tether_stiffness * (p.y[i] - y_ref[m]);
         if (!tether_radial)
@@ -167,6 +167,32 @@ namespace torshear::dem
         p.fz[i] += -tether_stiffness * (p.z[i] - z_ref[m]) -
                    tether_damping * p.vz[i];
       }
+  }
+
+  void MotionGroup::update_radial_directions()
+  {
+    const std::size_t n = x_ref.size();
+    if (radial_h_.size() != n || radial_of_axis_x_ != axis_x ||
+        radial_of_axis_y_ != axis_y)
+      {
+        // NaN marks every member as not computed (NaN != anything)
+        for (auto *v : {&radial_h_, &radial_ex_, &radial_ey_, &radial_of_x_,
+                        &radial_of_y_})
+          v->assign(n, std::numeric_limits<double>::quiet_NaN());
+        radial_of_axis_x_ = axis_x;
+        radial_of_axis_y_ = axis_y;
+      }
+    for (std::size_t m = 0; m < n; ++m)
+      if (!(x_ref[m] == radial_of_x_[m] && y_ref[m] == radial_of_y_[m]))
+        {
+          const double hx = x_ref[m] - axis_x, hy = y_ref[m] - axis_y;
+          const double h = std::hypot(hx, hy);
+          radial_h_[m] = h;
+          radial_ex_[m] = h > 0.0 ? hx / h : 0.0;
+          radial_ey_[m] = h > 0.0 ? hy / h : 0.0;
+          radial_of_x_[m] = x_ref[m];
+          radial_of_y_[m] = y_ref[m];
+        }
   }
 
   void MotionGroup::impose(ParticleArrays &p,

@@ -143,6 +143,14 @@ namespace torshear::dem
 
   private:
     double last_body_mass_ = 0.0, last_body_inertia_ = 0.0;
+
+    /// tethered: |x_ref,h - axis| and its unit vector, per member, for the
+    /// reference positions and axis they were computed from (a member
+    /// whose reference or the axis has changed is recomputed)
+    void update_radial_directions();
+    std::vector<double> radial_h_, radial_ex_, radial_ey_;
+    std::vector<double> radial_of_x_, radial_of_y_;
+    double radial_of_axis_x_ = 0.0, radial_of_axis_y_ = 0.0;
   };
 } // namespace torshear::dem
 

@@ -29,6 +29,16 @@ namespace torshear::dem
     };
 
     /** @brief Tangent stiffness k_t = 8 G* a, eq. (10) [N/m]. */
+    /**
+     * @brief True when the Coulomb limit mu |F_n| is zero whatever F_n: the
+     * sliding rule then returns no force and a zero history, so the law
+     * skips the policy.
+     */
+    static bool frictionless(const Params &p) noexcept
+    {
+      return p.friction == 0.0;
+    }
+
     static double stiffness(const Params &p, const double overlap,
                             const double r_star) noexcept
     {

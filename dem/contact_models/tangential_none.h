@@ -19,6 +19,10 @@ namespace torshear::dem
     {
       double sx, sy, sz;
     };
+    static bool frictionless(const Params &) noexcept
+    {
+      return true;
+    }
     static double stiffness(const Params &, const double,
                             const double) noexcept
     {

@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <utility>
 
 using namespace torshear::dem;
 
@@ -181,6 +183,107 @@ TEST(ContactLaw, ForceIsCentralPlusTangentialAndTorquesShareTheContactPoint)
   EXPECT_LT(f.fx, 0.0);
   // torque_j / torque_i = lever_j / lever_i (same contact point)
   EXPECT_NEAR(f.tjy / f.tiy, 2.0, 1e-12);
+}
+
+namespace
+{
+  // The full chain of a law's policies, without the law's shortcut for a
+  // zero Coulomb limit: what every contact computed before it.
+  template <class Law>
+  PairForce full_chain(const typename Law::Params &p, const Kinematics &k,
+                       typename Law::History &h, const double dt)
+  {
+    using T = typename Law::TangentialPolicy;
+    const NormalResult nr = HertzNormal::evaluate(p.n, k.overlap, k.r_star);
+    const double gn = ViscoelasticDamping::coefficient(p.d, nr.stiffness, k.m_star);
+    const double fn = std::max(nr.elastic_force - gn * k.normal_velocity,
+                               p.normal_force_floor);
+    const double kt = T::stiffness(p.t, k.overlap, k.r_star);
+    const double gt =
+      p.tangential_damping * ViscoelasticDamping::coefficient(p.d, kt, k.m_star);
+    const TangentialResult tr = T::evaluate(p.t, k, kt, fn, gt, h.t, dt);
+    PairForce f{};
+    f.fx = fn * k.nx + tr.fx;
+    f.fy = fn * k.ny + tr.fy;
+    f.fz = fn * k.nz + tr.fz;
+    const double cx = k.ny * tr.fz - k.nz * tr.fy;
+    const double cy = k.nz * tr.fx - k.nx * tr.fz;
+    const double cz = k.nx * tr.fy - k.ny * tr.fx;
+    f.tix = -k.lever_i * cx;
+    f.tiy = -k.lever_i * cy;
+    f.tiz = -k.lever_i * cz;
+    f.tjx = -k.lever_j * cx;
+    f.tjy = -k.lever_j * cy;
+    f.tjz = -k.lever_j * cz;
+    f.elastic_energy = nr.elastic_energy + tr.elastic_energy;
+    f.dissipated_energy = gn * k.normal_velocity * k.normal_velocity * dt +
+                          tr.dissipated_energy;
+    return f;
+  }
+
+  // Random contacts with friction 0 (and a stored history from an earlier
+  // friction): the law's shortcut must give the full chain's numbers
+  // exactly, and the shortcut must be taken only then.
+  template <class Law>
+  void expect_frictionless_shortcut_is_exact()
+  {
+    Material m;
+    m.friction = 0.0;
+    const auto params = Law::make_params(mix(m, m), false, true);
+    ASSERT_TRUE(Law::TangentialPolicy::frictionless(params.t));
+    Material rough;
+    rough.friction = 1e-12; // the smallest limit still runs the policy
+    EXPECT_FALSE(Law::TangentialPolicy::frictionless(
+      Law::make_params(mix(rough, rough), false, true).t));
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int trial = 0; trial < 2000; ++trial)
+      {
+        Kinematics k{};
+        const double nx = u(rng), ny = u(rng), nz = u(rng);
+        const double norm = std::sqrt(nx * nx + ny * ny + nz * nz);
+        k.nx = nx / norm;
+        k.ny = ny / norm;
+        k.nz = nz / norm;
+        k.overlap = 1e-6 * (1.0 + u(rng));
+        k.r_star = 1e-3 * (1.2 + u(rng));
+        k.m_star = 1e-5 * (1.5 + u(rng));
+        k.lever_i = 2e-3 * (1.1 + u(rng));
+        k.lever_j = 1e-3 * (1.1 + u(rng));
+        k.normal_velocity = 0.01 * u(rng);
+        // a tangential velocity; the zero one at every tenth trial
+        const double s = trial % 10 == 0 ? 0.0 : 0.01;
+        k.vtx = s * u(rng);
+        k.vty = s * u(rng);
+        k.vtz = s * u(rng);
+        typename Law::History h1{}, h2{};
+        h1.t = {1e-7 * u(rng), 1e-7 * u(rng), 1e-7 * u(rng)};
+        h2 = h1;
+        const PairForce a = Law::evaluate(params, k, h1, 3e-7);
+        const PairForce b = full_chain<Law>(params, k, h2, 3e-7);
+        ASSERT_EQ(a.fx, b.fx) << trial;
+        ASSERT_EQ(a.fy, b.fy) << trial;
+        ASSERT_EQ(a.fz, b.fz) << trial;
+        for (const auto &[x, y] : {std::pair{a.tix, b.tix}, {a.tiy, b.tiy},
+                                   {a.tiz, b.tiz}, {a.tjx, b.tjx},
+                                   {a.tjy, b.tjy}, {a.tjz, b.tjz}})
+          ASSERT_EQ(x, y) << trial;
+        ASSERT_EQ(a.elastic_energy, b.elastic_energy) << trial;
+        ASSERT_EQ(a.dissipated_energy, b.dissipated_energy) << trial;
+        ASSERT_EQ(h1.t.sx, h2.t.sx) << trial; // both zero (the sign aside)
+        ASSERT_EQ(h1.t.sy, h2.t.sy) << trial;
+        ASSERT_EQ(h1.t.sz, h2.t.sz) << trial;
+        ASSERT_EQ(h1.t.sx, 0.0) << trial;
+      }
+  }
+} // namespace
+
+TEST(ContactLaw, AFrictionlessContactSkipsItsTangentialPolicyWithTheSameNumbers)
+{
+  expect_frictionless_shortcut_is_exact<HertzMindlinLaw>();
+  expect_frictionless_shortcut_is_exact<
+    ContactLaw<HertzNormal, ViscoelasticDamping, MindlinIncrementalTangential,
+               NoRolling>>();
 }
 
 TEST(ContactLawRegistry, UnknownCombinationNamesPathAndChoices)

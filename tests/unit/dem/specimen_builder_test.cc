@@ -62,6 +62,41 @@ TEST(SpecimenBuilder, TetherReferenceRadiusAndDrag)
   EXPECT_NEAR(p.fx[0], -0.002 - 0.1, 1e-12);
 }
 
+// The inward force follows each member's reference direction, also when a
+// reference or the axis is moved after a step (the unit vectors are kept
+// between steps and must be recomputed then).
+TEST(SpecimenBuilder, TetherRadialDirectionFollowsAMovedReference)
+{
+  dem::ParticleArrays p;
+  p.add(0, 0.0255, 0.0, 0.01, 5e-4, 1000.0, 0);
+  p.add(1, 0.0, 0.0255, 0.01, 5e-4, 1000.0, 0);
+  p.group[0] = p.group[1] = 1;
+  dem::MotionGroup g;
+  g.kind = dem::MotionGroup::Kind::tethered;
+  g.radial_force = 0.1;
+  g.capture(p, 1);
+  const std::vector<unsigned int> index{0, 1};
+  p.clear_forces();
+  g.add_forces(p, index, 1e-7);
+  EXPECT_NEAR(p.fx[0], -0.1, 1e-15);
+  EXPECT_NEAR(p.fy[1], -0.1, 1e-15);
+  // member 0's reference (and the particle) moved to 45 degrees
+  const double c = 0.0255 / std::sqrt(2.0);
+  g.x_ref[0] = g.y_ref[0] = p.x[0] = p.y[0] = c;
+  p.clear_forces();
+  g.add_forces(p, index, 1e-7);
+  EXPECT_NEAR(p.fx[0], -0.1 / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(p.fy[0], -0.1 / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(p.fy[1], -0.1, 1e-15);
+  // the axis moved to member 1's side: member 1 is pushed the other way
+  g.axis_y = 0.05;
+  p.clear_forces();
+  g.add_forces(p, index, 1e-7);
+  EXPECT_NEAR(p.fx[1], 0.0, 1e-15);
+  // spring: k (y_ref - y) = 0; pressure along -(y_ref - axis)/|.| = +y
+  EXPECT_NEAR(p.fy[1], 0.1, 1e-15);
+}
+
 // The servo on the membrane force: with the outward contact force at half
 // the target, one servo time doubles the radial force.
 TEST(SpecimenBuilder, MembraneServo)
