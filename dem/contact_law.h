@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace torshear::dem
 {
@@ -62,7 +63,26 @@ namespace torshear::dem
                     tangential_damping ? 1.0 : 0.0};
     }
 
-    /** eq. (15): F = (F_n n + F_t); T_i = -a_i n x F_t + M_r. */
+    /**
+     * @brief True if some pair of the table is frictionless: the contact
+     * loops then test each contact for it (evaluate<true>); a table without
+     * one runs the loop without the test (evaluate<false>, a few per cent
+     * faster on a frictional packing).
+     */
+    static bool any_frictionless(const std::vector<Params> &table) noexcept
+    {
+      return std::any_of(table.begin(), table.end(), [](const Params &p) {
+        return Tangential::frictionless(p.t);
+      });
+    }
+
+    /**
+     * eq. (15): F = (F_n n + F_t); T_i = -a_i n x F_t + M_r.
+     * @tparam may_skip test for a frictionless pair (any_frictionless); with
+     * false the pair must not be frictionless (the policy then runs, with
+     * the same numbers)
+     */
+    template <bool may_skip = true>
     static PairForce evaluate(const Params &p, const Kinematics &k,
                               History &h, const double dt) noexcept
     {
@@ -76,7 +96,7 @@ namespace torshear::dem
       // (what the spring's sliding rule gives; the membrane's contacts are
       // of this kind): its stiffness, dashpot and sliding rule are skipped.
       TangentialResult tr{0.0, 0.0, 0.0, 0.0, 0.0};
-      if (Tangential::frictionless(p.t))
+      if (may_skip && Tangential::frictionless(p.t))
         h.t = typename Tangential::History{};
       else
         {

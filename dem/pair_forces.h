@@ -9,6 +9,7 @@
 #include "dem/particle_arrays.h"
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace torshear::dem
@@ -46,104 +47,113 @@ namespace torshear::dem
            *rz = nl.roll_z.data();
     std::uint8_t *touching = nl.touching.data();
 
-    for_each_partition(
-      n, n_parts, n_threads,
-      [&](const unsigned int part, const IndexRange range) {
-        const ForceSlice s = acc.slice(part);
-        ContactTally local;
-        for (unsigned int i = range.begin; i < range.end; ++i)
-          {
-            const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-            const typename Law::Params *row = &table[type[i] * n_types];
-            double fxi = 0.0, fyi = 0.0, fzi = 0.0;
-            double txi = 0.0, tyi = 0.0, tzi = 0.0;
-            for (std::uint32_t k = first[i]; k < first[i + 1]; ++k)
-              {
-                const std::uint32_t j = partner[k];
-                const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-                const double d2 = dx * dx + dy * dy + dz * dz;
-                const double rsum = ri + rad[j];
-                if (d2 >= rsum * rsum)
-                  {
-                    if (touching[k])
-                      {
-                        sx[k] = sy[k] = sz[k] = 0.0;
-                        rx[k] = ry[k] = rz[k] = 0.0;
-                        touching[k] = 0;
-                      }
-                    continue;
-                  }
-                touching[k] = 1;
-                const double d = std::sqrt(d2);
-                const double inv_d = 1.0 / d;
-                Kinematics kin;
-                kin.nx = dx * inv_d;
-                kin.ny = dy * inv_d;
-                kin.nz = dz * inv_d;
-                kin.overlap = rsum - d;
-                kin.r_star = ri * rad[j] / rsum;
-                kin.m_star = mass[i] * mass[j] / (mass[i] + mass[j]);
-                kin.lever_i = ri - 0.5 * kin.overlap;
-                kin.lever_j = rad[j] - 0.5 * kin.overlap;
-                // eq. (7): v_rel = v_i - v_j - (a_i w_i + a_j w_j) x n
-                const double ax = kin.lever_i * wx[i] + kin.lever_j * wx[j];
-                const double ay = kin.lever_i * wy[i] + kin.lever_j * wy[j];
-                const double az = kin.lever_i * wz[i] + kin.lever_j * wz[j];
-                const double rvx = vx[i] - vx[j] - (ay * kin.nz - az * kin.ny);
-                const double rvy = vy[i] - vy[j] - (az * kin.nx - ax * kin.nz);
-                const double rvz = vz[i] - vz[j] - (ax * kin.ny - ay * kin.nx);
-                const double vn = rvx * kin.nx + rvy * kin.ny + rvz * kin.nz;
-                kin.normal_velocity = vn;
-                kin.vtx = rvx - vn * kin.nx;
-                kin.vty = rvy - vn * kin.ny;
-                kin.vtz = rvz - vn * kin.nz;
-                kin.wrx = wx[i] - wx[j];
-                kin.wry = wy[i] - wy[j];
-                kin.wrz = wz[i] - wz[j];
+    // the loop with the frictionless test only where the table needs it
+    const auto loop = [&](auto may_skip) {
+      for_each_partition(
+        n, n_parts, n_threads,
+        [&](const unsigned int part, const IndexRange range) {
+          const ForceSlice s = acc.slice(part);
+          ContactTally local;
+          for (unsigned int i = range.begin; i < range.end; ++i)
+            {
+              const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+              const typename Law::Params *row = &table[type[i] * n_types];
+              double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+              double txi = 0.0, tyi = 0.0, tzi = 0.0;
+              for (std::uint32_t k = first[i]; k < first[i + 1]; ++k)
+                {
+                  const std::uint32_t j = partner[k];
+                  const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+                  const double d2 = dx * dx + dy * dy + dz * dz;
+                  const double rsum = ri + rad[j];
+                  if (d2 >= rsum * rsum)
+                    {
+                      if (touching[k])
+                        {
+                          sx[k] = sy[k] = sz[k] = 0.0;
+                          rx[k] = ry[k] = rz[k] = 0.0;
+                          touching[k] = 0;
+                        }
+                      continue;
+                    }
+                  touching[k] = 1;
+                  const double d = std::sqrt(d2);
+                  const double inv_d = 1.0 / d;
+                  Kinematics kin;
+                  kin.nx = dx * inv_d;
+                  kin.ny = dy * inv_d;
+                  kin.nz = dz * inv_d;
+                  kin.overlap = rsum - d;
+                  kin.r_star = ri * rad[j] / rsum;
+                  kin.m_star = mass[i] * mass[j] / (mass[i] + mass[j]);
+                  kin.lever_i = ri - 0.5 * kin.overlap;
+                  kin.lever_j = rad[j] - 0.5 * kin.overlap;
+                  // eq. (7): v_rel = v_i - v_j - (a_i w_i + a_j w_j) x n
+                  const double ax = kin.lever_i * wx[i] + kin.lever_j * wx[j];
+                  const double ay = kin.lever_i * wy[i] + kin.lever_j * wy[j];
+                  const double az = kin.lever_i * wz[i] + kin.lever_j * wz[j];
+                  const double rvx = vx[i] - vx[j] - (ay * kin.nz - az * kin.ny);
+                  const double rvy = vy[i] - vy[j] - (az * kin.nx - ax * kin.nz);
+                  const double rvz = vz[i] - vz[j] - (ax * kin.ny - ay * kin.nx);
+                  const double vn = rvx * kin.nx + rvy * kin.ny + rvz * kin.nz;
+                  kin.normal_velocity = vn;
+                  kin.vtx = rvx - vn * kin.nx;
+                  kin.vty = rvy - vn * kin.ny;
+                  kin.vtz = rvz - vn * kin.nz;
+                  kin.wrx = wx[i] - wx[j];
+                  kin.wry = wy[i] - wy[j];
+                  kin.wrz = wz[i] - wz[j];
 
-                typename Law::History h{{sx[k], sy[k], sz[k]},
-                                        {rx[k], ry[k], rz[k]}};
-                const PairForce f = Law::evaluate(row[type[j]], kin, h, dt);
-                sx[k] = h.t.sx;
-                sy[k] = h.t.sy;
-                sz[k] = h.t.sz;
-                rx[k] = h.r.mx;
-                ry[k] = h.r.my;
-                rz[k] = h.r.mz;
+                  typename Law::History h{{sx[k], sy[k], sz[k]},
+                                          {rx[k], ry[k], rz[k]}};
+                  const PairForce f =
+                    Law::template evaluate<decltype(may_skip)::value>(
+                      row[type[j]], kin, h, dt);
+                  sx[k] = h.t.sx;
+                  sy[k] = h.t.sy;
+                  sz[k] = h.t.sz;
+                  rx[k] = h.r.mx;
+                  ry[k] = h.r.my;
+                  rz[k] = h.r.mz;
 
-                fxi += f.fx;
-                fyi += f.fy;
-                fzi += f.fz;
-                txi += f.tix;
-                tyi += f.tiy;
-                tzi += f.tiz;
-                s.fx[j] -= f.fx;
-                s.fy[j] -= f.fy;
-                s.fz[j] -= f.fz;
-                s.tx[j] += f.tjx;
-                s.ty[j] += f.tjy;
-                s.tz[j] += f.tjz;
+                  fxi += f.fx;
+                  fyi += f.fy;
+                  fzi += f.fz;
+                  txi += f.tix;
+                  tyi += f.tiy;
+                  tzi += f.tiz;
+                  s.fx[j] -= f.fx;
+                  s.fy[j] -= f.fy;
+                  s.fz[j] -= f.fz;
+                  s.tx[j] += f.tjx;
+                  s.ty[j] += f.tjy;
+                  s.tz[j] += f.tjz;
 
-                local.elastic_energy += f.elastic_energy;
-                local.dissipated_energy += f.dissipated_energy;
-                ++local.n_contacts;
-                const double min_radius = ri < rad[j] ? ri : rad[j];
-                if (kin.overlap > local.worst_overlap_ratio * min_radius)
-                  {
-                    local.worst_overlap_ratio = kin.overlap / min_radius;
-                    local.worst_i = i;
-                    local.worst_j = j;
-                  }
-              }
-            s.fx[i] += fxi;
-            s.fy[i] += fyi;
-            s.fz[i] += fzi;
-            s.tx[i] += txi;
-            s.ty[i] += tyi;
-            s.tz[i] += tzi;
-          }
-        tallies[part] = local;
-      });
+                  local.elastic_energy += f.elastic_energy;
+                  local.dissipated_energy += f.dissipated_energy;
+                  ++local.n_contacts;
+                  const double min_radius = ri < rad[j] ? ri : rad[j];
+                  if (kin.overlap > local.worst_overlap_ratio * min_radius)
+                    {
+                      local.worst_overlap_ratio = kin.overlap / min_radius;
+                      local.worst_i = i;
+                      local.worst_j = j;
+                    }
+                }
+              s.fx[i] += fxi;
+              s.fy[i] += fyi;
+              s.fz[i] += fzi;
+              s.tx[i] += txi;
+              s.ty[i] += tyi;
+              s.tz[i] += tzi;
+            }
+          tallies[part] = local;
+        });
+    };
+    if (Law::any_frictionless(table))
+      loop(std::true_type{});
+    else
+      loop(std::false_type{});
     for (const ContactTally &c : tallies)
       tally.add(c);
   }

@@ -286,6 +286,28 @@ TEST(ContactLaw, AFrictionlessContactSkipsItsTangentialPolicyWithTheSameNumbers)
                NoRolling>>();
 }
 
+TEST(ContactLaw, TheFrictionlessTestIsLeftOutOnlyForAFrictionalTable)
+{
+  using Law = HertzMindlinLaw;
+  Material rough, smooth;
+  smooth.friction = 0.0;
+  const auto pr = Law::make_params(mix(rough, rough), false, true);
+  const auto ps = Law::make_params(mix(smooth, rough), false, true);
+  EXPECT_FALSE(Law::any_frictionless({pr, pr}));
+  EXPECT_TRUE(Law::any_frictionless({pr, ps})); // the smaller mu: 0
+  // a frictional pair: the same numbers with the test and without it
+  Kinematics k = along_z(4e-6, 1e-3);
+  k.vtx = 0.01;
+  Law::History h1{}, h2{};
+  const PairForce a = Law::evaluate<true>(pr, k, h1, 1e-6);
+  const PairForce b = Law::evaluate<false>(pr, k, h2, 1e-6);
+  EXPECT_NE(a.fx, 0.0);
+  EXPECT_EQ(a.fx, b.fx);
+  EXPECT_EQ(a.fz, b.fz);
+  EXPECT_EQ(a.tiy, b.tiy);
+  EXPECT_EQ(h1.t.sx, h2.t.sx);
+}
+
 TEST(ContactLawRegistry, UnknownCombinationNamesPathAndChoices)
 {
   LawChoice c;
