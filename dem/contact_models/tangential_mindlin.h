@@ -28,7 +28,6 @@ namespace torshear::dem
       double sx, sy, sz; ///< accumulated tangential displacement xi [m]
     };
 
-    /** @brief Tangent stiffness k_t = 8 G* a, eq. (10) [N/m]. */
     /**
      * @brief True when the Coulomb limit mu |F_n| is zero whatever F_n: the
      * sliding rule then returns no force and a zero history, so the law
@@ -39,6 +38,7 @@ namespace torshear::dem
       return p.friction == 0.0;
     }
 
+    /** @brief Tangent stiffness k_t = 8 G* a, eq. (10) [N/m]. */
     static double stiffness(const Params &p, const double overlap,
                             const double r_star) noexcept
     {

@@ -19,10 +19,12 @@ namespace torshear::dem
     {
       double sx, sy, sz;
     };
+    /** @brief Always: this policy carries no tangential force. */
     static bool frictionless(const Params &) noexcept
     {
       return true;
     }
+
     static double stiffness(const Params &, const double,
                             const double) noexcept
     {
