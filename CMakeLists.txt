@@ -42,6 +42,7 @@ function(torshear_setup_target target)
   endif()
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(coupling)

@@ -13,6 +13,7 @@ add_executable(torshear
   gap_command.cc
 )
 torshear_setup_target(torshear)
-target_link_libraries(torshear torshear_coupling torshear_fem torshear_dem)
+target_link_libraries(torshear torshear_gap torshear_torsion torshear_analysis
+  torshear_specimen torshear_fem torshear_dem torshear_common)
 target_compile_definitions(torshear PRIVATE
   TORSHEAR_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")

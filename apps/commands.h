@@ -23,8 +23,8 @@ namespace torshear::apps
 } // namespace torshear::apps
 
 #include "dem/dem_parameters.h"
-#include "dem/specimen_parameters.h"
-#include "dem/torsion_test_parameters.h"
+#include "dem/specimen/parameters.h"
+#include "dem/specimen/torsion_test_parameters.h"
 
 namespace torshear::apps
 {

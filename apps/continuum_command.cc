@@ -2,9 +2,9 @@
 // specimen; loops, G and D the lab way beside the true local values,
 // profiles, VTU/PVD and CSV (docs/continuum.md).
 #include "apps/commands.h"
-#include "coupling/continuum_report.h"
+#include "common/errors.h"
+#include "coupling/torsion/continuum_report.h"
 #include "dem/dem_parameters.h"
-#include "dem/errors.h"
 #include "fem/fem_parameters.h"
 
 #include <deal.II/base/mpi.h>

@@ -1,10 +1,10 @@
 // torshear curves CASE.prm: lab curves, model fits, noise floor, residuals
 // per strain band, as tables and plots (docs/curves.md).
 #include "apps/commands.h"
-#include "coupling/curves_parameters.h"
-#include "coupling/curves_report.h"
+#include "common/errors.h"
+#include "coupling/analysis/curves_parameters.h"
+#include "coupling/analysis/curves_report.h"
 #include "dem/dem_parameters.h"
-#include "dem/errors.h"
 
 #include <iostream>
 
@@ -20,8 +20,9 @@ namespace torshear::apps
     coupling::CurvesParameters p;
     p.parse(prm);
     p.input_directory = directory_of(args[0]);
-    const auto files = coupling::write_curves_report(
-      p, std::string(TORSHEAR_SCRIPT_DIR) + "/plot_curves.py");
+    const auto files =
+      coupling::write_curves_report(p, std::string(TORSHEAR_SCRIPT_DIR) +
+                                         "/plot_curves.py");
     for (const auto &f : files)
       std::cout << "wrote " << f << '\n';
     return 0;

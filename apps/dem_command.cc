@@ -1,10 +1,10 @@
 // torshear dem CASE.prm: a DEM scenario from a .prm file.
 #include "apps/commands.h"
-#include "dem/stepping_loop.h"
+#include "common/errors.h"
 #include "dem/dem_output.h"
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
-#include "dem/errors.h"
+#include "dem/stepping_loop.h"
 
 #include <fstream>
 #include <iostream>

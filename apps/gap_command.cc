@@ -1,12 +1,12 @@
 // torshear gap CASE.prm: the sim-to-real gap diagnosis
-// (coupling/gap_run.h, docs/theory/gap_diagnosis.md): where the DEM-vs-lab
+// (coupling/gap/run.h, docs/theory/gap_diagnosis.md): where the DEM-vs-lab
 // gap lies, which candidate effect explains it, how far it shrinks on
 // held-out tests, and twin experiments proving the answer on planted effects.
 #include "apps/commands.h"
-#include "coupling/gap_report.h"
-#include "coupling/gap_run.h"
-#include "coupling/torsion_run.h"
-#include "dem/errors.h"
+#include "common/errors.h"
+#include "coupling/gap/report.h"
+#include "coupling/gap/run.h"
+#include "coupling/torsion/torsion_run.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -17,7 +17,8 @@ namespace torshear::apps
 {
   namespace
   {
-    coupling::TorsionCase load_case(const std::string &dir, const std::string &file)
+    coupling::TorsionCase load_case(const std::string &dir,
+                                    const std::string &file)
     {
       coupling::TorsionCase c;
       c.file = (std::filesystem::path(dir) / file).lexically_normal().string();
@@ -45,9 +46,11 @@ namespace torshear::apps
                 << full.file << " --analyse)" << std::endl;
       try
         {
-          const std::string report = coupling::run_torsion_test(
-            full.base, full.specimen, full.test, full.parameters_text,
-            coupling::TorsionRunMode::analyse, TORSHEAR_SCRIPT_DIR, std::cout);
+          const std::string report =
+            coupling::run_torsion_test(full.base, full.specimen, full.test,
+                                       full.parameters_text,
+                                       coupling::TorsionRunMode::analyse,
+                                       TORSHEAR_SCRIPT_DIR, std::cout);
           std::cout << "[gap] the full baseline's report: " << report
                     << std::endl;
         }
@@ -68,9 +71,9 @@ namespace torshear::apps
     if (args.size() != 1 && !one_run)
       throw InputError("usage: torshear gap CASE.prm");
     dealii::ParameterHandler prm;
-    coupling::GapParameters::declare(prm);
+    gap::GapParameters::declare(prm);
     dem::read_parameter_file(args[0], prm);
-    coupling::GapParameters p;
+    gap::GapParameters p;
     p.parse(prm);
     p.input_directory = directory_of(args[0]);
     // every case is read and checked before anything is written
@@ -91,8 +94,8 @@ namespace torshear::apps
             throw InputError("--one-run: value '" + args[4] +
                              "' is not a number.");
           }
-        coupling::run_one_gap_run(p, screening, full, args[2], args[3], value,
-                                  std::cout);
+        gap::run_one_gap_run(p, screening, full, args[2], args[3], value,
+                             std::cout);
         if (args[2] == "full" && args[3] == "none")
           main_job_analysis(full);
         return 0;
@@ -100,20 +103,21 @@ namespace torshear::apps
     const std::string self =
       std::filesystem::read_symlink("/proc/self/exe").string();
     const std::string prm_file = args[0];
-    const coupling::GapChildCommand child =
+    const gap::GapChildCommand child =
       [self, prm_file](const std::string &model, const std::string &effect,
                        const double value) {
         char v[32];
         std::snprintf(v, sizeof v, "%.17g", value);
-        return std::vector<std::string>{self, "gap", prm_file, "--one-run",
+        return std::vector<std::string>{self,  "gap",  prm_file, "--one-run",
                                         model, effect, v};
       };
     const auto results =
-      coupling::run_gap_diagnosis(p, screening, full, others, std::cout, child);
-    if (!std::filesystem::exists(results.full_twist_directory + "/profiles.csv"))
+      gap::run_gap_diagnosis(p, screening, full, others, std::cout, child);
+    if (!std::filesystem::exists(results.full_twist_directory +
+                                 "/profiles.csv"))
       main_job_analysis(full);
     std::cout << "report: "
-              << coupling::write_gap_report(results, TORSHEAR_SCRIPT_DIR)
+              << gap::write_gap_report(results, TORSHEAR_SCRIPT_DIR)
               << std::endl;
     return 0;
   }

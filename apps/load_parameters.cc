@@ -1,9 +1,9 @@
 // Shared by the subcommands: .prm file -> validated DEM parameters.
 #include "apps/commands.h"
-#include "coupling/curves_parameters.h"
-#include "coupling/gap_parameters.h"
-#include "dem/specimen_parameters.h"
-#include "dem/torsion_test_parameters.h"
+#include "coupling/analysis/curves_parameters.h"
+#include "coupling/gap/parameters.h"
+#include "dem/specimen/parameters.h"
+#include "dem/specimen/torsion_test_parameters.h"
 #include "fem/fem_parameters.h"
 
 namespace torshear::apps
@@ -20,7 +20,7 @@ namespace torshear::apps
     dem::SpecimenParameters::declare(prm);
     dem::TorsionTestParameters::declare(prm);
     coupling::CurvesParameters::declare(prm);
-    coupling::GapParameters::declare(prm);
+    gap::GapParameters::declare(prm);
     fem::FemParameters::declare(prm);
   }
 

@@ -1,8 +1,8 @@
 // torshear loops SERIES.csv [--detrend none|mean|linear] [--lead-in T]:
 // one CSV row per complete cycle: cycle,gamma_amplitude,G,D (-, Pa, -).
 #include "apps/commands.h"
-#include "coupling/hysteresis_loops.h"
-#include "dem/errors.h"
+#include "common/errors.h"
+#include "coupling/analysis/hysteresis_loops.h"
 
 #include <iostream>
 #include <sstream>

@@ -2,9 +2,9 @@
 // ratio profile of a particle state (default: the case's own particles) in
 // horizontal slabs of the case's cylinder, against the geostatic overburden.
 #include "apps/commands.h"
+#include "common/errors.h"
 #include "dem/dem_solver.h"
-#include "dem/errors.h"
-#include "dem/specimen_measurement.h"
+#include "dem/specimen/measurement.h"
 
 #include <cmath>
 #include <iostream>
@@ -38,7 +38,7 @@ namespace torshear::apps
     auto parameters = load_dem_parameters(args[0], prm);
     if (!state.empty())
       {
-        parameters.particle_source = "csv";
+        parameters.particle_source = dem::ParticleSource::csv;
         parameters.csv_file = state;
         parameters.input_directory = ".";
       }
@@ -67,7 +67,9 @@ namespace torshear::apps
     for (unsigned int k = 0; k < n_slabs; ++k)
       {
         const double z0 = k * h, z1 = (k + 1) * h;
-        auto inside = [&](double, double, double z) { return z >= z0 && z < z1; };
+        auto inside = [&](double, double, double z) {
+          return z >= z0 && z < z1;
+        };
         const auto s = dem::local_stress(p, with_walls, inside, area * h);
         double solid = 0.0;
         unsigned int n = 0, c = 0;

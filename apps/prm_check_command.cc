@@ -2,13 +2,13 @@
 // uses (dem, specimen, torsional test, curves, continuum, gap diagnosis with
 // the cases it names); write nothing; exit 0, or 2 with the message.
 #include "apps/commands.h"
-#include "coupling/curves_parameters.h"
-#include "coupling/gap_parameters.h"
+#include "common/errors.h"
+#include "coupling/analysis/curves_parameters.h"
+#include "coupling/gap/parameters.h"
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
-#include "dem/specimen_builder.h"
-#include "dem/torsion_test_parameters.h"
-#include "dem/errors.h"
+#include "dem/specimen/builder.h"
+#include "dem/specimen/torsion_test_parameters.h"
 #include "fem/fem_parameters.h"
 
 #include <filesystem>
@@ -23,8 +23,86 @@ namespace torshear::apps
   {
     bool uses(const std::string &text, const std::string &section)
     {
-      return std::regex_search(
-        text, std::regex("(^|\\n)\\s*subsection\\s+" + section + "\\s*(\\n|$)"));
+      return std::regex_search(text, std::regex("(^|\\n)\\s*subsection\\s+" +
+                                                section + "\\s*(\\n|$)"));
+    }
+    std::string check_dem(dealii::ParameterHandler &prm,
+                          const std::string &file_name)
+    {
+      dem::DemParameters p;
+      p.parse(prm);
+      p.input_directory = directory_of(file_name);
+      // Building the solver loads the particles and checks the time step.
+      const dem::DemSolver solver(p);
+      std::ostringstream s;
+      s << "dem: " << solver.particles().n_local << " particles, time step "
+        << solver.time_step() << " s";
+      return s.str();
+    }
+
+    std::string check_specimen(dealii::ParameterHandler &prm,
+                               const std::string &file_name)
+    {
+      dem::DemParameters p;
+      p.parse(prm);
+      p.input_directory = directory_of(file_name);
+      p.validate();
+      dem::SpecimenParameters sp;
+      sp.parse(prm);
+      const dem::SpecimenBuilder builder(p, sp);
+      return "specimen: ok";
+    }
+
+    std::string check_torsional_test(dealii::ParameterHandler &prm,
+                                     const std::string &)
+    {
+      dem::TorsionTestParameters t;
+      t.parse(prm);
+      return "torsional test: " + std::to_string(t.amplitudes_percent.size()) +
+             " amplitudes";
+    }
+
+    std::string check_curves(dealii::ParameterHandler &prm, const std::string &)
+    {
+      coupling::CurvesParameters p;
+      p.parse(prm);
+      p.validate();
+      return "curves: " + std::to_string(p.tests.size()) + " tests";
+    }
+
+    std::string check_continuum(dealii::ParameterHandler &prm,
+                                const std::string &)
+    {
+      fem::FemParameters p;
+      p.parse(prm);
+      p.validate();
+      return "continuum: " + std::to_string(p.amplitudes.size()) +
+             " amplitudes";
+    }
+
+    std::string check_gap(dealii::ParameterHandler &prm,
+                          const std::string &file_name)
+    {
+      gap::GapParameters p;
+      p.parse(prm);
+      // the cases it names must exist and pass
+      std::vector<std::string> cases{p.screening_case, p.full_case};
+      for (const auto &[test, file] : p.heldout_cases)
+        cases.push_back(file);
+      for (const auto &c : cases)
+        {
+          const auto file =
+            (std::filesystem::path(directory_of(file_name)) / c).string();
+          if (!std::filesystem::exists(file))
+            throw InputError("'gap diagnosis': the case '" + c + "' (" + file +
+                             ") does not exist.");
+          dealii::ParameterHandler case_prm;
+          dem::SpecimenParameters sp;
+          dem::TorsionTestParameters tp;
+          load_specimen_case(file, case_prm, sp, tp);
+        }
+      return "gap diagnosis: " + std::to_string(p.candidates.size()) +
+             " candidates, " + std::to_string(cases.size()) + " cases";
     }
   } // namespace
 
@@ -41,75 +119,21 @@ namespace torshear::apps
     declare_all_parameters(prm);
     dem::read_parameter_file(args[0], prm);
     std::string summary;
+    const auto add = [&summary](const std::string &part) {
+      summary += (summary.empty() ? "" : "; ") + part;
+    };
     if (uses(text.str(), "dem"))
-      {
-        dem::DemParameters p;
-        p.parse(prm);
-        p.input_directory = directory_of(args[0]);
-        // Building the solver loads the particles and checks the time step.
-        const dem::DemSolver solver(p);
-        std::ostringstream s;
-        s << "dem: " << solver.particles().n_local << " particles, time step "
-          << solver.time_step() << " s";
-        summary += s.str();
-      }
+      add(check_dem(prm, args[0]));
     if (uses(text.str(), "specimen"))
-      {
-        dem::DemParameters p;
-        p.parse(prm);
-        p.input_directory = directory_of(args[0]);
-        p.validate();
-        dem::SpecimenParameters sp;
-        sp.parse(prm);
-        const dem::SpecimenBuilder builder(p, sp);
-        summary += std::string(summary.empty() ? "" : "; ") + "specimen: ok";
-      }
+      add(check_specimen(prm, args[0]));
     if (uses(text.str(), "torsional test"))
-      {
-        dem::TorsionTestParameters t;
-        t.parse(prm);
-        summary += std::string(summary.empty() ? "" : "; ") + "torsional test: " +
-                   std::to_string(t.amplitudes_percent.size()) + " amplitudes";
-      }
+      add(check_torsional_test(prm, args[0]));
     if (uses(text.str(), "curves"))
-      {
-        coupling::CurvesParameters p;
-        p.parse(prm);
-        p.validate();
-        summary += std::string(summary.empty() ? "" : "; ") + "curves: " +
-                   std::to_string(p.tests.size()) + " tests";
-      }
+      add(check_curves(prm, args[0]));
     if (uses(text.str(), "continuum"))
-      {
-        fem::FemParameters p;
-        p.parse(prm);
-        p.validate();
-        summary += std::string(summary.empty() ? "" : "; ") + "continuum: " +
-                   std::to_string(p.amplitudes.size()) + " amplitudes";
-      }
+      add(check_continuum(prm, args[0]));
     if (uses(text.str(), "gap diagnosis"))
-      {
-        coupling::GapParameters p;
-        p.parse(prm);
-        // the cases it names must exist and pass
-        std::vector<std::string> cases{p.screening_case, p.full_case};
-        for (const auto &[test, file] : p.heldout_cases)
-          cases.push_back(file);
-        for (const auto &c : cases)
-          {
-            const auto file = (std::filesystem::path(directory_of(args[0])) / c).string();
-            if (!std::filesystem::exists(file))
-              throw InputError("'gap diagnosis': the case '" + c + "' (" + file +
-                               ") does not exist.");
-            dealii::ParameterHandler case_prm;
-            dem::SpecimenParameters sp;
-            dem::TorsionTestParameters tp;
-            load_specimen_case(file, case_prm, sp, tp);
-          }
-        summary += std::string(summary.empty() ? "" : "; ") + "gap diagnosis: " +
-                   std::to_string(p.candidates.size()) + " candidates, " +
-                   std::to_string(cases.size()) + " cases";
-      }
+      add(check_gap(prm, args[0]));
     if (summary.empty())
       throw InputError(args[0] + " uses no known module (subsection dem, "
                                  "curves, continuum or gap diagnosis).");

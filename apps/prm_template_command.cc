@@ -1,8 +1,8 @@
 // torshear prm-template [--markdown]: every parameter with default, unit and
 // range, as a .prm file or as a Markdown table.
 #include "apps/commands.h"
+#include "common/errors.h"
 #include "dem/dem_parameters.h"
-#include "dem/errors.h"
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>

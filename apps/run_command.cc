@@ -1,11 +1,11 @@
 // torshear run CASE.prm [--resume | --analyse] [--threads N]: the cyclic torsional shear
-// test end to end (coupling/torsion_run.h): the specimen (built once, then
+// test end to end (coupling/torsion/torsion_run.h): the specimen (built once, then
 // taken from its phase-3 checkpoint), the cyclic twist of the cap and glued
 // band, G and D per amplitude against the lab, the continuum reference,
 // profiles along the height, a report with figures.
 #include "apps/commands.h"
-#include "coupling/torsion_run.h"
-#include "dem/errors.h"
+#include "common/errors.h"
+#include "coupling/torsion/torsion_run.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -59,8 +59,9 @@ namespace torshear::apps
       }
     std::ostringstream text;
     prm.print_parameters(text, dealii::ParameterHandler::PRM);
-    const std::string report = coupling::run_torsion_test(
-      base, sp, tp, text.str(), mode, TORSHEAR_SCRIPT_DIR, std::cout);
+    const std::string report =
+      coupling::run_torsion_test(base, sp, tp, text.str(), mode,
+                                 TORSHEAR_SCRIPT_DIR, std::cout);
     std::cout << "report: " << report << std::endl;
     return 0;
   }

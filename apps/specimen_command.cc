@@ -2,10 +2,10 @@
 // preparation phases of the torsional shear specimen, a checkpoint at the
 // end of each, a report of what the study measured.
 #include "apps/commands.h"
+#include "common/errors.h"
 #include "dem/dem_parameters.h"
-#include "dem/errors.h"
-#include "dem/specimen_driver.h"
-#include "dem/specimen_parameters.h"
+#include "dem/specimen/driver.h"
+#include "dem/specimen/parameters.h"
 
 #include <iostream>
 #include <sstream>

@@ -1,6 +1,6 @@
 // torshear: one front door with subcommands.
 #include "apps/commands.h"
-#include "dem/errors.h"
+#include "common/errors.h"
 #include "dem/stop_request.h"
 #include "fem/fem_errors.h"
 
@@ -96,11 +96,6 @@ int main(int argc, char **argv)
       return 128 + e.signal();
     }
   catch (const torshear::InputError &e)
-    {
-      std::cerr << e.what() << std::endl;
-      return 2;
-    }
-  catch (const torshear::fem::FemInputError &e)
     {
       std::cerr << e.what() << std::endl;
       return 2;

@@ -1,34 +1,4 @@
-add_library(torshear_coupling
-  hysteresis_loops.cc
-  loop_smoothing.cc
-  degradation_models.cc
-  curve_fit.cc
-  lab_data.cc
-  curve_comparison.cc
-  curves_parameters.cc
-  curves_report.cc
-  continuum_report.cc
-  torsion_results.cc
-  continuum_alongside.cc
-  profile_metrics.cc
-  profile_report.cc
-  profile_lockin.cc
-  torsion_run.cc
-  settle_check.cc
-  specimen_end.cc
-  measurement_chain.cc
-  gap_effects.cc
-  gap_metric.cc
-  gap_attribution.cc
-  gap_twins.cc
-  gap_emulation_error.cc
-  gap_identifiability.cc
-  response_quality.cc
-  process_pool.cc
-  gap_parameters.cc
-  gap_model_runner.cc
-  gap_run.cc
-  gap_report.cc
-)
-torshear_setup_target(torshear_coupling)
-target_link_libraries(torshear_coupling torshear_fem torshear_dem)
+# The DEM-continuum layer, one library per room (docs/architecture.md).
+add_subdirectory(analysis)
+add_subdirectory(torsion)
+add_subdirectory(gap)

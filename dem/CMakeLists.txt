@@ -1,5 +1,6 @@
+# torshear_dem: the particle core (arrays, law, neighbours, integration,
+# walls, groups, checkpoint, snapshots). Includes common only.
 add_library(torshear_dem
-  errors.cc
   particle_arrays.cc
   material_table.cc
   contact_law_registry.cc
@@ -10,14 +11,10 @@ add_library(torshear_dem
   motion_group.cc
   velocity_verlet.cc
   dem_parameters.cc
+  wall_motion_parameters.cc
   particle_io.cc
   particle_insertion.cc
   particle_grading.cc
-  specimen_measurement.cc
-  specimen_geometry.cc
-  specimen_parameters.cc
-  specimen_builder.cc
-  specimen_state.cc
   dem_solver.cc
   dem_checkpoint.cc
   series_file.cc
@@ -25,9 +22,8 @@ add_library(torshear_dem
   dem_snapshot.cc
   stop_request.cc
   stepping_loop.cc
-  specimen_driver.cc
-  torsion_test_parameters.cc
-  torsion_test.cc
-  specimen_rest.cc
 )
 torshear_setup_target(torshear_dem)
+target_link_libraries(torshear_dem torshear_common)
+
+add_subdirectory(specimen)

@@ -72,7 +72,7 @@ namespace torshear::dem
   std::array<int, 3> CellGrid::cell_of_sorted(const unsigned int k) const
   {
     const int c = static_cast<int>(sorted_cell_[k]);
-    return {{c % dims_[0], (c / dims_[0]) % dims_[1],
-             c / (dims_[0] * dims_[1])}};
+    return {
+      {c % dims_[0], (c / dims_[0]) % dims_[1], c / (dims_[0] * dims_[1])}};
   }
 } // namespace torshear::dem

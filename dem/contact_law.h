@@ -83,15 +83,13 @@ namespace torshear::dem
      * the same numbers)
      */
     template <bool may_skip = true>
-    static PairForce evaluate(const Params &p, const Kinematics &k,
-                              History &h, const double dt) noexcept
+    static PairForce evaluate(const Params &p, const Kinematics &k, History &h,
+                              const double dt) noexcept
     {
       const NormalResult nr = Normal::evaluate(p.n, k.overlap, k.r_star);
-      const double gamma_n =
-        Damping::coefficient(p.d, nr.stiffness, k.m_star);
-      const double fn =
-        std::max(nr.elastic_force - gamma_n * k.normal_velocity,
-                 p.normal_force_floor);
+      const double gamma_n = Damping::coefficient(p.d, nr.stiffness, k.m_star);
+      const double fn = std::max(nr.elastic_force - gamma_n * k.normal_velocity,
+                                 p.normal_force_floor);
       // A zero Coulomb limit leaves no tangential force and no history
       // (what the spring's sliding rule gives; the membrane's contacts are
       // of this kind): its stiffness, dashpot and sliding rule are skipped.
@@ -105,8 +103,8 @@ namespace torshear::dem
             p.tangential_damping * Damping::coefficient(p.d, kt, k.m_star);
           tr = Tangential::evaluate(p.t, k, kt, fn, gamma_t, h.t, dt);
         }
-      const RollingResult rr = Rolling::evaluate(
-        p.r, k, nr.elastic_force / k.overlap, fn, h.r, dt);
+      const RollingResult rr =
+        Rolling::evaluate(p.r, k, nr.elastic_force / k.overlap, fn, h.r, dt);
 
       const double cx = k.ny * tr.fz - k.nz * tr.fy;
       const double cy = k.nz * tr.fx - k.nx * tr.fz;
@@ -122,9 +120,9 @@ namespace torshear::dem
       f.tjy = -k.lever_j * cy - rr.my;
       f.tjz = -k.lever_j * cz - rr.mz;
       f.elastic_energy = nr.elastic_energy + tr.elastic_energy;
-      f.dissipated_energy = gamma_n * k.normal_velocity * k.normal_velocity *
-                              dt +
-                            tr.dissipated_energy + rr.dissipated_energy;
+      f.dissipated_energy =
+        gamma_n * k.normal_velocity * k.normal_velocity * dt +
+        tr.dissipated_energy + rr.dissipated_energy;
       return f;
     }
   };

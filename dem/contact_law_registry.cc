@@ -1,6 +1,6 @@
 #include "dem/contact_law_registry.h"
 
-#include "dem/errors.h"
+#include "common/errors.h"
 
 namespace torshear::dem
 {

@@ -20,9 +20,8 @@ namespace torshear::dem
   /** The supported combinations; the first is the default of the study. */
   using HertzMindlinLaw =
     ContactLaw<HertzNormal, ViscoelasticDamping, MindlinTangential, NoRolling>;
-  using HertzMindlinEpsdLaw =
-    ContactLaw<HertzNormal, ViscoelasticDamping, MindlinTangential,
-               EpsdRolling>;
+  using HertzMindlinEpsdLaw = ContactLaw<HertzNormal, ViscoelasticDamping,
+                                         MindlinTangential, EpsdRolling>;
   using HertzFrictionlessLaw =
     ContactLaw<HertzNormal, ViscoelasticDamping, NoTangential, NoRolling>;
   using HertzMindlinUndampedLaw =
@@ -35,14 +34,13 @@ namespace torshear::dem
     ContactLaw<HertzNormal, ViscoelasticDamping, MindlinIncrementalTangential,
                NoRolling>;
   using HertzMindlinIncrementalUndampedLaw =
-    ContactLaw<HertzNormal, NoDamping, MindlinIncrementalTangential,
-               NoRolling>;
+    ContactLaw<HertzNormal, NoDamping, MindlinIncrementalTangential, NoRolling>;
 
-  using ActiveLaw = std::variant<HertzMindlinLaw, HertzMindlinEpsdLaw,
-                                 HertzFrictionlessLaw, HertzMindlinUndampedLaw,
-                                 HertzElasticLaw, HertzMindlinEpsdUndampedLaw,
-                                 HertzMindlinIncrementalLaw,
-                                 HertzMindlinIncrementalUndampedLaw>;
+  using ActiveLaw =
+    std::variant<HertzMindlinLaw, HertzMindlinEpsdLaw, HertzFrictionlessLaw,
+                 HertzMindlinUndampedLaw, HertzElasticLaw,
+                 HertzMindlinEpsdUndampedLaw, HertzMindlinIncrementalLaw,
+                 HertzMindlinIncrementalUndampedLaw>;
 
   /** @brief Names of the policies of each role, for Patterns::Selection. */
   struct LawChoice

@@ -8,10 +8,10 @@ namespace torshear::dem
   /** @brief Sums over the contacts of one force evaluation. */
   struct ContactTally
   {
-    double elastic_energy = 0.0;     ///< stored in contacts [J]
-    double dissipated_energy = 0.0;  ///< dissipated during the step [J]
-    std::uint64_t n_contacts = 0;    ///< touching pairs [-]
-    double worst_overlap_ratio = 0.0;///< max delta / min(r_i, r_j) [-]
+    double elastic_energy = 0.0;      ///< stored in contacts [J]
+    double dissipated_energy = 0.0;   ///< dissipated during the step [J]
+    std::uint64_t n_contacts = 0;     ///< touching pairs [-]
+    double worst_overlap_ratio = 0.0; ///< max delta / min(r_i, r_j) [-]
     std::uint32_t worst_i = 0, worst_j = 0;
 
     void add(const ContactTally &o)

@@ -1,6 +1,6 @@
 // Checkpoint and restart of DemSolver in HDF5 (docs/theory/checkpoint.md).
+#include "common/errors.h"
 #include "dem/dem_solver.h"
-#include "dem/errors.h"
 
 #include <deal.II/base/hdf5.h>
 
@@ -24,11 +24,13 @@ namespace torshear::dem
       v.assign(u.begin(), u.end());
     }
     const char *const double_fields[] = {
-      "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz",
-      "tx", "ty", "tz", "radius", "mass", "inertia", "inv_mass", "inv_inertia"};
+      "x",  "y",      "z",    "vx",      "vy",       "vz",         "wx",
+      "wy", "wz",     "fx",   "fy",      "fz",       "tx",         "ty",
+      "tz", "radius", "mass", "inertia", "inv_mass", "inv_inertia"};
     const char *const double_units[] = {
-      "m", "m", "m", "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "N",
-      "N", "N", "N m", "N m", "N m", "m", "kg", "kg m^2", "1/kg", "1/(kg m^2)"};
+      "m",     "m",     "m",  "m/s",    "m/s",  "m/s",       "rad/s",
+      "rad/s", "rad/s", "N",  "N",      "N",    "N m",       "N m",
+      "N m",   "m",     "kg", "kg m^2", "1/kg", "1/(kg m^2)"};
     /** History arrays of a contact list or wall, by dataset name. */
     template <class H>
     std::vector<std::pair<const char *, std::vector<double> *>> history(H &h)
@@ -40,9 +42,10 @@ namespace torshear::dem
 
     std::vector<std::vector<double> *> double_arrays(ParticleArrays &p)
     {
-      return {&p.x,  &p.y,  &p.z,  &p.vx, &p.vy,     &p.vz,      &p.wx,
-              &p.wy, &p.wz, &p.fx, &p.fy, &p.fz,     &p.tx,      &p.ty,
-              &p.tz, &p.radius, &p.mass, &p.inertia, &p.inv_mass, &p.inv_inertia};
+      return {&p.x,      &p.y,    &p.z,       &p.vx,       &p.vy,
+              &p.vz,     &p.wx,   &p.wy,      &p.wz,       &p.fx,
+              &p.fy,     &p.fz,   &p.tx,      &p.ty,       &p.tz,
+              &p.radius, &p.mass, &p.inertia, &p.inv_mass, &p.inv_inertia};
     }
 
     void read_particles(dealii::HDF5::File &f, ParticleArrays &p)
@@ -59,6 +62,30 @@ namespace torshear::dem
       from_unsigned(g.open_dataset("group").read<std::vector<unsigned int>>(),
                     p.group);
       p.n_local = p.size();
+    }
+
+    /** The neighbour list and its contact history of a checkpoint. */
+    void read_neighbors(dealii::HDF5::File &f, NeighborList &nl)
+    {
+      auto n = f.open_group("neighbors");
+      from_unsigned(n.open_dataset("first").read<std::vector<unsigned int>>(),
+                    nl.first);
+      if (nl.first.back() > 0)
+        {
+          from_unsigned(
+            n.open_dataset("partner").read<std::vector<unsigned int>>(),
+            nl.partner);
+          from_unsigned(
+            n.open_dataset("touching").read<std::vector<unsigned int>>(),
+            nl.touching);
+          for (const auto &[name, v] : history(nl))
+            *v = n.open_dataset(name).read<std::vector<double>>();
+        }
+      else
+        nl.partner.clear();
+      nl.x0 = n.open_dataset("x0").read<std::vector<double>>();
+      nl.y0 = n.open_dataset("y0").read<std::vector<double>>();
+      nl.z0 = n.open_dataset("z0").read<std::vector<double>>();
     }
   } // namespace internal
 
@@ -105,8 +132,10 @@ namespace torshear::dem
       f.set_attribute("dissipated", dissipated_);
       f.set_attribute("elastic_energy", tally_.elastic_energy);
       f.set_attribute("n_types", materials_.n_types());
-      f.set_attribute("n_walls", static_cast<unsigned int>(wall_histories_.size()));
-      f.set_attribute("n_groups", static_cast<unsigned int>(motion_groups_.size()));
+      f.set_attribute("n_walls",
+                      static_cast<unsigned int>(wall_histories_.size()));
+      f.set_attribute("n_groups",
+                      static_cast<unsigned int>(motion_groups_.size()));
       f.set_attribute("n_builds", neighbors_.n_builds);
 
       auto g = f.create_group("particles");
@@ -128,7 +157,8 @@ namespace torshear::dem
       if (!neighbors_.partner.empty())
         {
           n.write_dataset("partner", internal::to_unsigned(neighbors_.partner));
-          n.write_dataset("touching", internal::to_unsigned(neighbors_.touching));
+          n.write_dataset("touching",
+                          internal::to_unsigned(neighbors_.touching));
           for (const auto &[name, v] :
                internal::history(const_cast<NeighborList &>(neighbors_)))
             n.write_dataset(name, *v);
@@ -146,9 +176,9 @@ namespace torshear::dem
             wk.write_dataset(name, *v);
           wk.write_dataset("touching", internal::to_unsigned(h.touching));
           if (k < planes_.size())
-            wk.write_dataset("point", std::vector<double>{planes_[k].px,
-                                                          planes_[k].py,
-                                                          planes_[k].pz});
+            wk.write_dataset("point",
+                             std::vector<double>{planes_[k].px, planes_[k].py,
+                                                 planes_[k].pz});
         }
       auto m = f.create_group("motion");
       for (std::size_t k = 0; k < motion_groups_.size(); ++k)
@@ -201,25 +231,7 @@ namespace torshear::dem
 
     internal::read_particles(f, particles_);
 
-    auto n = f.open_group("neighbors");
-    internal::from_unsigned(
-      n.open_dataset("first").read<std::vector<unsigned int>>(), neighbors_.first);
-    if (neighbors_.first.back() > 0)
-      {
-        internal::from_unsigned(
-          n.open_dataset("partner").read<std::vector<unsigned int>>(),
-          neighbors_.partner);
-        internal::from_unsigned(
-          n.open_dataset("touching").read<std::vector<unsigned int>>(),
-          neighbors_.touching);
-        for (const auto &[name, v] : internal::history(neighbors_))
-          *v = n.open_dataset(name).read<std::vector<double>>();
-      }
-    else
-      neighbors_.partner.clear();
-    neighbors_.x0 = n.open_dataset("x0").read<std::vector<double>>();
-    neighbors_.y0 = n.open_dataset("y0").read<std::vector<double>>();
-    neighbors_.z0 = n.open_dataset("z0").read<std::vector<double>>();
+    internal::read_neighbors(f, neighbors_);
 
     auto w = f.open_group("walls");
     for (std::size_t k = 0; k < wall_histories_.size(); ++k)
@@ -229,10 +241,12 @@ namespace torshear::dem
         for (const auto &[name, v] : internal::history(h))
           *v = wk.open_dataset(name).read<std::vector<double>>();
         internal::from_unsigned(
-          wk.open_dataset("touching").read<std::vector<unsigned int>>(), h.touching);
+          wk.open_dataset("touching").read<std::vector<unsigned int>>(),
+          h.touching);
         if (k < planes_.size())
           {
-            const auto pt = wk.open_dataset("point").read<std::vector<double>>();
+            const auto pt =
+              wk.open_dataset("point").read<std::vector<double>>();
             planes_[k].px = pt[0];
             planes_[k].py = pt[1];
             planes_[k].pz = pt[2];

@@ -1,16 +1,16 @@
 #include "dem/dem_output.h"
 
+#include "common/errors.h"
 #include "dem/dem_solver.h"
-#include "dem/errors.h"
 #include "dem/particle_io.h"
 #include "dem/series_file.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <vector>
 #include <filesystem>
 #include <iomanip>
+#include <vector>
 
 namespace torshear::dem
 {
@@ -58,11 +58,11 @@ namespace torshear::dem
     for (std::size_t k = 0; k < ids.size(); ++k)
       {
         const unsigned int i = solver.index_of(ids[k]);
-        *tracked_[k] << solver.time() << ',' << p.x[i] << ',' << p.y[i]
-                     << ',' << p.z[i] << ',' << p.vx[i] << ',' << p.vy[i]
-                     << ',' << p.vz[i] << ',' << p.wx[i] << ',' << p.wy[i]
-                     << ',' << p.wz[i] << ',' << p.fx[i] << ',' << p.fy[i]
-                     << ',' << p.fz[i] << '\n';
+        *tracked_[k] << solver.time() << ',' << p.x[i] << ',' << p.y[i] << ','
+                     << p.z[i] << ',' << p.vx[i] << ',' << p.vy[i] << ','
+                     << p.vz[i] << ',' << p.wx[i] << ',' << p.wy[i] << ','
+                     << p.wz[i] << ',' << p.fx[i] << ',' << p.fy[i] << ','
+                     << p.fz[i] << '\n';
       }
   }
 

@@ -1,7 +1,8 @@
 #include "dem/dem_parameters.h"
 
-#include "dem/errors.h"
+#include "common/errors.h"
 #include "dem/particle_grading.h"
+#include "dem/wall_motion_parameters.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
@@ -53,11 +54,7 @@ namespace torshear::dem
                         "Rolling friction coefficient mu_r [-] (used by the "
                         "epsd rolling model). Range [0, 1].");
     }
-  } // namespace internal
-
-  void DemParameters::declare(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("dem");
+    void declare_simulation(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("simulation");
       prm.declare_entry("end time", "0.1", Double(0.0, 1.0e6),
@@ -89,6 +86,104 @@ namespace torshear::dem
                         "Verlet list skin [m]; the list is rebuilt when a "
                         "particle moved more than half of it. Range [0, 1].");
       prm.leave_subsection();
+    }
+
+    void declare_particles(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("particles");
+      prm.declare_entry("source",
+                        keyword_of(particle_source_keywords,
+                                   DemParameters().particle_source),
+                        Selection(selection_pattern(particle_source_keywords)),
+                        "Where the particles come from [-]: insert (random "
+                        "non-overlapping placement) or csv.");
+      prm.declare_entry("csv file", "", dealii::Patterns::Anything(),
+                        "CSV with header x,y,z,vx,vy,vz,wx,wy,wz,radius,"
+                        "material (SI units, material by name), relative to "
+                        "the .prm file.");
+      prm.enter_subsection("insertion");
+      prm.declare_entry("number of particles", "100", Integer(1, 100000000),
+                        "Number of spheres [-]. Range [1, 1e8].");
+      prm.declare_entry("radius min", "1.5e-3", Double(1.0e-7, 1.0),
+                        "Smallest radius [m]; radii are uniform in "
+                        "[min, max]. Range [1e-7, 1].");
+      prm.declare_entry("radius max", "1.5e-3", Double(1.0e-7, 1.0),
+                        "Largest radius [m]. Range [1e-7, 1].");
+      prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
+                        "Material name of the inserted spheres [-].");
+      prm.declare_entry("region",
+                        keyword_of(insertion_region_keywords,
+                                   DemParameters::Insertion().region),
+                        Selection(selection_pattern(insertion_region_keywords)),
+                        "Insertion region [-]: box or vertical cylinder "
+                        "about the z axis.");
+      prm.declare_entry("box min", "-0.02, -0.02, 0", internal::vector_pattern,
+                        "Lower corner of the box [m].");
+      prm.declare_entry("box max", "0.02, 0.02, 0.04", internal::vector_pattern,
+                        "Upper corner of the box [m].");
+      prm.declare_entry("cylinder radius", "0.025", Double(1.0e-6, 1.0e3),
+                        "Radius of the cylindrical region [m].");
+      prm.declare_entry("cylinder z min", "0", Double(),
+                        "Bottom of the cylindrical region [m].");
+      prm.declare_entry("cylinder z max", "0.1", Double(),
+                        "Top of the cylindrical region [m].");
+      prm.declare_entry("velocity", "0, 0, 0", internal::vector_pattern,
+                        "Initial velocity of every sphere [m/s].");
+      prm.declare_entry("seed", "1", Integer(0),
+                        "Random seed [-]; the same seed gives the same "
+                        "particles.");
+      prm.declare_entry("grading", "", dealii::Patterns::Anything(),
+                        "Grading by mass: 'd_min d_max mass_fraction; ...' "
+                        "(m, m, -), diameters uniform in each range; "
+                        "fractions must sum to 1. Empty: radii uniform in "
+                        "[radius min, radius max].");
+      prm.declare_entry("target void ratio", "0", Double(0.0, 3.0),
+                        "If > 0, the number of particles is the one that "
+                        "fills the cylinder region up to 'target height' at "
+                        "this void ratio [-]. Range {0} or [0.35, 3].");
+      prm.declare_entry("target height", "0.1", Double(1e-6, 100.0),
+                        "Height of the settled specimen for 'target void "
+                        "ratio' [m]. Range [1e-6, 100].");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+
+    void parse_particles(dealii::ParameterHandler &prm, DemParameters &p)
+    {
+      prm.enter_subsection("particles");
+      p.particle_source =
+        from_keyword(particle_source_keywords, prm.get("source"),
+                     "dem/particles/source");
+      p.csv_file = prm.get("csv file");
+      prm.enter_subsection("insertion");
+      p.insertion.n_particles =
+        static_cast<unsigned int>(prm.get_integer("number of particles"));
+      p.insertion.radius_min = prm.get_double("radius min");
+      p.insertion.radius_max = prm.get_double("radius max");
+      p.insertion.material = prm.get("material");
+      p.insertion.region =
+        from_keyword(insertion_region_keywords, prm.get("region"),
+                     "dem/particles/insertion/region");
+      p.insertion.box_min = internal::vector3(prm.get("box min"));
+      p.insertion.box_max = internal::vector3(prm.get("box max"));
+      p.insertion.cylinder_radius = prm.get_double("cylinder radius");
+      p.insertion.cylinder_z_min = prm.get_double("cylinder z min");
+      p.insertion.cylinder_z_max = prm.get_double("cylinder z max");
+      p.insertion.velocity = internal::vector3(prm.get("velocity"));
+      p.insertion.seed = static_cast<std::uint64_t>(prm.get_integer("seed"));
+      p.insertion.grading = prm.get("grading");
+      p.insertion.target_void_ratio = prm.get_double("target void ratio");
+      p.insertion.target_height = prm.get_double("target height");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+  } // namespace internal
+
+  void DemParameters::declare(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("dem");
+    {
+      internal::declare_simulation(prm);
 
       prm.enter_subsection("materials");
       prm.declare_entry("number of materials", "1", Integer(1, max_materials),
@@ -128,166 +223,11 @@ namespace torshear::dem
                         "(LIGGGHTS default tangential_damping on) [-].");
       prm.leave_subsection();
 
-      prm.enter_subsection("walls");
-      prm.declare_entry("number of planes", "0", Integer(0, max_planes),
-                        "Number of 'plane k' subsections used [-]. Range "
-                        "[0, 6].");
-      for (unsigned int k = 0; k < max_planes; ++k)
-        {
-          prm.enter_subsection("plane " + std::to_string(k));
-          prm.declare_entry("point", "0, 0, 0", internal::vector_pattern,
-                            "A point of the plane [m].");
-          prm.declare_entry("normal", "0, 0, 1", internal::vector_pattern,
-                            "Normal pointing to the particles [-]; need not "
-                            "be unit length, must not be zero.");
-          prm.declare_entry("velocity", "0, 0, 0", internal::vector_pattern,
-                            "Constant velocity of the plane [m/s].");
-          prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
-                            "Name of the plane's material [-].");
-          prm.leave_subsection();
-        }
-      prm.declare_entry("number of cylinders", "0", Integer(0, max_cylinders),
-                        "Number of 'cylinder k' subsections used [-]. Range "
-                        "[0, 2].");
-      for (unsigned int k = 0; k < max_cylinders; ++k)
-        {
-          prm.enter_subsection("cylinder " + std::to_string(k));
-          prm.declare_entry("axis point", "0, 0", List(Double(), 2, 2),
-                            "x, y of the vertical axis [m].");
-          prm.declare_entry("radius", "0.025", Double(1.0e-6, 1.0e3),
-                            "Inner radius [m]. Range [1e-6, 1e3].");
-          prm.declare_entry("z min", "0", Double(),
-                            "Lower end of the cylinder [m].");
-          prm.declare_entry("z max", "0.15", Double(),
-                            "Upper end of the cylinder [m]; above 'z min'.");
-          prm.declare_entry("angular velocity", "0", Double(-1.0e4, 1.0e4),
-                            "Spin about +z [rad/s]. Range [-1e4, 1e4].");
-          prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
-                            "Name of the cylinder's material [-].");
-          prm.leave_subsection();
-        }
-      prm.leave_subsection();
+      internal::declare_walls(prm);
 
-      prm.enter_subsection("particles");
-      prm.declare_entry("source", "insert", Selection("insert|csv"),
-                        "Where the particles come from [-]: insert (random "
-                        "non-overlapping placement) or csv.");
-      prm.declare_entry("csv file", "", dealii::Patterns::Anything(),
-                        "CSV with header x,y,z,vx,vy,vz,wx,wy,wz,radius,"
-                        "material (SI units, material by name), relative to "
-                        "the .prm file.");
-      prm.enter_subsection("insertion");
-      prm.declare_entry("number of particles", "100", Integer(1, 100000000),
-                        "Number of spheres [-]. Range [1, 1e8].");
-      prm.declare_entry("radius min", "1.5e-3", Double(1.0e-7, 1.0),
-                        "Smallest radius [m]; radii are uniform in "
-                        "[min, max]. Range [1e-7, 1].");
-      prm.declare_entry("radius max", "1.5e-3", Double(1.0e-7, 1.0),
-                        "Largest radius [m]. Range [1e-7, 1].");
-      prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
-                        "Material name of the inserted spheres [-].");
-      prm.declare_entry("region", "box", Selection("box|cylinder"),
-                        "Insertion region [-]: box or vertical cylinder "
-                        "about the z axis.");
-      prm.declare_entry("box min", "-0.02, -0.02, 0", internal::vector_pattern,
-                        "Lower corner of the box [m].");
-      prm.declare_entry("box max", "0.02, 0.02, 0.04",
-                        internal::vector_pattern, "Upper corner of the box [m].");
-      prm.declare_entry("cylinder radius", "0.025", Double(1.0e-6, 1.0e3),
-                        "Radius of the cylindrical region [m].");
-      prm.declare_entry("cylinder z min", "0", Double(),
-                        "Bottom of the cylindrical region [m].");
-      prm.declare_entry("cylinder z max", "0.1", Double(),
-                        "Top of the cylindrical region [m].");
-      prm.declare_entry("velocity", "0, 0, 0", internal::vector_pattern,
-                        "Initial velocity of every sphere [m/s].");
-      prm.declare_entry("seed", "1", Integer(0),
-                        "Random seed [-]; the same seed gives the same "
-                        "particles.");
-      prm.declare_entry("grading", "", dealii::Patterns::Anything(),
-                        "Grading by mass: 'd_min d_max mass_fraction; ...' "
-                        "(m, m, -), diameters uniform in each range; "
-                        "fractions must sum to 1. Empty: radii uniform in "
-                        "[radius min, radius max].");
-      prm.declare_entry("target void ratio", "0", Double(0.0, 3.0),
-                        "If > 0, the number of particles is the one that "
-                        "fills the cylinder region up to 'target height' at "
-                        "this void ratio [-]. Range {0} or [0.35, 3].");
-      prm.declare_entry("target height", "0.1", Double(1e-6, 100.0),
-                        "Height of the settled specimen for 'target void "
-                        "ratio' [m]. Range [1e-6, 100].");
-      prm.leave_subsection();
-      prm.leave_subsection();
+      internal::declare_particles(prm);
 
-      prm.enter_subsection("motion");
-      prm.declare_entry("number of groups", "0", Integer(0, max_motion_groups),
-                        "Number of 'group k' subsections with prescribed "
-                        "motion [-]. Range [0, 4].");
-      for (unsigned int k = 0; k < max_motion_groups; ++k)
-        {
-          prm.enter_subsection("group " + std::to_string(k));
-          prm.declare_entry("kind", "fixed",
-                            Selection("fixed|velocity|rotation|rigid_body|"
-                                      "tethered"),
-                            "Group motion [-]: fixed, velocity (constant), "
-                            "rotation (about a vertical axis, theta = "
-                            "amplitude sin(2 pi f t) + rate t), rigid_body "
-                            "(one body: vertical translation and rotation "
-                            "about the axis, free or prescribed, under an "
-                            "axial load), tethered (integrated, spring to the "
-                            "initial position plus an inward radial force).");
-          prm.declare_entry("translation free", "true", Bool(),
-                            "rigid_body: vertical translation free [-].");
-          prm.declare_entry("rotation free", "false", Bool(),
-                            "rigid_body: rotation about the axis free under "
-                            "'applied torque'; else theta(t) as for "
-                            "rotation [-].");
-          prm.declare_entry("applied force", "0", Double(-1e9, 1e9),
-                            "rigid_body: axial force on the body, negative "
-                            "downwards [N].");
-          prm.declare_entry("applied torque", "0", Double(-1e9, 1e9),
-                            "rigid_body: torque about the axis [N m].");
-          prm.declare_entry("body mass", "0", Double(0.0, 1e9),
-                            "rigid_body: mass [kg]; 0: sum of the members.");
-          prm.declare_entry("body inertia", "0", Double(0.0, 1e9),
-                            "rigid_body: moment of inertia about the axis "
-                            "[kg m^2]; 0: from the members.");
-          prm.declare_entry("tether stiffness", "100", Double(0.0, 1e12),
-                            "tethered: spring k of F = -k (x - x0) [N/m].");
-          prm.declare_entry("radial force", "0", Double(0.0, 1e9),
-                            "tethered: inward force on each member, e.g. "
-                            "confining pressure x tributary area [N].");
-          prm.declare_entry("tether damping", "0", Double(0.0, 1e9),
-                            "tethered: drag c of F = -c v [N s/m]. Range "
-                            "[0, 1e9].");
-          prm.declare_entry("tether radial", "true", dealii::Patterns::Bool(),
-                            "tethered: false keeps only the tangential and "
-                            "vertical part of the spring [-].");
-          prm.declare_entry("tether reference radius", "0", Double(0.0, 1e3),
-                            "tethered: > 0 moves each member's reference "
-                            "radially to this distance from the axis; 0: "
-                            "the initial position [m]. Range [0, 1e3].");
-          prm.declare_entry("id min", "0", Integer(0),
-                            "Members: global ids in [id min, id max] [-].");
-          prm.declare_entry("id max", "0", Integer(0),
-                            "See 'id min' [-].");
-          prm.declare_entry("z min", "-1e9", Double(),
-                            "Members must also lie at z >= z min at t = 0 [m].");
-          prm.declare_entry("z max", "1e9", Double(),
-                            "Members must also lie at z <= z max at t = 0 [m].");
-          prm.declare_entry("velocity", "0, 0, 0", internal::vector_pattern,
-                            "Velocity for kind = velocity [m/s].");
-          prm.declare_entry("axis point", "0, 0", List(Double(), 2, 2),
-                            "x, y of the rotation axis [m].");
-          prm.declare_entry("amplitude", "0", Double(-10.0, 10.0),
-                            "Angle amplitude theta_0 [rad]. Range [-10, 10].");
-          prm.declare_entry("frequency", "0", Double(0.0, 1.0e6),
-                            "Frequency f [Hz]. Range [0, 1e6].");
-          prm.declare_entry("angular rate", "0", Double(-1.0e4, 1.0e4),
-                            "Constant rate omega_0 [rad/s]. Range [-1e4, 1e4].");
-          prm.leave_subsection();
-        }
-      prm.leave_subsection();
+      internal::declare_motion(prm);
 
       prm.enter_subsection("output");
       prm.declare_entry("directory", "output", dealii::Patterns::Anything(),
@@ -358,116 +298,11 @@ namespace torshear::dem
       tangential_damping = prm.get_bool("tangential damping");
       prm.leave_subsection();
 
-      prm.enter_subsection("walls");
-      planes.clear();
-      const int n_planes = prm.get_integer("number of planes");
-      for (int k = 0; k < n_planes; ++k)
-        {
-          prm.enter_subsection("plane " + std::to_string(k));
-          PlaneSpec s;
-          const auto point = internal::vector3(prm.get("point"));
-          const auto normal = internal::vector3(prm.get("normal"));
-          const auto velocity = internal::vector3(prm.get("velocity"));
-          s.wall.px = point[0];
-          s.wall.py = point[1];
-          s.wall.pz = point[2];
-          s.wall.nx = normal[0];
-          s.wall.ny = normal[1];
-          s.wall.nz = normal[2];
-          s.wall.vx = velocity[0];
-          s.wall.vy = velocity[1];
-          s.wall.vz = velocity[2];
-          s.material = prm.get("material");
-          planes.push_back(s);
-          prm.leave_subsection();
-        }
-      cylinders.clear();
-      const int n_cylinders = prm.get_integer("number of cylinders");
-      for (int k = 0; k < n_cylinders; ++k)
-        {
-          prm.enter_subsection("cylinder " + std::to_string(k));
-          CylinderSpec s;
-          const auto axis =
-            dealii::Utilities::split_string_list(prm.get("axis point"), ',');
-          s.wall.cx = dealii::Utilities::string_to_double(axis[0]);
-          s.wall.cy = dealii::Utilities::string_to_double(axis[1]);
-          s.wall.radius = prm.get_double("radius");
-          s.wall.z_min = prm.get_double("z min");
-          s.wall.z_max = prm.get_double("z max");
-          s.wall.angular_velocity = prm.get_double("angular velocity");
-          s.material = prm.get("material");
-          cylinders.push_back(s);
-          prm.leave_subsection();
-        }
-      prm.leave_subsection();
+      internal::parse_walls(prm, planes, cylinders);
 
-      prm.enter_subsection("particles");
-      particle_source = prm.get("source");
-      csv_file = prm.get("csv file");
-      prm.enter_subsection("insertion");
-      insertion.n_particles =
-        static_cast<unsigned int>(prm.get_integer("number of particles"));
-      insertion.radius_min = prm.get_double("radius min");
-      insertion.radius_max = prm.get_double("radius max");
-      insertion.material = prm.get("material");
-      insertion.region = prm.get("region");
-      insertion.box_min = internal::vector3(prm.get("box min"));
-      insertion.box_max = internal::vector3(prm.get("box max"));
-      insertion.cylinder_radius = prm.get_double("cylinder radius");
-      insertion.cylinder_z_min = prm.get_double("cylinder z min");
-      insertion.cylinder_z_max = prm.get_double("cylinder z max");
-      insertion.velocity = internal::vector3(prm.get("velocity"));
-      insertion.seed = static_cast<std::uint64_t>(prm.get_integer("seed"));
-      insertion.grading = prm.get("grading");
-      insertion.target_void_ratio = prm.get_double("target void ratio");
-      insertion.target_height = prm.get_double("target height");
-      prm.leave_subsection();
-      prm.leave_subsection();
+      internal::parse_particles(prm, *this);
 
-      prm.enter_subsection("motion");
-      motion_groups.clear();
-      const int n_groups = prm.get_integer("number of groups");
-      for (int k = 0; k < n_groups; ++k)
-        {
-          prm.enter_subsection("group " + std::to_string(k));
-          MotionSpec s;
-          const std::string kind = prm.get("kind");
-          s.motion.kind = kind == "fixed"      ? MotionGroup::Kind::fixed :
-                          kind == "velocity"   ? MotionGroup::Kind::velocity :
-                          kind == "rotation"   ? MotionGroup::Kind::rotation :
-                          kind == "rigid_body" ? MotionGroup::Kind::rigid_body :
-                                                 MotionGroup::Kind::tethered;
-          s.motion.translation_free = prm.get_bool("translation free");
-          s.motion.rotation_free = prm.get_bool("rotation free");
-          s.motion.applied_force = prm.get_double("applied force");
-          s.motion.applied_torque = prm.get_double("applied torque");
-          s.motion.body_mass = prm.get_double("body mass");
-          s.motion.body_inertia = prm.get_double("body inertia");
-          s.motion.tether_stiffness = prm.get_double("tether stiffness");
-          s.motion.tether_damping = prm.get_double("tether damping");
-          s.motion.tether_reference_radius =
-            prm.get_double("tether reference radius");
-          s.motion.tether_radial = prm.get_bool("tether radial");
-          s.motion.radial_force = prm.get_double("radial force");
-          s.id_min = static_cast<std::uint64_t>(prm.get_integer("id min"));
-          s.id_max = static_cast<std::uint64_t>(prm.get_integer("id max"));
-          s.z_min = prm.get_double("z min");
-          s.z_max = prm.get_double("z max");
-          const auto v = internal::vector3(prm.get("velocity"));
-          s.motion.vx = v[0];
-          s.motion.vy = v[1];
-          s.motion.vz = v[2];
-          const auto axis =
-            dealii::Utilities::split_string_list(prm.get("axis point"), ',');
-          s.motion.axis_x = dealii::Utilities::string_to_double(axis[0]);
-          s.motion.axis_y = dealii::Utilities::string_to_double(axis[1]);
-          s.motion.amplitude = prm.get_double("amplitude");
-          s.motion.frequency = prm.get_double("frequency");
-          s.motion.angular_rate = prm.get_double("angular rate");
-          motion_groups.push_back(s);
-          prm.leave_subsection();
-        }
-      prm.leave_subsection();
+      internal::parse_motion(prm, motion_groups);
 
       prm.enter_subsection("output");
       output_directory = prm.get("directory");
@@ -485,6 +320,54 @@ namespace torshear::dem
     }
     prm.leave_subsection();
   }
+
+  namespace
+  {
+    /** The insertion's grading, sizes and region (names checked before). */
+    void validate_insertion(const DemParameters::Insertion &insertion)
+    {
+      if (!insertion.grading.empty())
+        {
+          const auto g =
+            parse_grading(insertion.grading, "dem/particles/insertion/grading");
+          double d_max = 0.0;
+          for (const auto &r : g)
+            d_max = std::max(d_max, r.diameter_max);
+          if (insertion.target_void_ratio > 0.0)
+            count_for_void_ratio(g, insertion.target_void_ratio, 1.0,
+                                 "dem/particles/insertion/target void ratio");
+          if (insertion.region == InsertionRegion::cylinder &&
+              insertion.cylinder_radius < 0.5 * d_max)
+            throw InputError("'dem/particles/insertion/cylinder radius' is "
+                             "smaller than the largest particle radius of "
+                             "the grading.");
+        }
+      if (insertion.radius_max < insertion.radius_min)
+        throw InputError(
+          out_of_range_message("dem/particles/insertion/radius max",
+                               std::to_string(insertion.radius_max), "m",
+                               "[radius min, 1] = [" +
+                                 std::to_string(insertion.radius_min) +
+                                 ", 1]"));
+      for (unsigned int d = 0; d < 3; ++d)
+        if (insertion.region == InsertionRegion::box &&
+            insertion.box_max[d] - insertion.box_min[d] <
+              2.0 * insertion.radius_max)
+          throw InputError(
+            "'dem/particles/insertion/box max' must exceed 'box min' by at "
+            "least one diameter (" +
+            std::to_string(2.0 * insertion.radius_max) +
+            " m) in every direction.");
+      if (insertion.region == InsertionRegion::cylinder &&
+          (insertion.cylinder_radius < insertion.radius_max ||
+           insertion.cylinder_z_max - insertion.cylinder_z_min <
+             2.0 * insertion.radius_max))
+        throw InputError("'dem/particles/insertion/cylinder radius' and the "
+                         "z range must hold at least one sphere of radius "
+                         "'radius max' = " +
+                         std::to_string(insertion.radius_max) + " m.");
+    }
+  } // namespace
 
   void DemParameters::validate() const
   {
@@ -526,7 +409,7 @@ namespace torshear::dem
             "(z min, inf) = (" + std::to_string(cylinders[k].wall.z_min) +
               ", inf)"));
       }
-    if (particle_source == "csv")
+    if (particle_source == ParticleSource::csv)
       {
         if (csv_file.empty())
           throw InputError("'dem/particles/csv file' is empty but "
@@ -534,47 +417,8 @@ namespace torshear::dem
       }
     else
       {
-        check_material(insertion.material,
-                       "dem/particles/insertion/material");
-        if (!insertion.grading.empty())
-          {
-            const auto g = parse_grading(insertion.grading,
-                                         "dem/particles/insertion/grading");
-            double d_max = 0.0;
-            for (const auto &r : g)
-              d_max = std::max(d_max, r.diameter_max);
-            if (insertion.target_void_ratio > 0.0)
-              count_for_void_ratio(g, insertion.target_void_ratio, 1.0,
-                                   "dem/particles/insertion/target void ratio");
-            if (insertion.region == "cylinder" &&
-                insertion.cylinder_radius < 0.5 * d_max)
-              throw InputError("'dem/particles/insertion/cylinder radius' is "
-                               "smaller than the largest particle radius of "
-                               "the grading.");
-          }
-        if (insertion.radius_max < insertion.radius_min)
-          throw InputError(out_of_range_message(
-            "dem/particles/insertion/radius max",
-            std::to_string(insertion.radius_max), "m",
-            "[radius min, 1] = [" + std::to_string(insertion.radius_min) +
-              ", 1]"));
-        for (unsigned int d = 0; d < 3; ++d)
-          if (insertion.region == "box" &&
-              insertion.box_max[d] - insertion.box_min[d] <
-                2.0 * insertion.radius_max)
-            throw InputError(
-              "'dem/particles/insertion/box max' must exceed 'box min' by at "
-              "least one diameter (" +
-              std::to_string(2.0 * insertion.radius_max) +
-              " m) in every direction.");
-        if (insertion.region == "cylinder" &&
-            (insertion.cylinder_radius < insertion.radius_max ||
-             insertion.cylinder_z_max - insertion.cylinder_z_min <
-               2.0 * insertion.radius_max))
-          throw InputError("'dem/particles/insertion/cylinder radius' and the "
-                           "z range must hold at least one sphere of radius "
-                           "'radius max' = " +
-                           std::to_string(insertion.radius_max) + " m.");
+        check_material(insertion.material, "dem/particles/insertion/material");
+        validate_insertion(insertion);
       }
     for (unsigned int k = 0; k < motion_groups.size(); ++k)
       if (motion_groups[k].id_max < motion_groups[k].id_min)
@@ -599,8 +443,8 @@ namespace torshear::dem
       {
         std::ostringstream info;
         e.print_info(info);
-        throw InputError("in parameter file '" + file_name + "': " +
-                         info.str());
+        throw InputError("in parameter file '" + file_name +
+                         "': " + info.str());
       }
   }
 } // namespace torshear::dem

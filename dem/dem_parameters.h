@@ -1,6 +1,7 @@
 #ifndef TORSHEAR_DEM_DEM_PARAMETERS_H
 #define TORSHEAR_DEM_DEM_PARAMETERS_H
 
+#include "common/keywords.h"
 #include "dem/contact_law_registry.h"
 #include "dem/material_table.h"
 #include "dem/motion_group.h"
@@ -22,6 +23,24 @@ namespace torshear::dem
   constexpr unsigned int max_cylinders = 2;
   constexpr unsigned int max_motion_groups = 4;
 
+  /** @brief Where a run's particles come from ('dem/particles/source'). */
+  enum class ParticleSource
+  {
+    insert, ///< random non-overlapping placement
+    csv     ///< a particle CSV file
+  };
+  constexpr KeywordTable<ParticleSource, 2> particle_source_keywords{
+    {{ParticleSource::insert, "insert"}, {ParticleSource::csv, "csv"}}};
+
+  /** @brief The insertion region ('dem/particles/insertion/region'). */
+  enum class InsertionRegion
+  {
+    box,     ///< an axis-aligned box
+    cylinder ///< a vertical cylinder about the z axis
+  };
+  constexpr KeywordTable<InsertionRegion, 2> insertion_region_keywords{
+    {{InsertionRegion::box, "box"}, {InsertionRegion::cylinder, "cylinder"}}};
+
   /**
    * @brief Every input of a DEM run ('dem' subsection of the .prm),
    * declared with default, bounded pattern, unit and range
@@ -30,21 +49,21 @@ namespace torshear::dem
   struct DemParameters
   {
     // subsection simulation
-    double end_time = 0.1;              ///< [s]
-    double time_step = 0.0;             ///< [s], 0: fraction x Rayleigh
-    double time_step_fraction = 0.1;    ///< of the Rayleigh step [-]
-    unsigned int n_threads = 0;         ///< 0: all cores
-    unsigned int n_force_partitions = 2;///< blocks of the force sums
+    double end_time = 0.1;               ///< [s]
+    double time_step = 0.0;              ///< [s], 0: fraction x Rayleigh
+    double time_step_fraction = 0.1;     ///< of the Rayleigh step [-]
+    unsigned int n_threads = 0;          ///< 0: all cores
+    unsigned int n_force_partitions = 2; ///< blocks of the force sums
     std::array<double, 3> gravity{{0.0, 0.0, -9.81}}; ///< [m/s^2]
-    double skin = 4.0e-4;               ///< neighbour list skin [m]
+    double skin = 4.0e-4; ///< neighbour list skin [m]
 
     // subsection materials
     std::vector<Material> materials;
 
     // subsection contact
     LawChoice law;
-    bool allow_tension = true;          ///< LIGGGHTS default (no limitForce)
-    bool tangential_damping = true;     ///< LIGGGHTS default
+    bool allow_tension = true;      ///< LIGGGHTS default (no limitForce)
+    bool tangential_damping = true; ///< LIGGGHTS default
 
     // subsection walls
     struct PlaneSpec
@@ -61,19 +80,19 @@ namespace torshear::dem
     std::vector<CylinderSpec> cylinders;
 
     // subsection particles
-    std::string particle_source = "insert"; ///< csv | insert
-    std::string csv_file;                   ///< relative to the .prm file
+    ParticleSource particle_source = ParticleSource::insert;
+    std::string csv_file; ///< relative to the .prm file
     struct Insertion
     {
       unsigned int n_particles = 100;
       double radius_min = 1.5e-3, radius_max = 1.5e-3; ///< [m]
       std::string material;
-      std::string region = "box";  ///< box | cylinder
+      InsertionRegion region = InsertionRegion::box;
       std::array<double, 3> box_min{{-0.02, -0.02, 0.0}};
       std::array<double, 3> box_max{{0.02, 0.02, 0.04}};
-      double cylinder_radius = 0.025;        ///< [m]
+      double cylinder_radius = 0.025;                    ///< [m]
       double cylinder_z_min = 0.0, cylinder_z_max = 0.1; ///< [m]
-      std::array<double, 3> velocity{{0.0, 0.0, 0.0}}; ///< [m/s]
+      std::array<double, 3> velocity{{0.0, 0.0, 0.0}};   ///< [m/s]
       std::uint64_t seed = 1;
       /// "d_min d_max mass_fraction; ..." [m, m, -]; empty: radii uniform
       /// in [radius min, radius max]
@@ -96,11 +115,11 @@ namespace torshear::dem
 
     // subsection output
     std::string output_directory = "output";
-    double output_interval = 1.0e-3;    ///< [s]
+    double output_interval = 1.0e-3; ///< [s]
     std::vector<std::uint64_t> tracked_ids;
-    double progress_interval = 2.0;     ///< wall-clock seconds [s]
-    double checkpoint_interval = 0.0;   ///< simulated time, 0: none [s]
-    double snapshot_interval = 0.0;     ///< HDF5 + XDMF, 0: none [s]
+    double progress_interval = 2.0;   ///< wall-clock seconds [s]
+    double checkpoint_interval = 0.0; ///< simulated time, 0: none [s]
+    double snapshot_interval = 0.0;   ///< HDF5 + XDMF, 0: none [s]
 
     /** Directory of the .prm file; relative paths are resolved from it. */
     std::string input_directory = ".";

@@ -17,6 +17,35 @@ namespace torshear::dem
     : directory_(directory)
   {}
 
+  namespace
+  {
+    /** The contacts as ParaView lines: rows of the two particles, forces. */
+    struct ContactFields
+    {
+      std::vector<unsigned int> connectivity;
+      std::vector<double> normal_force, tangential_force; ///< [N]
+    };
+
+    ContactFields
+    contact_fields(const std::vector<ContactRecord> &contacts,
+                   std::unordered_map<std::uint64_t, unsigned int> &position_of)
+    {
+      ContactFields out;
+      for (const auto &c : contacts)
+        {
+          out.connectivity.push_back(position_of[c.id_i]);
+          out.connectivity.push_back(position_of[c.id_j]);
+          const double dx = c.xi - c.xj, dy = c.yi - c.yj, dz = c.zi - c.zj;
+          const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+          const double fn = (c.fx * dx + c.fy * dy + c.fz * dz) / d;
+          out.normal_force.push_back(fn);
+          out.tangential_force.push_back(std::sqrt(
+            std::max(0.0, c.fx * c.fx + c.fy * c.fy + c.fz * c.fz - fn * fn)));
+        }
+      return out;
+    }
+  } // namespace
+
   void DemSnapshot::write(const DemSolver &solver)
   {
     using dealii::HDF5::File;
@@ -24,12 +53,14 @@ namespace torshear::dem
     const unsigned int n = p.n_local;
     std::vector<unsigned int> order(n);
     std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(),
-              [&](unsigned int a, unsigned int b) { return p.id[a] < p.id[b]; });
+    std::sort(order.begin(), order.end(), [&](unsigned int a, unsigned int b) {
+      return p.id[a] < p.id[b];
+    });
     std::unordered_map<std::uint64_t, unsigned int> position_of;
     for (unsigned int k = 0; k < n; ++k)
       position_of[p.id[order[k]]] = k;
-    auto vector3 = [&](const std::vector<double> &a, const std::vector<double> &b,
+    auto vector3 = [&](const std::vector<double> &a,
+                       const std::vector<double> &b,
                        const std::vector<double> &c) {
       std::vector<double> v(3 * static_cast<std::size_t>(n));
       for (unsigned int k = 0; k < n; ++k)
@@ -41,19 +72,10 @@ namespace torshear::dem
       return v;
     };
     const auto contacts = solver.contact_forces();
-    std::vector<unsigned int> connectivity;
-    std::vector<double> normal_force, tangential_force;
-    for (const auto &c : contacts)
-      {
-        connectivity.push_back(position_of[c.id_i]);
-        connectivity.push_back(position_of[c.id_j]);
-        const double dx = c.xi - c.xj, dy = c.yi - c.yj, dz = c.zi - c.zj;
-        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-        const double fn = (c.fx * dx + c.fy * dy + c.fz * dz) / d;
-        normal_force.push_back(fn);
-        tangential_force.push_back(std::sqrt(std::max(
-          0.0, c.fx * c.fx + c.fy * c.fy + c.fz * c.fz - fn * fn)));
-      }
+    const ContactFields fields = contact_fields(contacts, position_of);
+    const auto &connectivity = fields.connectivity;
+    const auto &normal_force = fields.normal_force;
+    const auto &tangential_force = fields.tangential_force;
     char name[64];
     std::snprintf(name, sizeof name, "snapshot_%05u.h5", n_written());
     const std::string file = directory_ + "/" + name;
@@ -100,8 +122,8 @@ namespace torshear::dem
         }
     }
     std::rename((file + ".tmp").c_str(), file.c_str());
-    entries_.push_back({solver.time(), name, n,
-                        static_cast<unsigned int>(contacts.size())});
+    entries_.push_back(
+      {solver.time(), name, n, static_cast<unsigned int>(contacts.size())});
     write_index();
   }
 
@@ -152,9 +174,11 @@ namespace torshear::dem
                 << ":/particles/position</DataItem></Geometry>\n";
               for (const char *a : {"normal_force", "tangential_force"})
                 x << "   <Attribute Name=\"" << a
-                  << "\" Center=\"Cell\"><DataItem Dimensions=\"" << e.n_contacts
+                  << "\" Center=\"Cell\"><DataItem Dimensions=\""
+                  << e.n_contacts
                   << "\" Format=\"HDF\" NumberType=\"Float\" Precision=\"8\">"
-                  << e.file << ":/contacts/" << a << "</DataItem></Attribute>\n";
+                  << e.file << ":/contacts/" << a
+                  << "</DataItem></Attribute>\n";
               x << "  </Grid>\n";
             }
           x << " </Grid>\n";

@@ -1,9 +1,9 @@
 #include "dem/dem_solver.h"
 
-#include "dem/errors.h"
+#include "common/errors.h"
+#include "dem/pair_forces.h"
 #include "dem/particle_insertion.h"
 #include "dem/particle_io.h"
-#include "dem/pair_forces.h"
 #include "dem/time_step.h"
 #include "dem/velocity_verlet.h"
 #include "dem/wall_forces.h"
@@ -28,15 +28,15 @@ namespace torshear::dem
       const unsigned int n = m.n_types();
       for (unsigned int a = 0; a < n; ++a)
         for (unsigned int b = 0; b < n; ++b)
-          t.pairs.push_back(Law::make_params(m.pair(a, b), allow_tension,
-                                             tangential_damping));
+          t.pairs.push_back(
+            Law::make_params(m.pair(a, b), allow_tension, tangential_damping));
       for (const unsigned int w : wall_materials)
         {
           t.walls.emplace_back();
           for (unsigned int a = 0; a < n; ++a)
-            t.walls.back().push_back(
-              Law::make_params(m.pair(a, w), allow_tension,
-                               tangential_damping));
+            t.walls.back().push_back(Law::make_params(m.pair(a, w),
+                                                      allow_tension,
+                                                      tangential_damping));
         }
       return t;
     }
@@ -92,14 +92,15 @@ namespace torshear::dem
 
     if (initial != nullptr)
       particles_ = *initial;
-    else if (parameters_.particle_source == "csv")
+    else if (parameters_.particle_source == ParticleSource::csv)
       read_particle_csv(internal::resolve(parameters_.input_directory,
                                           parameters_.csv_file),
                         materials_, particles_);
     else
       {
-        const unsigned int m = materials_.index_of(
-          parameters_.insertion.material, "dem/particles/insertion/material");
+        const unsigned int m =
+          materials_.index_of(parameters_.insertion.material,
+                              "dem/particles/insertion/material");
         insert_particles(parameters_.insertion, m,
                          materials_.material(m).density, particles_);
       }
@@ -110,8 +111,7 @@ namespace torshear::dem
       if (particles_.type[i] >= materials_.n_types())
         throw InputError("particle " + std::to_string(particles_.id[i]) +
                          " has material index " +
-                         std::to_string(particles_.type[i]) +
-                         " outside [0, " +
+                         std::to_string(particles_.type[i]) + " outside [0, " +
                          std::to_string(materials_.n_types() - 1) + "].");
     for (const auto id : parameters_.tracked_ids)
       if (id >= particles_.size())
@@ -142,8 +142,8 @@ namespace torshear::dem
           }
         for (unsigned int i = 0; i < particles_.size(); ++i)
           if (particles_.id[i] >= spec.id_min &&
-              particles_.id[i] <= spec.id_max && particles_.z[i] >= spec.z_min &&
-              particles_.z[i] <= spec.z_max)
+              particles_.id[i] <= spec.id_max &&
+              particles_.z[i] >= spec.z_min && particles_.z[i] <= spec.z_max)
             particles_.group[i] = tag;
       }
     for (unsigned int k = 0; k < parameters_.motion_groups.size(); ++k)
@@ -184,8 +184,8 @@ namespace torshear::dem
 
   void DemSolver::index_particles()
   {
-    max_radius_ = *std::max_element(particles_.radius.begin(),
-                                    particles_.radius.end());
+    max_radius_ =
+      *std::max_element(particles_.radius.begin(), particles_.radius.end());
     std::uint64_t max_id = 0;
     for (const auto id : particles_.id)
       max_id = std::max(max_id, id);
@@ -206,10 +206,10 @@ namespace torshear::dem
                    dem::rayleigh_time_step(particles_.radius[i],
                                            m.young_modulus, m.poisson_ratio,
                                            m.density));
-        max_speed = std::max(max_speed,
-                             std::sqrt(particles_.vx[i] * particles_.vx[i] +
-                                       particles_.vy[i] * particles_.vy[i] +
-                                       particles_.vz[i] * particles_.vz[i]));
+        max_speed =
+          std::max(max_speed, std::sqrt(particles_.vx[i] * particles_.vx[i] +
+                                        particles_.vy[i] * particles_.vy[i] +
+                                        particles_.vz[i] * particles_.vz[i]));
       }
     // Hertz contact time of the smallest particle against the stiffest
     // partner at twice the largest speed (head-on), at least 0.1 m/s.
@@ -218,12 +218,11 @@ namespace torshear::dem
     for (unsigned int i = 0; i < particles_.size(); ++i)
       for (unsigned int b = 0; b < materials_.n_types(); ++b)
         {
-          const double e_star =
-            materials_.pair(particles_.type[i], b).e_star;
-          dt_hertz_ = std::min(
-            dt_hertz_, hertz_contact_time(particles_.mass[i],
-                                          particles_.radius[i], e_star,
-                                          impact_speed));
+          const double e_star = materials_.pair(particles_.type[i], b).e_star;
+          dt_hertz_ =
+            std::min(dt_hertz_, hertz_contact_time(particles_.mass[i],
+                                                   particles_.radius[i], e_star,
+                                                   impact_speed));
         }
     const double limit = std::min(0.3 * dt_rayleigh_, 0.2 * dt_hertz_);
     if (parameters_.time_step > 0.0)
@@ -273,25 +272,24 @@ namespace torshear::dem
     tally_ = ContactTally();
     std::visit(
       [&](const auto &tables) {
-        using Law =
-          typename std::decay_t<decltype(tables)>::LawType;
+        using Law = typename std::decay_t<decltype(tables)>::LawType;
         accumulate_pair_forces<Law>(tables.pairs, materials_.n_types(),
-                                    particles_, neighbors_, dt_,
-                                    accumulator_, n_threads_, tally_);
+                                    particles_, neighbors_, dt_, accumulator_,
+                                    n_threads_, tally_);
         accumulator_.reduce(particles_);
         for (unsigned int k = 0; k < planes_.size(); ++k)
           {
             plane_forces_[k] = {{0.0, 0.0, 0.0}};
-            accumulate_wall_forces<Law>(tables.walls[k], planes_[k],
-                                        particles_, wall_histories_[k], dt_,
-                                        n_threads_,
+            accumulate_wall_forces<Law>(tables.walls[k], planes_[k], particles_,
+                                        wall_histories_[k], dt_, n_threads_,
                                         parameters_.n_force_partitions, tally_,
                                         plane_forces_[k].data());
           }
         for (unsigned int k = 0; k < cylinders_.size(); ++k)
           {
             double force[3] = {0.0, 0.0, 0.0};
-            const unsigned int w = static_cast<unsigned int>(planes_.size()) + k;
+            const unsigned int w =
+              static_cast<unsigned int>(planes_.size()) + k;
             accumulate_wall_forces<Law>(tables.walls[w], cylinders_[k],
                                         particles_, wall_histories_[w], dt_,
                                         n_threads_,
@@ -315,8 +313,8 @@ namespace torshear::dem
       g.add_forces(particles_, index_of_id_, dt_);
     if (!finite)
       throw PhysicsError("non-finite force at step " +
-                         std::to_string(n_steps_) + " (t = " +
-                         std::to_string(time_) + " s).");
+                         std::to_string(n_steps_) +
+                         " (t = " + std::to_string(time_) + " s).");
     if (tally_.worst_overlap_ratio > 1.0)
       throw PhysicsError(
         "overlap larger than the smaller radius at step " +
@@ -358,8 +356,8 @@ namespace torshear::dem
     std::visit(
       [&](const auto &tables) {
         using Law = typename std::decay_t<decltype(tables)>::LawType;
-        collect_pair_forces<Law>(tables.pairs, materials_.n_types(),
-                                 particles_, neighbors_, time_step(), out);
+        collect_pair_forces<Law>(tables.pairs, materials_.n_types(), particles_,
+                                 neighbors_, time_step(), out);
       },
       tables_);
     return out;
@@ -376,7 +374,8 @@ namespace torshear::dem
                                    wall_histories_[k], time_step(), out);
         for (unsigned int k = 0; k < cylinders_.size(); ++k)
           {
-            const unsigned int w = static_cast<unsigned int>(planes_.size()) + k;
+            const unsigned int w =
+              static_cast<unsigned int>(planes_.size()) + k;
             collect_wall_forces<Law>(tables.walls[w], cylinders_[k], particles_,
                                      wall_histories_[w], time_step(), out);
           }
@@ -400,7 +399,7 @@ namespace torshear::dem
     std::visit(
       [&](const auto &tables) {
         using Law = typename std::decay_t<decltype(tables)>::LawType;
-        visit_touching_pairs<Law>(
+        dem::visit_touching_pairs<Law>(
           tables.pairs, materials_.n_types(), p, neighbors_, time_step(),
           [&](const unsigned int i, const unsigned int j) {
             // a member of either group and a soil particle outside it
@@ -428,16 +427,16 @@ namespace torshear::dem
     return t;
   }
 
-  std::vector<double> DemSolver::plane_torque_z(const double z0,
-                                                const std::vector<double> &radii,
-                                                const std::uint16_t type) const
+  std::vector<double>
+  DemSolver::plane_torque_z(const double z0, const std::vector<double> &radii,
+                            const std::uint16_t type) const
   {
     std::vector<double> t(radii.size(), 0.0);
     const auto &p = particles_;
     std::visit(
       [&](const auto &tables) {
         using Law = typename std::decay_t<decltype(tables)>::LawType;
-        visit_touching_pairs<Law>(
+        dem::visit_touching_pairs<Law>(
           tables.pairs, materials_.n_types(), p, neighbors_, time_step(),
           [&](const unsigned int i, const unsigned int j) {
             return p.type[i] == type && p.type[j] == type &&
@@ -485,9 +484,10 @@ namespace torshear::dem
     std::ostringstream h;
     h.precision(4);
     h << "torshear DEM\n"
-      << "  particles: " << particles_.n_local << ", materials: "
-      << materials_.n_types() << ", planes: " << planes_.size()
-      << ", cylinders: " << cylinders_.size() << "\n"
+      << "  particles: " << particles_.n_local
+      << ", materials: " << materials_.n_types()
+      << ", planes: " << planes_.size() << ", cylinders: " << cylinders_.size()
+      << "\n"
       << "  contact law: " << law_name(law_) << "\n";
     std::visit(
       [&](const auto &law) {
@@ -501,8 +501,8 @@ namespace torshear::dem
     h << "  time step: " << dt_ << " s (" << dt_ / dt_rayleigh_
       << " x Rayleigh " << dt_rayleigh_ << " s; Hertz contact time "
       << dt_hertz_ << " s)\n"
-      << "  threads: " << n_threads_ << " (force partitions: "
-      << parameters_.n_force_partitions << ")\n";
+      << "  threads: " << n_threads_
+      << " (force partitions: " << parameters_.n_force_partitions << ")\n";
     for (const auto &w : warnings_)
       h << "  warning: " << w << "\n";
     return h.str();

@@ -9,6 +9,7 @@
 #include "dem/force_accumulator.h"
 #include "dem/material_table.h"
 #include "dem/neighbor_list.h"
+#include "dem/pair_forces.h"
 #include "dem/particle_arrays.h"
 #include "dem/walls/wall_history.h"
 
@@ -126,6 +127,20 @@ namespace torshear::dem
     std::vector<ContactRecord> wall_contact_forces() const;
 
     /**
+     * @brief Observer API: visits the touching particle pairs (i, j) of the
+     * neighbour list for which select(i, j) holds, with their kinematics
+     * and the force of the run's law evaluated on copies of the contact
+     * history (nothing is modified; serial, outside the time loop).
+     * select(i, j) runs before any geometry, so a cheap filter keeps a
+     * partial sweep cheap; visit(i, j, kin, force) receives the pair
+     * (dem/pair_forces.h). The band and plane torques below are the same
+     * sweeps, kept here: compiled in another translation unit, the EPSD
+     * law's observed torque moved in its last digit (docs/architecture.md).
+     */
+    template <class Select, class Visit>
+    void visit_touching_pairs(Select &&select, Visit &&visit) const;
+
+    /**
      * @brief Moment about the z axis of the contact forces, taken at the
      * contact points, on the members of motion group `group` (1-based)
      * from particles of material `type` outside it [N m]: the torque a
@@ -149,7 +164,8 @@ namespace torshear::dem
      * of the pairs of material `type` that straddle the plane, with the
      * contact point inside r_k of the axis [N m] (radii increasing).
      */
-    std::vector<double> plane_torque_z(double z0, const std::vector<double> &radii,
+    std::vector<double> plane_torque_z(double z0,
+                                       const std::vector<double> &radii,
                                        std::uint16_t type) const;
 
     /**
@@ -212,6 +228,19 @@ namespace torshear::dem
    */
   void read_checkpoint_particles(const std::string &file_name,
                                  ParticleArrays &p, double &time);
+
+  template <class Select, class Visit>
+  void DemSolver::visit_touching_pairs(Select &&select, Visit &&visit) const
+  {
+    std::visit(
+      [&](const auto &tables) {
+        using Law = typename std::decay_t<decltype(tables)>::LawType;
+        dem::visit_touching_pairs<Law>(tables.pairs, materials_.n_types(),
+                                       particles_, neighbors_, time_step(),
+                                       select, visit);
+      },
+      tables_);
+  }
 
   /** @brief The body_state() of every motion group of a checkpoint. */
   std::vector<std::vector<double>>

@@ -4,8 +4,7 @@
 
 namespace torshear::dem
 {
-  void ForceAccumulator::prepare(ParticleArrays &p,
-                                 const unsigned int n_parts)
+  void ForceAccumulator::prepare(ParticleArrays &p, const unsigned int n_parts)
   {
     const unsigned int n = p.size();
     scratch_.resize(n_parts > 1 ? n_parts - 1 : 0);

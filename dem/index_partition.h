@@ -48,8 +48,7 @@ namespace torshear::dem
     {
       const unsigned int team =
         static_cast<unsigned int>(omp_get_num_threads());
-      for (unsigned int part =
-             static_cast<unsigned int>(omp_get_thread_num());
+      for (unsigned int part = static_cast<unsigned int>(omp_get_thread_num());
            part < n_parts; part += team)
         body(part, partition_range(n, n_parts, part));
     }

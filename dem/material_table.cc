@@ -1,6 +1,6 @@
 #include "dem/material_table.h"
 
-#include "dem/errors.h"
+#include "common/errors.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,10 +19,9 @@ namespace torshear::dem
   {
     PairProperties p;
     // eq. (1): 1/Y* = (1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b
-    p.e_star = 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) /
-                        a.young_modulus +
-                      (1.0 - b.poisson_ratio * b.poisson_ratio) /
-                        b.young_modulus);
+    p.e_star =
+      1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.young_modulus +
+             (1.0 - b.poisson_ratio * b.poisson_ratio) / b.young_modulus);
     // eq. (2): 1/G* = 2(2 - nu_a)(1 + nu_a)/E_a + 2(2 - nu_b)(1 + nu_b)/E_b
     p.g_star = 1.0 / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio) /
                         a.young_modulus +
@@ -57,7 +56,6 @@ namespace torshear::dem
     for (const auto &m : materials_)
       known += (known.empty() ? "" : ", ") + m.name;
     throw InputError("'" + parameter_path + "' = " + name +
-                     " names no declared material; declared: {" + known +
-                     "}.");
+                     " names no declared material; declared: {" + known + "}.");
   }
 } // namespace torshear::dem

@@ -10,12 +10,12 @@ namespace torshear::dem
   struct Material
   {
     std::string name;
-    double young_modulus = 63.0e9;       ///< E [Pa]
-    double poisson_ratio = 0.256;        ///< nu [-]
-    double density = 2500.0;             ///< rho [kg/m^3]
-    double restitution = 0.2;            ///< e [-]
-    double friction = 0.2;               ///< sliding friction mu [-]
-    double rolling_friction = 0.0;       ///< rolling friction mu_r [-]
+    double young_modulus = 63.0e9; ///< E [Pa]
+    double poisson_ratio = 0.256;  ///< nu [-]
+    double density = 2500.0;       ///< rho [kg/m^3]
+    double restitution = 0.2;      ///< e [-]
+    double friction = 0.2;         ///< sliding friction mu [-]
+    double rolling_friction = 0.0; ///< rolling friction mu_r [-]
   };
 
   /**

@@ -27,9 +27,8 @@ namespace torshear::dem
       {
         const long k = active_segment(schedule, time);
         return k < 0 ? 0.0 :
-                       schedule[k][1] *
-                         std::sin(2.0 * M_PI * schedule[k][2] *
-                                  (time - schedule[k][0]));
+                       schedule[k][1] * std::sin(2.0 * M_PI * schedule[k][2] *
+                                                 (time - schedule[k][0]));
       }
     return amplitude * std::sin(2.0 * M_PI * frequency * time) +
            angular_rate * time;
@@ -41,9 +40,9 @@ namespace torshear::dem
       {
         const long k = active_segment(schedule, time);
         const double w = k < 0 ? 0.0 : 2.0 * M_PI * schedule[k][2];
-        return k < 0 ? 0.0 :
-                       schedule[k][1] * w *
-                         std::cos(w * (time - schedule[k][0]));
+        return k < 0 ?
+                 0.0 :
+                 schedule[k][1] * w * std::cos(w * (time - schedule[k][0]));
       }
     return amplitude * 2.0 * M_PI * frequency *
              std::cos(2.0 * M_PI * frequency * time) +
@@ -94,12 +93,14 @@ namespace torshear::dem
         tz += rx * p.fy[i] - ry * p.fx[i] + p.tz[i];
       }
     if (!sum_mass)
-      fz += (body_mass - [&]() {
+      fz += (body_mass -
+             [&]() {
                double s = 0.0;
                for (const auto id : member_ids)
                  s += p.mass[index_of_id[id]];
                return s;
-             }()) * gravity_z;
+             }()) *
+            gravity_z;
     // eq. (7): resultants including the applied load and torque
     const double ramp =
       force_ramp_time > 0.0 ? std::min(1.0, time / force_ramp_time) : 1.0;
@@ -136,9 +137,10 @@ namespace torshear::dem
         last_contact_force = c;
         const double ratio =
           target_contact_force / std::max(c, 1.0e-3 * target_contact_force);
-        const double rate = servo_time > 0.0 ? std::min(1.0, dt / servo_time) : 1.0;
-        servo_scale = std::clamp(servo_scale * (1.0 + rate * (ratio - 1.0)),
-                                 0.2, 5.0);
+        const double rate =
+          servo_time > 0.0 ? std::min(1.0, dt / servo_time) : 1.0;
+        servo_scale =
+          std::clamp(servo_scale * (1.0 + rate * (ratio - 1.0)), 0.2, 5.0);
       }
     const double f_radial = radial_force * servo_scale;
     for (std::size_t m = 0; m < member_ids.size(); ++m)
@@ -164,8 +166,8 @@ namespace torshear::dem
           }
         p.fx[i] += sx + dx - f_radial * ex;
         p.fy[i] += sy + dy - f_radial * ey;
-        p.fz[i] += -tether_stiffness * (p.z[i] - z_ref[m]) -
-                   tether_damping * p.vz[i];
+        p.fz[i] +=
+          -tether_stiffness * (p.z[i] - z_ref[m]) - tether_damping * p.vz[i];
       }
   }
 

@@ -27,32 +27,32 @@ namespace torshear::dem
       tethered    ///< integrated; spring to x_ref plus a constant force
     };
     Kind kind = Kind::fixed;
-    double vx = 0.0, vy = 0.0, vz = 0.0;   ///< velocity [m/s]
-    double axis_x = 0.0, axis_y = 0.0;     ///< rotation axis position [m]
-    double amplitude = 0.0;                ///< theta_0 [rad]
-    double frequency = 0.0;                ///< f [Hz]
-    double angular_rate = 0.0;             ///< omega_0 [rad/s]
+    double vx = 0.0, vy = 0.0, vz = 0.0; ///< velocity [m/s]
+    double axis_x = 0.0, axis_y = 0.0;   ///< rotation axis position [m]
+    double amplitude = 0.0;              ///< theta_0 [rad]
+    double frequency = 0.0;              ///< f [Hz]
+    double angular_rate = 0.0;           ///< omega_0 [rad/s]
     /// if not empty, theta(t) is a sequence of sinusoids instead: segment k
     /// {t_k, theta_k, f_k} gives theta_k sin(2 pi f_k (t - t_k)) from t_k to
     /// t_{k+1} (0 before the first), t_k increasing [s, rad, Hz]
     std::vector<std::array<double, 3>> schedule;
 
     // rigid_body: body state and loads (eqs. 6-8 of the theory page)
-    bool translation_free = true;          ///< vertical translation free
-    bool rotation_free = false;            ///< else theta(t) as 'rotation'
-    double applied_force = 0.0;            ///< axial load F_z on the body [N]
-    double force_ramp_time = 0.0;          ///< F_z rises linearly over it [s]
-    double applied_torque = 0.0;           ///< T_z about the axis [N m]
-    double body_mass = 0.0;                ///< 0: sum of member masses [kg]
-    double body_inertia = 0.0;             ///< 0: sum m r^2 + I_p [kg m^2]
-    double z_offset = 0.0, z_velocity = 0.0;   ///< [m], [m/s]
-    double body_angle = 0.0, body_rate = 0.0;  ///< [rad], [rad/s]
+    bool translation_free = true;            ///< vertical translation free
+    bool rotation_free = false;              ///< else theta(t) as 'rotation'
+    double applied_force = 0.0;              ///< axial load F_z on the body [N]
+    double force_ramp_time = 0.0;            ///< F_z rises linearly over it [s]
+    double applied_torque = 0.0;             ///< T_z about the axis [N m]
+    double body_mass = 0.0;                  ///< 0: sum of member masses [kg]
+    double body_inertia = 0.0;               ///< 0: sum m r^2 + I_p [kg m^2]
+    double z_offset = 0.0, z_velocity = 0.0; ///< [m], [m/s]
+    double body_angle = 0.0, body_rate = 0.0;   ///< [rad], [rad/s]
     double body_force = 0.0, body_torque = 0.0; ///< last resultant [N], [N m]
 
     // tethered: F = -k (x - x_ref) - c v - f_radial (x_ref,h - axis)/|...|
-    double tether_stiffness = 100.0;       ///< k [N/m]
-    double tether_damping = 0.0;           ///< c [N s/m]
-    double radial_force = 0.0;             ///< inward (> 0) force [N]
+    double tether_stiffness = 100.0; ///< k [N/m]
+    double tether_damping = 0.0;     ///< c [N s/m]
+    double radial_force = 0.0;       ///< inward (> 0) force [N]
     /// > 0: the reference of every member is its initial position moved
     /// radially to this distance from the axis (the study's membrane is
     /// tethered to the cylinder it was generated on) [m]
@@ -68,16 +68,17 @@ namespace torshear::dem
     /// > 0: servo on the radial force (the same for every member) holding
     /// the members' total outward contact force at this value [N]
     double target_contact_force = 0.0;
-    double servo_time = 2.0e-3;            ///< relaxation time of the servo [s]
-    double servo_scale = 1.0;              ///< radial force / radial_force [-]
-    double last_contact_force = 0.0;       ///< measured at the last step [N]
+    double servo_time = 2.0e-3;      ///< relaxation time of the servo [s]
+    double servo_scale = 1.0;        ///< radial force / radial_force [-]
+    double last_contact_force = 0.0; ///< measured at the last step [N]
 
     /** @brief rigid_body and servo state for checkpoints (10 values). */
     std::vector<double> body_state() const
     {
-      return {z_offset,    z_velocity,      body_angle,       body_rate,
-              body_force,  body_torque,     last_body_mass_,  last_body_inertia_,
-              servo_scale, last_contact_force};
+      return {z_offset,          z_velocity,         body_angle,
+              body_rate,         body_force,         body_torque,
+              last_body_mass_,   last_body_inertia_, servo_scale,
+              last_contact_force};
     }
     void set_body_state(const std::vector<double> &s)
     {

@@ -28,9 +28,8 @@ namespace torshear::dem
     for (unsigned int i = 0; i < n_old; ++i)
       for (std::uint32_t k = first[i]; k < first[i + 1]; ++k)
         {
-          const std::array<double, 6> h{{spring_x[k], spring_y[k],
-                                         spring_z[k], roll_x[k], roll_y[k],
-                                         roll_z[k]}};
+          const std::array<double, 6> h{{spring_x[k], spring_y[k], spring_z[k],
+                                         roll_x[k], roll_y[k], roll_z[k]}};
           if (h[0] == 0.0 && h[1] == 0.0 && h[2] == 0.0 && h[3] == 0.0 &&
               h[4] == 0.0 && h[5] == 0.0)
             continue;
@@ -98,8 +97,7 @@ namespace torshear::dem
 
     // 3. Carry the history over by (i, j) lookup (merge of sorted lists).
     const std::size_t m = partner.size();
-    for (auto *v :
-         {&spring_x, &spring_y, &spring_z, &roll_x, &roll_y, &roll_z})
+    for (auto *v : {&spring_x, &spring_y, &spring_z, &roll_x, &roll_y, &roll_z})
       v->assign(m, 0.0);
     touching.assign(m, 0);
     std::size_t c = 0;

@@ -24,8 +24,8 @@ namespace torshear::dem
     /// zeroed once, so untouched pairs cost one byte read per step
     std::vector<std::uint8_t> touching;
 
-    double skin = 0.0;                  ///< [m]
-    std::vector<double> x0, y0, z0;     ///< positions at the last build [m]
+    double skin = 0.0;              ///< [m]
+    std::vector<double> x0, y0, z0; ///< positions at the last build [m]
     unsigned int n_builds = 0;
 
     /**

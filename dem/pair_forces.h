@@ -28,8 +28,7 @@ namespace torshear::dem
                               const unsigned int n_types,
                               const ParticleArrays &p, NeighborList &nl,
                               const double dt, const ForceAccumulator &acc,
-                              const unsigned int n_threads,
-                              ContactTally &tally)
+                              const unsigned int n_threads, ContactTally &tally)
   {
     const unsigned int n = p.size();
     const unsigned int n_parts = acc.n_partitions();
@@ -92,9 +91,12 @@ namespace torshear::dem
                   const double ax = kin.lever_i * wx[i] + kin.lever_j * wx[j];
                   const double ay = kin.lever_i * wy[i] + kin.lever_j * wy[j];
                   const double az = kin.lever_i * wz[i] + kin.lever_j * wz[j];
-                  const double rvx = vx[i] - vx[j] - (ay * kin.nz - az * kin.ny);
-                  const double rvy = vy[i] - vy[j] - (az * kin.nx - ax * kin.nz);
-                  const double rvz = vz[i] - vz[j] - (ax * kin.ny - ay * kin.nx);
+                  const double rvx =
+                    vx[i] - vx[j] - (ay * kin.nz - az * kin.ny);
+                  const double rvy =
+                    vy[i] - vy[j] - (az * kin.nx - ax * kin.nz);
+                  const double rvz =
+                    vz[i] - vz[j] - (ax * kin.ny - ay * kin.nx);
                   const double vn = rvx * kin.nx + rvy * kin.ny + rvz * kin.nz;
                   kin.normal_velocity = vn;
                   kin.vtx = rvx - vn * kin.nx;
@@ -208,10 +210,12 @@ namespace torshear::dem
           kin.wrz = p.wz[i] - p.wz[j];
           // the stored history is the one after the last step: evaluate
           // with a zero-length increment so that it is reproduced, not moved
-          typename Law::History h{{nl.spring_x[k], nl.spring_y[k], nl.spring_z[k]},
+          typename Law::History h{{nl.spring_x[k], nl.spring_y[k],
+                                   nl.spring_z[k]},
                                   {nl.roll_x[k], nl.roll_y[k], nl.roll_z[k]}};
           const PairForce f =
-            Law::evaluate(table[p.type[i] * n_types + p.type[j]], kin, h, 0.0 * dt);
+            Law::evaluate(table[p.type[i] * n_types + p.type[j]], kin, h,
+                          0.0 * dt);
           visit(i, j, kin, f);
         }
   }

@@ -23,15 +23,13 @@ namespace torshear::dem
                            const double particle_radius, const double density,
                            const std::uint16_t material)
   {
-    const double m =
-      (4.0 / 3.0) * M_PI * particle_radius * particle_radius *
-      particle_radius * density;
+    const double m = (4.0 / 3.0) * M_PI * particle_radius * particle_radius *
+                     particle_radius * density;
     id.push_back(global_id);
     x.push_back(px);
     y.push_back(py);
     z.push_back(pz);
-    for (auto *v : {&vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty,
-                    &tz})
+    for (auto *v : {&vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz})
       v->push_back(0.0);
     radius.push_back(particle_radius);
     mass.push_back(m);
@@ -56,8 +54,9 @@ namespace torshear::dem
   void ParticleArrays::reorder(const std::vector<unsigned int> &order)
   {
     std::vector<double> scratch;
-    for (auto *v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz,
-                    &tx, &ty, &tz, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
+    for (auto *v : {&x,  &y,      &z,    &vx,      &vy,       &vz,         &wx,
+                    &wy, &wz,     &fx,   &fy,      &fz,       &tx,         &ty,
+                    &tz, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
       internal::permute(*v, order, scratch);
     std::vector<std::uint64_t> scratch_id;
     internal::permute(id, order, scratch_id);
@@ -68,8 +67,9 @@ namespace torshear::dem
 
   void ParticleArrays::clear()
   {
-    for (auto *v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz,
-                    &tx, &ty, &tz, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
+    for (auto *v : {&x,  &y,      &z,    &vx,      &vy,       &vz,         &wx,
+                    &wy, &wz,     &fx,   &fy,      &fz,       &tx,         &ty,
+                    &tz, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
       v->clear();
     id.clear();
     type.clear();

@@ -15,19 +15,19 @@ namespace torshear::dem
    */
   struct ParticleArrays
   {
-    std::vector<std::uint64_t> id;       ///< stable global id [-]
-    std::vector<double> x, y, z;         ///< position [m]
-    std::vector<double> vx, vy, vz;      ///< velocity [m/s]
-    std::vector<double> wx, wy, wz;      ///< angular velocity [rad/s]
-    std::vector<double> fx, fy, fz;      ///< force [N]
-    std::vector<double> tx, ty, tz;      ///< torque [N m]
-    std::vector<double> radius;          ///< [m]
-    std::vector<double> mass;            ///< [kg]
-    std::vector<double> inertia;         ///< moment of inertia 2/5 m r^2 [kg m^2]
-    std::vector<double> inv_mass;        ///< 1 / mass [1/kg]
-    std::vector<double> inv_inertia;     ///< 1 / inertia [1/(kg m^2)]
-    std::vector<std::uint16_t> type;     ///< row in the MaterialTable
-    std::vector<std::uint16_t> group;    ///< motion group, 0 = free [-]
+    std::vector<std::uint64_t> id;    ///< stable global id [-]
+    std::vector<double> x, y, z;      ///< position [m]
+    std::vector<double> vx, vy, vz;   ///< velocity [m/s]
+    std::vector<double> wx, wy, wz;   ///< angular velocity [rad/s]
+    std::vector<double> fx, fy, fz;   ///< force [N]
+    std::vector<double> tx, ty, tz;   ///< torque [N m]
+    std::vector<double> radius;       ///< [m]
+    std::vector<double> mass;         ///< [kg]
+    std::vector<double> inertia;      ///< moment of inertia 2/5 m r^2 [kg m^2]
+    std::vector<double> inv_mass;     ///< 1 / mass [1/kg]
+    std::vector<double> inv_inertia;  ///< 1 / inertia [1/(kg m^2)]
+    std::vector<std::uint16_t> type;  ///< row in the MaterialTable
+    std::vector<std::uint16_t> group; ///< motion group, 0 = free [-]
 
     unsigned int n_local = 0;
 

@@ -1,6 +1,6 @@
 #include "dem/particle_grading.h"
 
-#include "dem/errors.h"
+#include "common/errors.h"
 #include "dem/particle_insertion.h"
 
 #include <algorithm>
@@ -32,14 +32,16 @@ namespace torshear::dem
           throw InputError("'" + path + "' entry '" + item +
                            "': need 0 < d_min <= d_max [m].");
         if (r.mass_fraction < 0.0)
-          throw InputError("'" + path + "' entry '" + item +
-                           "': mass fraction outside the allowed range [0, 1].");
+          throw InputError(
+            "'" + path + "' entry '" + item +
+            "': mass fraction outside the allowed range [0, 1].");
         sum += r.mass_fraction;
         g.push_back(r);
       }
     if (g.empty())
-      throw InputError("'" + path + "' is empty; give 'd_min d_max "
-                                    "mass_fraction; ...'.");
+      throw InputError("'" + path +
+                       "' is empty; give 'd_min d_max "
+                       "mass_fraction; ...'.");
     if (std::abs(sum - 1.0) > 1e-3)
       {
         std::ostringstream m;
@@ -98,7 +100,8 @@ namespace torshear::dem
       }
     std::sort(remainder.begin(), remainder.end(),
               [](const auto &a, const auto &b) {
-                return a.first != b.first ? a.first > b.first : a.second < b.second;
+                return a.first != b.first ? a.first > b.first :
+                                            a.second < b.second;
               });
     for (std::size_t k = 0; assigned < n; ++k, ++assigned)
       ++count[remainder[k % remainder.size()].second];

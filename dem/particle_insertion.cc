@@ -1,8 +1,8 @@
 #include "dem/particle_insertion.h"
 
-#include "dem/errors.h"
-#include "dem/particle_grading.h"
+#include "common/errors.h"
 #include "dem/particle_arrays.h"
+#include "dem/particle_grading.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,17 +37,19 @@ namespace torshear::dem
           parse_grading(spec.grading, "dem/particles/insertion/grading");
         if (spec.target_void_ratio > 0.0)
           {
-            const double r_region = spec.region == "cylinder" ?
-                                      spec.cylinder_radius :
-                                      0.5 * std::min(spec.box_max[0] - spec.box_min[0],
-                                                     spec.box_max[1] - spec.box_min[1]);
-            const double area = spec.region == "cylinder" ?
+            const double r_region =
+              spec.region == InsertionRegion::cylinder ?
+                spec.cylinder_radius :
+                0.5 * std::min(spec.box_max[0] - spec.box_min[0],
+                               spec.box_max[1] - spec.box_min[1]);
+            const double area = spec.region == InsertionRegion::cylinder ?
                                   M_PI * r_region * r_region :
                                   (spec.box_max[0] - spec.box_min[0]) *
                                     (spec.box_max[1] - spec.box_min[1]);
-            n_wanted = count_for_void_ratio(
-              g, spec.target_void_ratio, area * spec.target_height,
-              "dem/particles/insertion/target void ratio");
+            n_wanted =
+              count_for_void_ratio(g, spec.target_void_ratio,
+                                   area * spec.target_height,
+                                   "dem/particles/insertion/target void ratio");
           }
         for (const double d : draw_diameters(g, n_wanted, spec.seed))
           radii.push_back(0.5 * d);
@@ -65,20 +67,22 @@ namespace torshear::dem
     while (xs.size() < n_wanted && attempts < max_attempts)
       {
         ++attempts;
-        const double r =
-          radii.empty() ?
-            spec.radius_min +
-              (spec.radius_max - spec.radius_min) * uniform01(state) :
-            radii[xs.size()];
+        const double r = radii.empty() ? spec.radius_min +
+                                           (spec.radius_max - spec.radius_min) *
+                                             uniform01(state) :
+                                         radii[xs.size()];
         double x, y, z;
-        if (spec.region == "box")
+        if (spec.region == InsertionRegion::box)
           {
-            x = spec.box_min[0] + r +
-                (spec.box_max[0] - spec.box_min[0] - 2.0 * r) * uniform01(state);
-            y = spec.box_min[1] + r +
-                (spec.box_max[1] - spec.box_min[1] - 2.0 * r) * uniform01(state);
-            z = spec.box_min[2] + r +
-                (spec.box_max[2] - spec.box_min[2] - 2.0 * r) * uniform01(state);
+            x =
+              spec.box_min[0] + r +
+              (spec.box_max[0] - spec.box_min[0] - 2.0 * r) * uniform01(state);
+            y =
+              spec.box_min[1] + r +
+              (spec.box_max[1] - spec.box_min[1] - 2.0 * r) * uniform01(state);
+            z =
+              spec.box_min[2] + r +
+              (spec.box_max[2] - spec.box_min[2] - 2.0 * r) * uniform01(state);
           }
         else
           {
@@ -104,8 +108,7 @@ namespace torshear::dem
                   continue;
                 for (const unsigned int k : it->second)
                   {
-                    const double dx = x - xs[k], dy = y - ys[k],
-                                 dz = z - zs[k];
+                    const double dx = x - xs[k], dy = y - ys[k], dz = z - zs[k];
                     const double s = r + rs[k];
                     if (dx * dx + dy * dy + dz * dz < s * s)
                       {
@@ -123,13 +126,13 @@ namespace torshear::dem
         rs.push_back(r);
       }
     if (xs.size() < n_wanted)
-      throw InputError(
-        "'dem/particles/insertion/number of particles' = " +
-        std::to_string(n_wanted) +
-        " [-] does not fit in the insertion region: only " +
-        std::to_string(xs.size()) + " non-overlapping spheres were placed in " +
-        std::to_string(attempts) +
-        " attempts. Enlarge the region or lower the number.");
+      throw InputError("'dem/particles/insertion/number of particles' = " +
+                       std::to_string(n_wanted) +
+                       " [-] does not fit in the insertion region: only " +
+                       std::to_string(xs.size()) +
+                       " non-overlapping spheres were placed in " +
+                       std::to_string(attempts) +
+                       " attempts. Enlarge the region or lower the number.");
     const unsigned int first_id = p.size();
     for (std::size_t k = 0; k < xs.size(); ++k)
       {

@@ -1,6 +1,7 @@
 #include "dem/particle_io.h"
 
-#include "dem/errors.h"
+#include "common/csv_table.h"
+#include "common/errors.h"
 #include "dem/material_table.h"
 #include "dem/particle_arrays.h"
 
@@ -14,82 +15,33 @@
 
 namespace torshear::dem
 {
-  namespace internal
-  {
-    std::string trim(const std::string &s)
-    {
-      const auto b = s.find_first_not_of(" \t\r");
-      if (b == std::string::npos)
-        return "";
-      const auto e = s.find_last_not_of(" \t\r");
-      return s.substr(b, e - b + 1);
-    }
-
-    std::vector<std::string> split_csv(const std::string &line)
-    {
-      std::vector<std::string> fields;
-      std::stringstream ss(line);
-      std::string f;
-      while (std::getline(ss, f, ','))
-        fields.push_back(trim(f));
-      if (!line.empty() && line.back() == ',')
-        fields.push_back("");
-      return fields;
-    }
-  } // namespace internal
-
   void read_particle_csv(const std::string &file_name,
                          const MaterialTable &materials, ParticleArrays &p)
   {
-    std::ifstream in(file_name);
-    if (!in)
+    if (!std::ifstream(file_name))
       throw InputError("cannot open the particle file '" + file_name + "'.");
-    std::string line;
-    unsigned int line_number = 0;
-    // header: first non-empty line not starting with '#'
-    while (std::getline(in, line))
-      {
-        ++line_number;
-        const std::string t = internal::trim(line);
-        if (!t.empty() && t[0] != '#')
-          break;
-      }
+    const CsvTable table =
+      CsvTable::read(file_name, CsvTable::LineEnds::crlf_allowed);
     std::string header;
-    for (const auto &f : internal::split_csv(internal::trim(line)))
+    for (const auto &f : table.columns())
       header += (header.empty() ? "" : ",") + f;
     if (header != particle_csv_header)
-      throw InputError(file_name + ":" + std::to_string(line_number) +
+      throw InputError(file_name + ":" + std::to_string(table.header_line()) +
                        ": the header is '" + header + "'; expected '" +
                        particle_csv_header + "'.");
     ParticleArrays staged;
     const unsigned int first_id = p.size();
-    while (std::getline(in, line))
+    for (std::size_t row = 0; row < table.n_rows(); ++row)
       {
-        ++line_number;
-        const std::string t = internal::trim(line);
-        if (t.empty() || t[0] == '#')
-          continue;
-        const auto fields = internal::split_csv(t);
-        const std::string where = file_name + ":" + std::to_string(line_number);
-        if (fields.size() != 11)
-          throw InputError(where + ": " + std::to_string(fields.size()) +
-                           " fields, expected 11 (" + particle_csv_header +
-                           ").");
+        const std::string where = table.where(row);
         double v[10];
         for (unsigned int c = 0; c < 10; ++c)
-          {
-            char *end = nullptr;
-            v[c] = std::strtod(fields[c].c_str(), &end);
-            if (fields[c].empty() || *end != '\0' || !std::isfinite(v[c]))
-              throw InputError(where + ": column " + std::to_string(c + 1) +
-                               " = '" + fields[c] +
-                               "' is not a finite number.");
-          }
+          v[c] = table.finite_number(row, c);
         if (v[9] <= 0.0)
-          throw InputError(where + ": radius = " + fields[9] +
+          throw InputError(where + ": radius = " + table.text(row, 9) +
                            " [m] is outside the allowed range (0, inf).");
         const unsigned int type =
-          materials.index_of(fields[10], where + ": material");
+          materials.index_of(table.text(row, 10), where + ": material");
         staged.add(first_id + staged.size(), v[0], v[1], v[2], v[9],
                    materials.material(type).density,
                    static_cast<std::uint16_t>(type));
@@ -124,8 +76,9 @@ namespace torshear::dem
   {
     std::vector<unsigned int> order(p.n_local);
     std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(),
-              [&](unsigned int a, unsigned int b) { return p.id[a] < p.id[b]; });
+    std::sort(order.begin(), order.end(), [&](unsigned int a, unsigned int b) {
+      return p.id[a] < p.id[b];
+    });
     const std::string temporary = file_name + ".tmp";
     {
       std::ofstream out(temporary);
@@ -136,9 +89,9 @@ namespace torshear::dem
       out << particle_csv_header << '\n';
       out.precision(17);
       for (const unsigned int i : order)
-        out << p.x[i] << ',' << p.y[i] << ',' << p.z[i] << ',' << p.vx[i]
-            << ',' << p.vy[i] << ',' << p.vz[i] << ',' << p.wx[i] << ','
-            << p.wy[i] << ',' << p.wz[i] << ',' << p.radius[i] << ','
+        out << p.x[i] << ',' << p.y[i] << ',' << p.z[i] << ',' << p.vx[i] << ','
+            << p.vy[i] << ',' << p.vz[i] << ',' << p.wx[i] << ',' << p.wy[i]
+            << ',' << p.wz[i] << ',' << p.radius[i] << ','
             << materials.material(p.type[i]).name << '\n';
     }
     std::rename(temporary.c_str(), file_name.c_str());

@@ -12,8 +12,7 @@
 
 namespace torshear::dem
 {
-  double run_stepping_loop(DemSolver &solver,
-                           const DemParameters &parameters,
+  double run_stepping_loop(DemSolver &solver, const DemParameters &parameters,
                            DemOutput &output, const SteppingLoop &loop,
                            std::ostream &log)
   {
@@ -70,8 +69,8 @@ namespace torshear::dem
             solver.save_checkpoint(loop.checkpoint_file);
             std::ostringstream m;
             m << "[" << loop.phase << "] stopped by signal " << signal
-              << " at t = " << solver.time() << " s (step "
-              << solver.n_steps() << "); checkpoint " << loop.checkpoint_file
+              << " at t = " << solver.time() << " s (step " << solver.n_steps()
+              << "); checkpoint " << loop.checkpoint_file
               << " written: continue with --resume (torshear run, specimen) "
                  "or --restart (torshear dem)";
             log << m.str() << std::endl;
@@ -85,13 +84,12 @@ namespace torshear::dem
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
         .count();
     const unsigned long steps = solver.n_steps() - first_step;
-    log << "[" << loop.phase << "] stepping loop: " << steps
-              << " steps, " << seconds << " s, "
-              << (seconds > 0 ? steps * double(solver.particles().n_local) /
-                                  seconds :
-                                0.0)
-              << " particle-steps/s, " << solver.neighbors().n_builds
-              << " neighbour list builds" << std::endl;
+    log << "[" << loop.phase << "] stepping loop: " << steps << " steps, "
+        << seconds << " s, "
+        << (seconds > 0 ? steps * double(solver.particles().n_local) / seconds :
+                          0.0)
+        << " particle-steps/s, " << solver.neighbors().n_builds
+        << " neighbour list builds" << std::endl;
     return seconds;
   }
 } // namespace torshear::dem

@@ -30,8 +30,7 @@ namespace torshear::dem
    * checkpoint at the end of the current step and throws Interrupted.
    * @return wall-clock seconds of the loop
    */
-  double run_stepping_loop(DemSolver &solver,
-                           const DemParameters &parameters,
+  double run_stepping_loop(DemSolver &solver, const DemParameters &parameters,
                            DemOutput &output, const SteppingLoop &loop,
                            std::ostream &log);
 } // namespace torshear::dem

@@ -21,9 +21,18 @@ namespace torshear::dem
     std::signal(SIGINT, on_stop_signal);
   }
 
-  int stop_signal() noexcept { return received; }
+  int stop_signal() noexcept
+  {
+    return received;
+  }
 
-  void clear_stop_request() noexcept { received = 0; }
+  void clear_stop_request() noexcept
+  {
+    received = 0;
+  }
 
-  void request_stop(const int signal) noexcept { received = signal; }
+  void request_stop(const int signal) noexcept
+  {
+    received = signal;
+  }
 } // namespace torshear::dem

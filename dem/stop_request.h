@@ -33,7 +33,8 @@ namespace torshear::dem
   {
   public:
     Interrupted(const std::string &message, int signal)
-      : std::runtime_error(message), signal_(signal)
+      : std::runtime_error(message)
+      , signal_(signal)
     {}
     int signal() const noexcept { return signal_; }
 

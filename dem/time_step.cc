@@ -15,8 +15,8 @@ namespace torshear::dem
   double hertz_contact_time(const double m_star, const double r_star,
                             const double e_star, const double impact_speed)
   {
-    return 2.87 * std::pow(m_star * m_star /
-                             (r_star * e_star * e_star * impact_speed),
-                           0.2);
+    return 2.87 *
+           std::pow(m_star * m_star / (r_star * e_star * e_star * impact_speed),
+                    0.2);
   }
 } // namespace torshear::dem

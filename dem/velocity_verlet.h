@@ -16,8 +16,7 @@ namespace torshear::dem
   struct VelocityVerlet
   {
     /** @brief v += dt/2 F/m, w += dt/2 T/I, then x += dt v. */
-    static void first_half(ParticleArrays &p, double dt,
-                           unsigned int n_threads,
+    static void first_half(ParticleArrays &p, double dt, unsigned int n_threads,
                            const std::vector<std::uint8_t> &prescribed);
     /** @brief v += dt/2 F/m, w += dt/2 T/I. */
     static void second_half(ParticleArrays &p, double dt,

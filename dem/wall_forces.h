@@ -67,8 +67,8 @@ namespace torshear::dem
                               const Wall &wall, ParticleArrays &p,
                               WallHistory &h, const double dt,
                               const unsigned int n_threads,
-                              const unsigned int n_parts,
-                              ContactTally &tally, double wall_force[3])
+                              const unsigned int n_parts, ContactTally &tally,
+                              double wall_force[3])
   {
     const unsigned int n = p.n_local;
     // per partition: elastic, dissipated, wall force x, y, z, worst ratio
@@ -78,18 +78,17 @@ namespace torshear::dem
     for_each_partition(
       n, n_parts, n_threads,
       [&](const unsigned int part, const IndexRange range) {
-        double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0,
-               wfz = 0.0, worst = 0.0;
+        double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0, wfz = 0.0,
+               worst = 0.0;
         unsigned long long n_contacts = 0;
         for (unsigned int i = range.begin; i < range.end; ++i)
           {
             const double ri = p.radius[i];
             Kinematics kin{};
             const bool near = wall.may_touch(p.x[i], p.y[i], p.z[i], ri);
-            const double dist =
-              near ?
-                wall.distance(p.x[i], p.y[i], p.z[i], kin.nx, kin.ny, kin.nz) :
-                ri;
+            const double dist = near ? wall.distance(p.x[i], p.y[i], p.z[i],
+                                                     kin.nx, kin.ny, kin.nz) :
+                                       ri;
             if (dist >= ri)
               {
                 if (h.touching[i])
@@ -103,11 +102,10 @@ namespace torshear::dem
             h.touching[i] = 1;
             double contact_point[3];
             wall_kinematics(wall, p, i, dist, kin, contact_point);
-            typename Law::History hist{
-              {h.spring_x[i], h.spring_y[i], h.spring_z[i]},
-              {h.roll_x[i], h.roll_y[i], h.roll_z[i]}};
-            const PairForce f =
-              Law::evaluate(params[p.type[i]], kin, hist, dt);
+            typename Law::History hist{{h.spring_x[i], h.spring_y[i],
+                                        h.spring_z[i]},
+                                       {h.roll_x[i], h.roll_y[i], h.roll_z[i]}};
+            const PairForce f = Law::evaluate(params[p.type[i]], kin, hist, dt);
             h.spring_x[i] = hist.t.sx;
             h.spring_y[i] = hist.t.sy;
             h.spring_z[i] = hist.t.sz;
@@ -204,10 +202,11 @@ namespace torshear::dem
         double c[3];
         wall_kinematics(wall, p, i, dist, kin, c);
         // zero-length increment: the stored history is reproduced
-        typename Law::History hist{
-          {h.spring_x[i], h.spring_y[i], h.spring_z[i]},
-          {h.roll_x[i], h.roll_y[i], h.roll_z[i]}};
-        const PairForce f = Law::evaluate(params[p.type[i]], kin, hist, 0.0 * dt);
+        typename Law::History hist{{h.spring_x[i], h.spring_y[i],
+                                    h.spring_z[i]},
+                                   {h.roll_x[i], h.roll_y[i], h.roll_z[i]}};
+        const PairForce f =
+          Law::evaluate(params[p.type[i]], kin, hist, 0.0 * dt);
         ContactRecord r;
         r.id_i = p.id[i];
         r.id_j = wall_partner_id;

@@ -28,7 +28,10 @@ namespace torshear::fem
     class Rotation : public Function<3>
     {
     public:
-      explicit Rotation(const double theta) : Function<3>(3), theta_(theta) {}
+      explicit Rotation(const double theta)
+        : Function<3>(3)
+        , theta_(theta)
+      {}
       double value(const Point<3> &p, const unsigned int c) const override
       {
         return c == 0 ? 0.0 : (c == 1 ? -theta_ * p[2] : theta_ * p[1]);

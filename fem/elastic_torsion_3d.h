@@ -8,9 +8,9 @@ namespace torshear::fem
   /** @brief Result of the 3D cross-check. */
   struct Torsion3dResult
   {
-    double torque;      ///< reaction torque on the top face [N m]
-    double n_dofs;      ///< [-]
-    double polar_moment;///< J of the discrete cross-section, int r^2 dA / L
+    double torque;       ///< reaction torque on the top face [N m]
+    double n_dofs;       ///< [-]
+    double polar_moment; ///< J of the discrete cross-section, int r^2 dA / L
   };
 
   /**

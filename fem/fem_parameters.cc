@@ -1,5 +1,6 @@
 #include "fem/fem_parameters.h"
 
+#include "common/errors.h"
 #include "fem/fem_errors.h"
 
 #include <deal.II/base/utilities.h>
@@ -32,6 +33,44 @@ namespace torshear::fem
     }
   } // namespace internal
 
+  namespace
+  {
+    void declare_material(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("material");
+      prm.declare_entry("law",
+                        keyword_of(ShearStressLaw::keywords,
+                                   FemParameters().law),
+                        Selection(selection_pattern(ShearStressLaw::keywords)),
+                        "Shear stress-strain law [-]: elastic, or a hyperbolic "
+                        "backbone (Hardin-Drnevich, Darendeli) with Masing "
+                        "unloading and reloading.");
+      prm.declare_entry("shear modulus", "100e6", Double(1.0, 1e13),
+                        "Small-strain shear modulus G_ref at p_ref [Pa]. Range "
+                        "[1, 1e13].");
+      prm.declare_entry("reference pressure", "100e3", Double(1.0, 1e10),
+                        "p_ref of G0 = G_ref (p'/p_ref)^n [Pa].");
+      prm.declare_entry("pressure exponent", "0", Double(0.0, 1.0),
+                        "n of G0 = G_ref (p'/p_ref)^n [-]: 0.5 sand-like, 1/3 "
+                        "Hertzian. Range [0, 1].");
+      prm.declare_entry("confining pressure", "100e3", Double(0.0, 1e10),
+                        "Mean effective stress at the top, p_c [Pa]. Range "
+                        "[0, 1e10].");
+      prm.declare_entry("unit weight", "0", Double(0.0, 1e6),
+                        "Effective unit weight gamma_d for the self-weight "
+                        "gradient [N/m^3]; 0: none. Range [0, 1e6].");
+      prm.declare_entry("earth pressure coefficient", "0.5", Double(0.0, 3.0),
+                        "K0: p'(z) = p_c + gamma_d (1 + 2 K0)/3 (H - z) [-]. "
+                        "Range [0, 3].");
+      prm.declare_entry("reference strain", "6e-4", Double(1e-9, 1.0),
+                        "gamma_r of the hyperbolic backbone [-] (not %). Range "
+                        "[1e-9, 1].");
+      prm.declare_entry("curvature", "1", Double(0.3, 2.0),
+                        "a of the Darendeli backbone [-]. Range [0.3, 2].");
+      prm.leave_subsection();
+    }
+  } // namespace
+
   void FemParameters::declare(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("continuum");
@@ -53,38 +92,13 @@ namespace torshear::fem
                       "[0, 9].");
     prm.leave_subsection();
 
-    prm.enter_subsection("material");
-    prm.declare_entry("law", "elastic",
-                      Selection("elastic|hardin_drnevich|darendeli"),
-                      "Shear stress-strain law [-]: elastic, or a hyperbolic "
-                      "backbone (Hardin-Drnevich, Darendeli) with Masing "
-                      "unloading and reloading.");
-    prm.declare_entry("shear modulus", "100e6", Double(1.0, 1e13),
-                      "Small-strain shear modulus G_ref at p_ref [Pa]. Range "
-                      "[1, 1e13].");
-    prm.declare_entry("reference pressure", "100e3", Double(1.0, 1e10),
-                      "p_ref of G0 = G_ref (p'/p_ref)^n [Pa].");
-    prm.declare_entry("pressure exponent", "0", Double(0.0, 1.0),
-                      "n of G0 = G_ref (p'/p_ref)^n [-]: 0.5 sand-like, 1/3 "
-                      "Hertzian. Range [0, 1].");
-    prm.declare_entry("confining pressure", "100e3", Double(0.0, 1e10),
-                      "Mean effective stress at the top, p_c [Pa]. Range "
-                      "[0, 1e10].");
-    prm.declare_entry("unit weight", "0", Double(0.0, 1e6),
-                      "Effective unit weight gamma_d for the self-weight "
-                      "gradient [N/m^3]; 0: none. Range [0, 1e6].");
-    prm.declare_entry("earth pressure coefficient", "0.5", Double(0.0, 3.0),
-                      "K0: p'(z) = p_c + gamma_d (1 + 2 K0)/3 (H - z) [-]. "
-                      "Range [0, 3].");
-    prm.declare_entry("reference strain", "6e-4", Double(1e-9, 1.0),
-                      "gamma_r of the hyperbolic backbone [-] (not %). Range "
-                      "[1e-9, 1].");
-    prm.declare_entry("curvature", "1", Double(0.3, 2.0),
-                      "a of the Darendeli backbone [-]. Range [0.3, 2].");
-    prm.leave_subsection();
+    declare_material(prm);
 
     prm.enter_subsection("loading");
-    prm.declare_entry("control", "twist", Selection("twist|torque"),
+    prm.declare_entry("control",
+                      keyword_of(torsion_control_keywords,
+                                 FemParameters().control),
+                      Selection(selection_pattern(torsion_control_keywords)),
                       "Prescribed top twist or applied top torque [-].");
     prm.declare_entry("amplitudes", "1e-4", List(Double(0.0, 1e9), 1, 100),
                       "Amplitudes, twist [rad] or torque [N m], applied in "
@@ -134,7 +148,8 @@ namespace torshear::fem
     refinements = static_cast<unsigned int>(prm.get_integer("refinements"));
     prm.leave_subsection();
     prm.enter_subsection("material");
-    law = prm.get("law");
+    law = from_keyword(ShearStressLaw::keywords, prm.get("law"),
+                       "continuum/material/law");
     shear_modulus = prm.get_double("shear modulus");
     reference_pressure = prm.get_double("reference pressure");
     pressure_exponent = prm.get_double("pressure exponent");
@@ -145,7 +160,8 @@ namespace torshear::fem
     curvature = prm.get_double("curvature");
     prm.leave_subsection();
     prm.enter_subsection("loading");
-    control = prm.get("control");
+    control = from_keyword(torsion_control_keywords, prm.get("control"),
+                           "continuum/loading/control");
     amplitudes = internal::doubles(prm.get("amplitudes"));
     cycles = static_cast<unsigned int>(prm.get_integer("cycles"));
     steps_per_cycle =
@@ -174,25 +190,25 @@ namespace torshear::fem
   {
     using internal::str;
     if (inner_radius >= radius)
-      throw FemInputError("'continuum/geometry/inner radius' = " +
-                          str(inner_radius) +
-                          " [m] is outside the allowed range [0, R) = [0, " +
-                          str(radius) + ").");
+      throw InputError(
+        "'continuum/geometry/inner radius' = " + str(inner_radius) +
+        " [m] is outside the allowed range [0, R) = [0, " + str(radius) + ").");
     if (band_height >= height)
-      throw FemInputError("'continuum/geometry/rigid band height' = " +
-                          str(band_height) +
-                          " [m] is outside the allowed range [0, H) = [0, " +
-                          str(height) + "): the band cannot be taller than "
-                                        "the specimen.");
+      throw InputError(
+        "'continuum/geometry/rigid band height' = " + str(band_height) +
+        " [m] is outside the allowed range [0, H) = [0, " + str(height) +
+        "): the band cannot be taller than "
+        "the specimen.");
     if (representative_radius <= 0.0)
-      throw FemInputError("'continuum/loading/representative radius' = 0 [-] "
-                          "is outside the allowed range (0, 1].");
+      throw InputError("'continuum/loading/representative radius' = 0 [-] "
+                       "is outside the allowed range (0, 1].");
     if (pressure_exponent > 0.0 && confining_pressure <= 0.0 &&
         unit_weight <= 0.0)
-      throw FemInputError("'continuum/material/confining pressure' = 0 [Pa] "
-                          "with 'pressure exponent' > 0 gives G0 = 0; allowed "
-                          "range (0, 1e10] (or a positive unit weight).");
-    if (control == "torque" && law != "elastic")
+      throw InputError("'continuum/material/confining pressure' = 0 [Pa] "
+                       "with 'pressure exponent' > 0 gives G0 = 0; allowed "
+                       "range (0, 1e10] (or a positive unit weight).");
+    if (control == TorsionControl::torque &&
+        law != ShearStressLaw::Kind::elastic)
       {
         // largest torque the hyperbolic law can carry: tau_max = G0 gamma_r
         // everywhere (G0 at the top, where p' is smallest)
@@ -205,7 +221,7 @@ namespace torshear::fem
                              (std::pow(radius, 3) - std::pow(inner_radius, 3));
         for (const double a : amplitudes)
           if (a >= t_max)
-            throw FemInputError(
+            throw InputError(
               "'continuum/loading/amplitudes' = " + str(a) +
               " [N m] is outside the allowed range (0, " + str(t_max) +
               "): the hyperbolic law cannot carry more than tau_max = G0 "

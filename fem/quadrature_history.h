@@ -11,13 +11,13 @@ namespace torshear::fem
    */
   struct QuadratureHistory
   {
-    double g0 = 0.0;                   ///< small-strain modulus here [Pa]
-    bool virgin = true;                ///< on the backbone
+    double g0 = 0.0;    ///< small-strain modulus here [Pa]
+    bool virgin = true; ///< on the backbone
     double reversal_strain[2] = {0.0, 0.0};
     double reversal_stress[2] = {0.0, 0.0}; ///< [Pa]
-    double strain[2] = {0.0, 0.0};     ///< last converged [-]
-    double stress[2] = {0.0, 0.0};     ///< last converged [Pa]
-    double max_strain = 0.0;           ///< largest |gamma| on the backbone
+    double strain[2] = {0.0, 0.0};          ///< last converged [-]
+    double stress[2] = {0.0, 0.0};          ///< last converged [Pa]
+    double max_strain = 0.0;                ///< largest |gamma| on the backbone
   };
 } // namespace torshear::fem
 

@@ -1,5 +1,6 @@
 #include "fem/shear_stress_law.h"
 
+#include "common/errors.h"
 #include "fem/fem_errors.h"
 
 #include <cmath>
@@ -13,24 +14,12 @@ namespace torshear::fem
     , curvature_(kind == Kind::hardin_drnevich ? 1.0 : curvature)
   {}
 
-  ShearStressLaw::Kind ShearStressLaw::kind_from_name(const std::string &n)
-  {
-    if (n == "elastic")
-      return Kind::elastic;
-    if (n == "hardin_drnevich")
-      return Kind::hardin_drnevich;
-    if (n == "darendeli")
-      return Kind::darendeli;
-    throw FemInputError("'continuum/material/law' = " + n +
-                        " is not one of {elastic, hardin_drnevich, "
-                        "darendeli}.");
-  }
-
   double ShearStressLaw::backbone(const double g0, const double x) const
   {
     if (kind_ == Kind::elastic)
       return g0 * x;
-    return g0 * x / (1.0 + std::pow(std::abs(x) / reference_strain_, curvature_));
+    return g0 * x /
+           (1.0 + std::pow(std::abs(x) / reference_strain_, curvature_));
   }
 
   double ShearStressLaw::backbone_slope(const double g0, const double x) const

@@ -1,6 +1,8 @@
 #ifndef TORSHEAR_FEM_SHEAR_STRESS_LAW_H
 #define TORSHEAR_FEM_SHEAR_STRESS_LAW_H
 
+#include "common/keywords.h"
+
 #include "fem/quadrature_history.h"
 
 #include <string>
@@ -24,7 +26,11 @@ namespace torshear::fem
     };
 
     ShearStressLaw(Kind kind, double reference_strain, double curvature);
-    static Kind kind_from_name(const std::string &name);
+    /** @brief The .prm keywords of the laws ('continuum/material/law'). */
+    static constexpr KeywordTable<Kind, 3> keywords{
+      {{Kind::elastic, "elastic"},
+       {Kind::hardin_drnevich, "hardin_drnevich"},
+       {Kind::darendeli, "darendeli"}}};
 
     /** @brief Backbone F(x) = G0 x / (1 + (x / gamma_r)^a), eq. (6) [Pa]. */
     double backbone(double g0, double x) const;

@@ -72,7 +72,8 @@ namespace torshear::fem
     double g0_at(double z) const;
 
     /** @brief Writes psi as .vtu/.pvtu; returns the .pvtu name. */
-    std::string write_vtu(const std::string &directory, unsigned int index) const;
+    std::string write_vtu(const std::string &directory,
+                          unsigned int index) const;
 
     const ShearStressLaw &law() const { return law_; }
     dealii::types::global_dof_index n_dofs() const
@@ -109,10 +110,10 @@ namespace torshear::fem
     dealii::AffineConstraints<double> zero_constraints_;
     std::vector<dealii::types::global_dof_index> base_dofs_, top_dofs_;
     LA::MPI::SparseMatrix matrix_;
-    LA::MPI::Vector solution_, update_, rhs_;      // owned
-    LA::MPI::Vector ghosted_, top_indicator_;      // ghosted
-    dealii::CellDataStorage<
-      typename dealii::Triangulation<2>::cell_iterator, QuadratureHistory>
+    LA::MPI::Vector solution_, update_, rhs_; // owned
+    LA::MPI::Vector ghosted_, top_indicator_; // ghosted
+    dealii::CellDataStorage<typename dealii::Triangulation<2>::cell_iterator,
+                            QuadratureHistory>
       history_;
     const dealii::Function<2> *source_ = nullptr;
     double theta_ = 0.0;

@@ -6,7 +6,7 @@
 #               headless screenshots (scripts/paraview_screenshot.py).
 set -euo pipefail
 
-packages=(cmake make g++ pkg-config libdeal.ii-dev libeigen3-dev petsc-dev
+packages=(cmake make g++ pkg-config clang-format libdeal.ii-dev libeigen3-dev petsc-dev
           libhdf5-openmpi-dev libopenmpi-dev openmpi-bin libgtest-dev
           python3 python3-numpy python3-matplotlib)
 if [ "${1:-}" = "--paraview" ]; then

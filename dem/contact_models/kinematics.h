@@ -36,9 +36,9 @@ namespace torshear::dem
   /** @brief Result of a normal force policy. */
   struct NormalResult
   {
-    double elastic_force;     ///< magnitude of the elastic part [N]
-    double stiffness;         ///< tangent stiffness S_n = dF/d delta [N/m]
-    double elastic_energy;    ///< [J]
+    double elastic_force;  ///< magnitude of the elastic part [N]
+    double stiffness;      ///< tangent stiffness S_n = dF/d delta [N/m]
+    double elastic_energy; ///< [J]
   };
 
   /** @brief Result of a tangential force policy. */

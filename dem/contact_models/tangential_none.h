@@ -20,13 +20,9 @@ namespace torshear::dem
       double sx, sy, sz;
     };
     /** @brief Always: this policy carries no tangential force. */
-    static bool frictionless(const Params &) noexcept
-    {
-      return true;
-    }
+    static bool frictionless(const Params &) noexcept { return true; }
 
-    static double stiffness(const Params &, const double,
-                            const double) noexcept
+    static double stiffness(const Params &, const double, const double) noexcept
     {
       return 0.0;
     }

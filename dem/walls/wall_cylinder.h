@@ -11,10 +11,10 @@ namespace torshear::dem
    */
   struct WallCylinder
   {
-    double cx = 0.0, cy = 0.0;           ///< axis position [m]
-    double radius = 0.025;               ///< [m]
-    double z_min = 0.0, z_max = 0.15;    ///< extent [m]
-    double angular_velocity = 0.0;       ///< about +z [rad/s]
+    double cx = 0.0, cy = 0.0;        ///< axis position [m]
+    double radius = 0.025;            ///< [m]
+    double z_min = 0.0, z_max = 0.15; ///< extent [m]
+    double angular_velocity = 0.0;    ///< about +z [rad/s]
     unsigned int material = 0;
 
     /**
@@ -22,8 +22,8 @@ namespace torshear::dem
      * inside); outputs the unit normal from wall to particle (inwards).
      * Points outside [z_min, z_max] or on the axis get a huge distance.
      */
-    double distance(const double x, const double y, const double z,
-                    double &ux, double &uy, double &uz) const noexcept
+    double distance(const double x, const double y, const double z, double &ux,
+                    double &uy, double &uz) const noexcept
     {
       const double dx = x - cx;
       const double dy = y - cy;
@@ -51,8 +51,8 @@ namespace torshear::dem
 
     void move(const double) noexcept {}
 
-    void velocity_at(const double x, const double y, const double,
-                     double &ux, double &uy, double &uz) const noexcept
+    void velocity_at(const double x, const double y, const double, double &ux,
+                     double &uy, double &uz) const noexcept
     {
       ux = -angular_velocity * (y - cy);
       uy = angular_velocity * (x - cx);

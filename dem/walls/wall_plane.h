@@ -20,8 +20,8 @@ namespace torshear::dem
      * @brief Signed distance of a point to the plane; contact when it is
      * below the radius. Outputs the unit normal from wall to particle.
      */
-    double distance(const double x, const double y, const double z,
-                    double &ux, double &uy, double &uz) const noexcept
+    double distance(const double x, const double y, const double z, double &ux,
+                    double &uy, double &uz) const noexcept
     {
       ux = nx;
       uy = ny;

@@ -12,10 +12,10 @@ namespace torshear::test_support
   /** @brief Peak force, peak overlap and duration of one impact. */
   struct ImpactRecord
   {
-    double max_force = 0.0;    ///< [N]
-    double max_overlap = 0.0;  ///< [m]
-    double start = -1.0;       ///< first time in contact [s]
-    double end = -1.0;         ///< first time out of contact after [s]
+    double max_force = 0.0;   ///< [N]
+    double max_overlap = 0.0; ///< [m]
+    double start = -1.0;      ///< first time in contact [s]
+    double end = -1.0;        ///< first time out of contact after [s]
     double duration() const { return end - start; }
   };
 
@@ -66,12 +66,13 @@ namespace torshear::test_support
   inline HertzImpact hertz_impact(const double m_star, const double r_star,
                                   const double e_star, const double v)
   {
-    const double dmax = std::pow(15.0 * m_star * v * v /
-                                   (16.0 * e_star * std::sqrt(r_star)),
-                                 0.4);
-    const double factor = 0.8 * std::sqrt(M_PI) * std::tgamma(0.4) /
-                          std::tgamma(0.9);
-    return {dmax, (4.0 / 3.0) * e_star * std::sqrt(r_star) * std::pow(dmax, 1.5),
+    const double dmax =
+      std::pow(15.0 * m_star * v * v / (16.0 * e_star * std::sqrt(r_star)),
+               0.4);
+    const double factor =
+      0.8 * std::sqrt(M_PI) * std::tgamma(0.4) / std::tgamma(0.9);
+    return {dmax,
+            (4.0 / 3.0) * e_star * std::sqrt(r_star) * std::pow(dmax, 1.5),
             factor * dmax / v};
   }
 } // namespace torshear::test_support

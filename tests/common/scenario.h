@@ -33,9 +33,9 @@ namespace torshear::test_support
   }
 
   /** @brief Adds a plane wall of material 0 through `point` with `normal`. */
-  inline void add_plane(dem::DemParameters &p, const double px,
-                        const double py, const double pz, const double nx,
-                        const double ny, const double nz)
+  inline void add_plane(dem::DemParameters &p, const double px, const double py,
+                        const double pz, const double nx, const double ny,
+                        const double nz)
   {
     dem::DemParameters::PlaneSpec s;
     s.wall.px = px;

@@ -1,7 +1,7 @@
 #ifndef TORSHEAR_TESTS_COMMON_SYNTHETIC_LOOPS_H
 #define TORSHEAR_TESTS_COMMON_SYNTHETIC_LOOPS_H
 
-#include "coupling/hysteresis_loops.h"
+#include "coupling/analysis/hysteresis_loops.h"
 
 #include <cmath>
 #include <functional>
@@ -13,10 +13,10 @@ namespace torshear::test_support
    * virgin quarter on the backbone F, then Masing branches
    * tau = tau_r + 2 F((gamma - gamma_r) / 2) (science notes 3.5).
    */
-  inline coupling::LoopSeries masing_series(const std::function<double(double)> &backbone,
-                                            const double gamma_a,
-                                            const unsigned int n_cycles,
-                                            const unsigned int samples_per_cycle)
+  inline coupling::LoopSeries
+  masing_series(const std::function<double(double)> &backbone,
+                const double gamma_a, const unsigned int n_cycles,
+                const unsigned int samples_per_cycle)
   {
     coupling::LoopSeries s;
     const unsigned int n = n_cycles * samples_per_cycle + 1;

@@ -5,15 +5,15 @@ torshear_add_gtest(dem_verification_tests verification
 torshear_add_gtest(coupling_verification_tests verification
   loop_noise_test.cc
 )
-target_link_libraries(coupling_verification_tests torshear_coupling)
+target_link_libraries(coupling_verification_tests torshear_analysis)
 
 # Continuum reference: deal.II + PETSc, run on 1 and 2 MPI ranks.
 add_executable(continuum_verification_tests
   continuum_torsion_test.cc continuum_alongside_test.cc
   ../common/mpi_gtest_main.cc)
 torshear_setup_target(continuum_verification_tests)
-target_link_libraries(continuum_verification_tests torshear_fem
-  torshear_coupling torshear_dem GTest::gtest)
+target_link_libraries(continuum_verification_tests torshear_torsion
+  torshear_fem torshear_analysis GTest::gtest)
 foreach(ranks 1 2)
   add_test(NAME continuum_torsion_np${ranks}
     COMMAND ${TORSHEAR_MPIEXEC} --oversubscribe -np ${ranks}

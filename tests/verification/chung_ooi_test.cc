@@ -173,11 +173,10 @@ TEST(ChungOoi, Test3ElasticCaseFollowsHertz)
     const char *file;
     double e, nu, rho, dmax, fmax, tc;
   };
-  const Case cases[2] = {
-    {"chung_ooi_test3_alumina.prm", 3.8e11, 0.23, 4000.0, 8.09e-6, 615.0,
-     6.10e-6},
-    {"chung_ooi_test3_castiron.prm", 1.0e11, 0.25, 7000.0, 17.19e-6, 507.0,
-     12.97e-6}};
+  const Case cases[2] = {{"chung_ooi_test3_alumina.prm", 3.8e11, 0.23, 4000.0,
+                          8.09e-6, 615.0, 6.10e-6},
+                         {"chung_ooi_test3_castiron.prm", 1.0e11, 0.25, 7000.0,
+                          17.19e-6, 507.0, 12.97e-6}};
   for (const auto &c : cases)
     {
       dem::DemSolver solver(
@@ -215,7 +214,8 @@ TEST(ChungOoi, Test4ObliqueImpactSlidingBranchAndCompliantRange)
         }
       if (std::string(m) != "alumina")
         continue;
-      const double et_ref[7] = {0.948, 0.687, 0.624, 0.616, 0.634, 0.684, 0.737};
+      const double et_ref[7] = {0.948, 0.687, 0.624, 0.616,
+                                0.634, 0.684, 0.737};
       const double w_ref[7] = {19, 213, 378, 511, 599, 617, 582};
       double err_et = 0, sum_et = 0, err_w = 0, sum_w = 0;
       for (unsigned int k = 0; k < 7; ++k)
@@ -243,7 +243,7 @@ TEST(ChungOoi, Test4ObliqueImpactSlidingBranchAndCompliantRange)
 TEST(ChungOoi, Test5ObliqueImpactVaryingTangentialSpeed)
 {
   const double mu = 0.3, vn = 5.0;
-  const double xs[12] = {0.35, 0.7, 1.0, 1.34, 2.0, 3.0,
+  const double xs[12] = {0.35, 0.7, 1.0, 1.34, 2.0,  3.0,
                          4.0,  5.0, 6.0, 8.0,  10.0, 13.0};
   for (const char *m : {"steel", "polyethylene"})
     {

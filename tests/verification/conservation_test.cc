@@ -2,9 +2,9 @@
 // (docs/verification/dem_core.md).
 #include "../common/case_loader.h"
 #include "../common/scenario.h"
+#include "common/errors.h"
 #include "dem/dem_snapshot.h"
 #include "dem/dem_solver.h"
-#include "dem/errors.h"
 #include "dem/particle_insertion.h"
 
 #include <deal.II/base/hdf5.h>
@@ -28,7 +28,8 @@ using test_support::close;
 // 5.8e-5 (0.025, the case's time step).
 TEST(Conservation, EnergyOfDenseElasticBoxDriftsLessThan1e4)
 {
-  dem::DemSolver s(test_support::load_case("examples/verification/energy_box.prm"));
+  dem::DemSolver s(
+    test_support::load_case("examples/verification/energy_box.prm"));
   const double e0 = s.energies().total();
   ASSERT_GT(s.energies().elastic, 0.1 * e0); // dense: many loaded contacts
   double worst = 0.0;
@@ -90,8 +91,8 @@ TEST(Motion, FreeFallIsExact)
   dem::DemSolver s(prm, &p);
   s.run_steps(100000);
   const double t = s.time();
-  EXPECT_TRUE(close(s.particles().z[0], 1.0 + 2.0 * t - 0.5 * 9.81 * t * t,
-                    1e-10));
+  EXPECT_TRUE(
+    close(s.particles().z[0], 1.0 + 2.0 * t - 0.5 * 9.81 * t * t, 1e-10));
   EXPECT_TRUE(close(s.particles().vz[0], 2.0 - 9.81 * t, 1e-10));
 }
 
@@ -107,9 +108,9 @@ namespace
     const double e_star =
       m.young_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
     const double mass = 4.0 / 3.0 * M_PI * std::pow(radius, 3) * m.density;
-    const double delta = std::pow(mass * 9.81 /
-                                    (4.0 / 3.0 * e_star * std::sqrt(radius)),
-                                  2.0 / 3.0);
+    const double delta =
+      std::pow(mass * 9.81 / (4.0 / 3.0 * e_star * std::sqrt(radius)),
+               2.0 / 3.0);
     dem::ParticleArrays p;
     p.add(0, 0.0, 0.0, radius - delta, radius, m.density, 0);
     p.vx[0] = vx;
@@ -123,8 +124,9 @@ namespace
 TEST(Motion, SlidingSphereRollsAtFiveSeventhsOfItsSpeed)
 {
   const double v0 = 1.0, mu = 0.3;
-  dem::DemSolver s = sphere_on_plane(
-    test_support::scenario(test_support::glass(0.2, mu)), v0, 0.0, 5.0e-3);
+  dem::DemSolver s =
+    sphere_on_plane(test_support::scenario(test_support::glass(0.2, mu)), v0,
+                    0.0, 5.0e-3);
   const double t_slide = 2.0 * v0 / (7.0 * mu * 9.81);
   s.run_steps(static_cast<unsigned long>(2.5 * t_slide / s.time_step()));
   const auto &p = s.particles();
@@ -161,7 +163,8 @@ TEST(Determinism, SameInputGivesBitwiseIdenticalResults)
     s.run_steps(4000);
     std::vector<double> z(s.particles().size());
     for (std::uint64_t id = 0; id < z.size(); ++id)
-      z[id] = s.particles().z[s.index_of(id)] + s.particles().wx[s.index_of(id)];
+      z[id] =
+        s.particles().z[s.index_of(id)] + s.particles().wx[s.index_of(id)];
     return z;
   };
   EXPECT_EQ(run(1), run(1));
@@ -222,7 +225,8 @@ TEST(Snapshot, HdfFieldsAndXdmfIndexAreWritten)
   prm.n_threads = 1; // ctest runs tests side by side
   dem::DemSolver s(prm);
   s.run_steps(3000);
-  const auto dir = std::filesystem::temp_directory_path() / "torshear_snapshot_test";
+  const auto dir =
+    std::filesystem::temp_directory_path() / "torshear_snapshot_test";
   std::filesystem::create_directories(dir);
   dem::DemSnapshot snap(dir.string());
   snap.write(s);
@@ -233,13 +237,16 @@ TEST(Snapshot, HdfFieldsAndXdmfIndexAreWritten)
   const auto pos = g.open_dataset("position").read<std::vector<double>>();
   ASSERT_EQ(pos.size(), 3u * 200);
   EXPECT_EQ(pos[3 * 7 + 2], s.particles().z[s.index_of(7)]);
-  EXPECT_EQ(g.open_dataset("position").get_attribute<std::string>("units"), "m");
+  EXPECT_EQ(g.open_dataset("position").get_attribute<std::string>("units"),
+            "m");
   EXPECT_EQ(f.get_attribute<double>("time"), s.time());
   std::ifstream xmf(dir / "snapshots.xmf");
   const std::string text((std::istreambuf_iterator<char>(xmf)),
                          std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("snapshot_00000.h5:/particles/position"), std::string::npos);
-  EXPECT_NE(text.find("snapshot_00001.h5:/particles/position"), std::string::npos);
+  EXPECT_NE(text.find("snapshot_00000.h5:/particles/position"),
+            std::string::npos);
+  EXPECT_NE(text.find("snapshot_00001.h5:/particles/position"),
+            std::string::npos);
   EXPECT_EQ(std::filesystem::exists(dir / "snapshot_00001.h5.tmp"), false);
   std::filesystem::remove_all(dir);
 }
@@ -258,7 +265,10 @@ namespace
     spec.id_max = 3;
     prm.motion_groups = {spec};
     dem::ParticleArrays p;
-    const double xy[4][2] = {{0.02, 0.0}, {0.0, 0.02}, {-0.02, 0.0}, {0.0, -0.01}};
+    const double xy[4][2] = {{0.02, 0.0},
+                             {0.0, 0.02},
+                             {-0.02, 0.0},
+                             {0.0, -0.01}};
     for (unsigned int k = 0; k < 4; ++k)
       p.add(k, xy[k][0], xy[k][1], 0.1, 1.5e-3, 2500.0, 0);
     return dem::DemSolver(prm, &p);
@@ -293,7 +303,8 @@ TEST(RigidBody, TranslatesAndRotatesUnderConstantLoads)
               1e-9 * 0.5 * m.applied_torque / inertia * t * t);
   // the members follow the body
   EXPECT_NEAR(p.z[s.index_of(0)], 0.1 + dz, 1e-12);
-  EXPECT_NEAR(std::atan2(p.y[s.index_of(0)], p.x[s.index_of(0)]), state[2], 1e-12);
+  EXPECT_NEAR(std::atan2(p.y[s.index_of(0)], p.x[s.index_of(0)]), state[2],
+              1e-12);
 }
 
 // A tethered particle released from rest under an inward force f oscillates
@@ -308,7 +319,8 @@ TEST(Tethers, SpringAndRadialForceGiveTheHarmonicResponse)
   const unsigned int i0 = s.index_of(0);
   const double mass = s.particles().mass[i0];
   const double half_period = M_PI * std::sqrt(mass / m.tether_stiffness);
-  s.run_steps(static_cast<unsigned long>(std::round(half_period / s.time_step())));
+  s.run_steps(
+    static_cast<unsigned long>(std::round(half_period / s.time_step())));
   const double x = s.particles().x[s.index_of(0)];
   EXPECT_NEAR(0.02 - x, 2.0 * m.radial_force / m.tether_stiffness,
               1e-3 * 2.0 * m.radial_force / m.tether_stiffness);

@@ -5,7 +5,7 @@
 // T H / (J theta) is G H / L and the G_ref that matches a DEM's lab-way G0
 // is G0 L / H. The twist is linear over L (Q2 elements hold it exactly:
 // tolerance 1e-8 relative).
-#include "coupling/continuum_alongside.h"
+#include "coupling/torsion/continuum_alongside.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,8 @@
 // Axisymmetric torsion reference against closed forms
 // (docs/verification/continuum_torsion.md).
-#include "coupling/degradation_models.h"
-#include "coupling/hysteresis_loops.h"
+#include "common/errors.h"
+#include "coupling/analysis/degradation_models.h"
+#include "coupling/analysis/hysteresis_loops.h"
 #include "fem/elastic_torsion_3d.h"
 #include "fem/fem_errors.h"
 #include "fem/torsion_solver.h"
@@ -64,7 +65,10 @@ namespace
   struct Exact : dealii::Function<2>
   {
     double a, b;
-    Exact(double r, double h) : a(M_PI / r), b(M_PI / (2 * h)) {}
+    Exact(double r, double h)
+      : a(M_PI / r)
+      , b(M_PI / (2 * h))
+    {}
     double value(const dealii::Point<2> &x, unsigned int = 0) const override
     {
       return std::cos(a * x[0]) * std::sin(b * x[1]);
@@ -82,7 +86,10 @@ namespace
   struct Source : dealii::Function<2>
   {
     double a, b;
-    Source(double r, double h) : a(M_PI / r), b(M_PI / (2 * h)) {}
+    Source(double r, double h)
+      : a(M_PI / r)
+      , b(M_PI / (2 * h))
+    {}
     double value(const dealii::Point<2> &x, unsigned int = 0) const override
     {
       const double r = std::max(x[0], 1e-300);
@@ -158,7 +165,7 @@ TEST(ContinuumTorsion, HeightDependentModulusGivesTheHarmonicMean)
 TEST(ContinuumTorsion, HyperbolicTorqueMatchesClosedForm)
 {
   auto p = elastic(2, 3);
-  p.law = "hardin_drnevich";
+  p.law = fem::ShearStressLaw::Kind::hardin_drnevich;
   p.reference_strain = 6e-4;
   fem::TorsionSolver s(p, MPI_COMM_WORLD);
   for (const double x : {0.1, 1.0, 3.0})
@@ -181,7 +188,7 @@ TEST(ContinuumTorsion, HyperbolicTorqueMatchesClosedForm)
 TEST(ContinuumTorsion, ThinTubeLoopDampingMatchesMasingClosedForm)
 {
   auto p = elastic(1, 0); // psi linear in z: degree 1 is exact along z
-  p.law = "hardin_drnevich";
+  p.law = fem::ShearStressLaw::Kind::hardin_drnevich;
   p.inner_radius = 0.999 * p.radius;
   fem::TorsionSolver s(p, MPI_COMM_WORLD);
   const double rm = 0.5 * (p.radius + p.inner_radius);
@@ -214,7 +221,7 @@ TEST(ContinuumTorsion, ThinTubeLoopDampingMatchesMasingClosedForm)
 TEST(ContinuumTorsion, DistributedAndSerialResultsAgree)
 {
   auto p = elastic(2, 3);
-  p.law = "darendeli";
+  p.law = fem::ShearStressLaw::Kind::darendeli;
   p.curvature = 0.9;
   p.pressure_exponent = 0.5;
   p.unit_weight = 15e3;
@@ -238,7 +245,7 @@ TEST(ContinuumTorsion, BadInputAndNewtonFailureAreReported)
 {
   auto p = elastic();
   p.band_height = 0.2;
-  EXPECT_THROW(fem::TorsionSolver(p, MPI_COMM_WORLD), fem::FemInputError);
+  EXPECT_THROW(fem::TorsionSolver(p, MPI_COMM_WORLD), InputError);
   p = elastic();
   p.inner_radius = 0.03;
   try
@@ -246,17 +253,17 @@ TEST(ContinuumTorsion, BadInputAndNewtonFailureAreReported)
       fem::TorsionSolver s(p, MPI_COMM_WORLD);
       ADD_FAILURE();
     }
-  catch (const fem::FemInputError &e)
+  catch (const InputError &e)
     {
       EXPECT_NE(std::string(e.what()).find("inner radius"), std::string::npos);
     }
   p = elastic();
-  p.law = "hardin_drnevich";
-  p.control = "torque";
+  p.law = fem::ShearStressLaw::Kind::hardin_drnevich;
+  p.control = fem::TorsionControl::torque;
   p.amplitudes = {1e6};
-  EXPECT_THROW(p.validate(), fem::FemInputError);
+  EXPECT_THROW(p.validate(), InputError);
   p = elastic(2, 2);
-  p.law = "hardin_drnevich";
+  p.law = fem::ShearStressLaw::Kind::hardin_drnevich;
   p.newton_max_iterations = 1;
   fem::TorsionSolver s(p, MPI_COMM_WORLD);
   try
@@ -285,6 +292,7 @@ TEST(ContinuumTorsion, FullThreeDimensionalModelAgreesWithAxisymmetric)
                                           0.25, theta, 2, 2, MPI_COMM_WORLD);
   std::cout << "3D: " << r3.n_dofs << " dofs, T = " << r3.torque
             << " N m; axisymmetric T = " << axisymmetric.torque()
-            << " N m; J_3D / J = " << r3.polar_moment / p.polar_moment() << "\n";
+            << " N m; J_3D / J = " << r3.polar_moment / p.polar_moment()
+            << "\n";
   EXPECT_LT(rel(r3.torque, axisymmetric.torque()), 5e-3);
 }

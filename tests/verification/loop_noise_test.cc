@@ -3,8 +3,8 @@
 // G0 = 130 MPa, gamma_r = 0.06 % (TS1-100-01-like), 100 samples per cycle,
 // white Gaussian noise of relative SD sigma on strain and stress.
 #include "../common/synthetic_loops.h"
-#include "coupling/degradation_models.h"
-#include "coupling/hysteresis_loops.h"
+#include "coupling/analysis/degradation_models.h"
+#include "coupling/analysis/hysteresis_loops.h"
 #include "dem/particle_insertion.h"
 
 #include <gtest/gtest.h>
@@ -44,7 +44,8 @@ namespace
             s.gamma[k] += sigma * ga * gaussian(state);
             s.tau[k] += sigma * g_true * ga * gaussian(state);
           }
-        const auto m = coupling::average_cycles(coupling::analyse_loops(s), 1, 2);
+        const auto m =
+          coupling::average_cycles(coupling::analyse_loops(s), 1, 2);
         const double g = m.secant_modulus / g_true - 1.0;
         sg += g;
         sgg += g * g;
@@ -60,8 +61,9 @@ namespace
 TEST(LoopNoise, BiasAndSpreadOfModulusAndDamping)
 {
   const double d_true = coupling::masing_damping_closed_form(1e-6 / 6e-4);
-  std::cout << "true D = " << 100 * d_true << " %\n"
-            << "sigma [% of amplitude] | G bias [%] | G SD [%] | D mean [%] | D SD [%]\n";
+  std::cout
+    << "true D = " << 100 * d_true << " %\n"
+    << "sigma [% of amplitude] | G bias [%] | G SD [%] | D mean [%] | D SD [%]\n";
   Stats s[3];
   const double sigmas[3] = {0.01, 0.02, 0.05};
   for (int k = 0; k < 3; ++k)

@@ -4,9 +4,5 @@ torshear_add_gtest(dem_unit_tests unit
   neighbor_list_test.cc
   parameters_test.cc
   particle_grading_test.cc
-  specimen_measurement_test.cc
-  specimen_geometry_test.cc
-  specimen_builder_test.cc
-  twist_schedule_test.cc
   force_partition_test.cc
 )

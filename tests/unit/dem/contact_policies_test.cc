@@ -1,12 +1,12 @@
 // Every contact policy function against closed-form values
 // (docs/theory/contact_hertz_mindlin.md).
+#include "common/errors.h"
 #include "dem/contact_law_registry.h"
 #include "dem/contact_models/damping_viscoelastic.h"
 #include "dem/contact_models/normal_hertz.h"
 #include "dem/contact_models/rolling_epsd.h"
 #include "dem/contact_models/tangential_mindlin.h"
 #include "dem/contact_models/tangential_mindlin_incremental.h"
-#include "dem/errors.h"
 #include "dem/material_table.h"
 
 #include <gtest/gtest.h>
@@ -43,12 +43,14 @@ TEST(HertzNormal, ForceStiffnessAndEnergyMatchClosedForm)
 {
   const double e_star = 3.4e10, r_star = 1.5e-3, delta = 2.0e-6;
   const auto r = HertzNormal::evaluate({e_star}, delta, r_star);
-  const double f = 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(delta, 1.5);
+  const double f =
+    4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(delta, 1.5);
   EXPECT_NEAR(r.elastic_force, f, 1e-12 * f);
   EXPECT_NEAR(r.stiffness, 2.0 * e_star * std::sqrt(r_star * delta),
               1e-12 * r.stiffness);
   // potential 8/15 E* sqrt(R*) delta^(5/2)
-  const double w = 8.0 / 15.0 * e_star * std::sqrt(r_star) * std::pow(delta, 2.5);
+  const double w =
+    8.0 / 15.0 * e_star * std::sqrt(r_star) * std::pow(delta, 2.5);
   EXPECT_NEAR(r.elastic_energy, w, 1e-12 * w);
 }
 
@@ -60,7 +62,8 @@ TEST(ViscoelasticDamping, BetaAndCoefficientFollowLiggghts)
   EXPECT_NEAR(damping_beta(0.2), -0.45595, 1e-5); // |beta| 0.456 (notes 1.1)
   const double s = 1.0e6, m = 2.0e-4;
   const double g = ViscoelasticDamping::coefficient({damping_beta(e)}, s, m);
-  EXPECT_NEAR(g, -2.0 * std::sqrt(5.0 / 6.0) * damping_beta(e) * std::sqrt(s * m),
+  EXPECT_NEAR(g,
+              -2.0 * std::sqrt(5.0 / 6.0) * damping_beta(e) * std::sqrt(s * m),
               1e-15 * g);
   EXPECT_GT(g, 0.0);
 }
@@ -78,8 +81,8 @@ TEST(MaterialMixing, EffectiveModuliFollowTheConventions)
   b.restitution = 0.9;
   const PairProperties p = mix(a, b);
   const double ye = 1.0 / ((1 - 0.256 * 0.256) / 63e9 + (1 - 0.09) / 200e9);
-  const double ge = 1.0 / (2 * (2 - 0.256) * (1.256) / 63e9 +
-                           2 * (2 - 0.3) * 1.3 / 200e9);
+  const double ge =
+    1.0 / (2 * (2 - 0.256) * (1.256) / 63e9 + 2 * (2 - 0.3) * 1.3 / 200e9);
   EXPECT_NEAR(p.e_star, ye, 1e-12 * ye);
   EXPECT_NEAR(p.g_star, ge, 1e-12 * ge);
   EXPECT_EQ(p.friction, 0.0);
@@ -135,7 +138,8 @@ TEST(MindlinIncrementalTangential, IncrementUsesCurrentStiffnessAndRotates)
   k.vtx = 1.0e-3;
   MindlinIncrementalTangential::History h{0.0, 0.0, 0.1}; // rotated into x-y
   const double kt = 2.0e6;
-  auto r = MindlinIncrementalTangential::evaluate(p, k, kt, 1.0e3, 0.0, h, 1e-6);
+  auto r =
+    MindlinIncrementalTangential::evaluate(p, k, kt, 1.0e3, 0.0, h, 1e-6);
   // old force 0.1 N along z has no in-plane direction: dropped, then -kt v dt
   EXPECT_NEAR(r.fx, -kt * 1e-9, 1e-15);
   h = {0.3, 0.4, 0.0};
@@ -178,7 +182,8 @@ TEST(ContactLaw, ForceIsCentralPlusTangentialAndTorquesShareTheContactPoint)
   k.vtx = 0.01;
   Law::History h{};
   const PairForce f = Law::evaluate(params, k, h, 1e-6);
-  const double fn = HertzNormal::evaluate(params.n, k.overlap, k.r_star).elastic_force;
+  const double fn =
+    HertzNormal::evaluate(params.n, k.overlap, k.r_star).elastic_force;
   EXPECT_NEAR(f.fz, fn, 1e-9 * fn);
   EXPECT_LT(f.fx, 0.0);
   // torque_j / torque_i = lever_j / lever_i (same contact point)
@@ -195,12 +200,13 @@ namespace
   {
     using T = typename Law::TangentialPolicy;
     const NormalResult nr = HertzNormal::evaluate(p.n, k.overlap, k.r_star);
-    const double gn = ViscoelasticDamping::coefficient(p.d, nr.stiffness, k.m_star);
-    const double fn = std::max(nr.elastic_force - gn * k.normal_velocity,
-                               p.normal_force_floor);
+    const double gn =
+      ViscoelasticDamping::coefficient(p.d, nr.stiffness, k.m_star);
+    const double fn =
+      std::max(nr.elastic_force - gn * k.normal_velocity, p.normal_force_floor);
     const double kt = T::stiffness(p.t, k.overlap, k.r_star);
-    const double gt =
-      p.tangential_damping * ViscoelasticDamping::coefficient(p.d, kt, k.m_star);
+    const double gt = p.tangential_damping *
+                      ViscoelasticDamping::coefficient(p.d, kt, k.m_star);
     const TangentialResult tr = T::evaluate(p.t, k, kt, fn, gt, h.t, dt);
     PairForce f{};
     f.fx = fn * k.nx + tr.fx;
@@ -216,8 +222,8 @@ namespace
     f.tjy = -k.lever_j * cy;
     f.tjz = -k.lever_j * cz;
     f.elastic_energy = nr.elastic_energy + tr.elastic_energy;
-    f.dissipated_energy = gn * k.normal_velocity * k.normal_velocity * dt +
-                          tr.dissipated_energy;
+    f.dissipated_energy =
+      gn * k.normal_velocity * k.normal_velocity * dt + tr.dissipated_energy;
     return f;
   }
 
@@ -264,9 +270,12 @@ namespace
         ASSERT_EQ(a.fx, b.fx) << trial;
         ASSERT_EQ(a.fy, b.fy) << trial;
         ASSERT_EQ(a.fz, b.fz) << trial;
-        for (const auto &[x, y] : {std::pair{a.tix, b.tix}, {a.tiy, b.tiy},
-                                   {a.tiz, b.tiz}, {a.tjx, b.tjx},
-                                   {a.tjy, b.tjy}, {a.tjz, b.tjz}})
+        for (const auto &[x, y] : {std::pair{a.tix, b.tix},
+                                   {a.tiy, b.tiy},
+                                   {a.tiz, b.tiz},
+                                   {a.tjx, b.tjx},
+                                   {a.tjy, b.tjy},
+                                   {a.tjz, b.tjz}})
           ASSERT_EQ(x, y) << trial;
         ASSERT_EQ(a.elastic_energy, b.elastic_energy) << trial;
         ASSERT_EQ(a.dissipated_energy, b.dissipated_energy) << trial;
@@ -322,7 +331,8 @@ TEST(ContactLawRegistry, UnknownCombinationNamesPathAndChoices)
     {
       const std::string what = e.what();
       EXPECT_NE(what.find("dem/contact"), std::string::npos);
-      EXPECT_NE(what.find("hertz/viscoelastic/mindlin/none"), std::string::npos);
+      EXPECT_NE(what.find("hertz/viscoelastic/mindlin/none"),
+                std::string::npos);
     }
   EXPECT_EQ(law_name(make_law(LawChoice())), "hertz/viscoelastic/mindlin/none");
 }

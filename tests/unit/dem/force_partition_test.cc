@@ -77,7 +77,7 @@ namespace
     prm.insertion.n_particles = 400;
     prm.insertion.radius_min = 1.0e-3;
     prm.insertion.radius_max = 1.6e-3;
-    prm.insertion.region = "cylinder";
+    prm.insertion.region = dem::InsertionRegion::cylinder;
     prm.insertion.cylinder_radius = 0.012;
     prm.insertion.cylinder_z_min = 0.0;
     prm.insertion.cylinder_z_max = 0.03;

@@ -54,7 +54,8 @@ TEST(NeighborList, MatchesBruteForceSearch)
                      dz = p.z[i] - p.z[j];
         const double cut = p.radius[i] + p.radius[j] + s.neighbors().skin;
         if (dx * dx + dy * dy + dz * dz < cut * cut)
-          brute.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+          brute.insert(
+            {std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
       }
   EXPECT_FALSE(brute.empty());
   EXPECT_EQ(listed_pairs(s), brute);
@@ -155,7 +156,8 @@ TEST(NeighborList, FrequentRebuildsGiveTheSameTrajectories)
   for (std::uint64_t id = 0; id < a.particles().size(); ++id)
     {
       const unsigned int i = a.index_of(id), j = b.index_of(id);
-      worst = std::max(worst, std::abs(a.particles().z[i] - b.particles().z[j]));
+      worst =
+        std::max(worst, std::abs(a.particles().z[i] - b.particles().z[j]));
     }
   EXPECT_LT(worst, 1.0e-12); // [m], rounding of the summation order only
 }

@@ -1,8 +1,8 @@
 // Bad input: clear errors naming path, value, range; nothing written.
 #include "../../common/case_loader.h"
+#include "common/errors.h"
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
-#include "dem/errors.h"
 #include "dem/particle_io.h"
 
 #include <gtest/gtest.h>
@@ -18,11 +18,11 @@ namespace
   {
     dealii::ParameterHandler prm;
     dem::DemParameters::declare(prm);
-    const std::string file = (std::filesystem::temp_directory_path() /
-                              ("torshear_prm_test_" +
-                               std::to_string(std::hash<std::string>()(text)) +
-                               ".prm"))
-                               .string();
+    const std::string file =
+      (std::filesystem::temp_directory_path() /
+       ("torshear_prm_test_" + std::to_string(std::hash<std::string>()(text)) +
+        ".prm"))
+        .string();
     {
       std::ofstream f(file);
       f << text;
@@ -125,9 +125,10 @@ TEST(ParticleCsv, BadRowsNameFileAndLine)
   };
   const std::string h = std::string(dem::particle_csv_header) + "\n";
   expect_error("x,y,z\n", ":1: the header");
-  expect_error(h + "0,0,0,0,0,0,0,0,0,0.001\n", ":2: 10 fields");
-  expect_error(h + "0,0,0,0,0,0,0,0,0,0.001,glass\n0,0,zz,0,0,0,0,0,0,1e-3,glass\n",
-               ":3: column 3");
+  expect_error(h + "0,0,0,0,0,0,0,0,0,0.001\n", ":2: 10 cells");
+  expect_error(
+    h + "0,0,0,0,0,0,0,0,0,0.001,glass\n0,0,zz,0,0,0,0,0,0,1e-3,glass\n",
+    ":3: column 'z': 'zz' is not a number");
   expect_error(h + "0,0,0,0,0,0,0,0,0,-1,glass\n", "radius");
   expect_error(h + "0,0,0,0,0,0,0,0,0,1e-3,steel\n", "steel");
   expect_error(h + "nan,0,0,0,0,0,0,0,0,1e-3,glass\n", "finite");

@@ -1,4 +1,4 @@
-#include "dem/errors.h"
+#include "common/errors.h"
 #include "dem/particle_grading.h"
 
 #include <gtest/gtest.h>
@@ -77,7 +77,8 @@ TEST(ParticleGrading, BadGradingsNameThePathAndTheRange)
   EXPECT_NE(message("3e-3 2e-3 1").find("d_min <= d_max"), std::string::npos);
   EXPECT_NE(message("1e-3 2e-3").find("d_min d_max mass_fraction"),
             std::string::npos);
-  EXPECT_THROW(dem::count_for_void_ratio(dem::parse_grading(g1, "g"), 0.2, 1.0,
-                                         "dem/particles/insertion/target void ratio"),
-               InputError);
+  EXPECT_THROW(
+    dem::count_for_void_ratio(dem::parse_grading(g1, "g"), 0.2, 1.0,
+                              "dem/particles/insertion/target void ratio"),
+    InputError);
 }

@@ -1,0 +1,9 @@
+# torshear_common: the base library every other one builds on (errors,
+# report formatting, the strict CSV table, the process pool). It includes no other torshear
+# library (tests/scripts/layout_check.sh).
+add_library(torshear_common
+  errors.cc
+  csv_table.cc
+  process_pool.cc
+)
+torshear_setup_target(torshear_common)

@@ -1,0 +1,60 @@
+#ifndef TORSHEAR_COUPLING_ANALYSIS_CURVE_FIT_H
+#define TORSHEAR_COUPLING_ANALYSIS_CURVE_FIT_H
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace torshear::coupling
+{
+  /** @brief Result of a nonlinear least-squares fit. */
+  struct FitResult
+  {
+    std::vector<double> parameters;
+    std::vector<double> standard_errors; ///< sqrt(diag(s^2 (J^T J)^-1))
+    double rms_residual = 0.0;           ///< sqrt(RSS / n)
+    unsigned int n_points = 0;
+    unsigned int iterations = 0;
+    bool converged = false;
+  };
+
+  /**
+   * @brief Levenberg-Marquardt on residuals r(p) (numerical Jacobian,
+   * Eigen), parameters kept in [lower, upper]. Uncertainty from the
+   * linearised covariance s^2 (J^T J)^-1, s^2 = RSS / (n - k).
+   * @param[in] residuals maps parameters to the residual vector
+   */
+  FitResult fit_least_squares(
+    const std::function<std::vector<double>(const std::vector<double> &)>
+      &residuals,
+    std::vector<double> start, const std::vector<double> &lower,
+    const std::vector<double> &upper, unsigned int max_iterations = 200);
+
+  /** @brief A fitted degradation model of one curve. */
+  struct DegradationFit
+  {
+    std::string model;              ///< darendeli | menq | hardin_drnevich
+    std::vector<std::string> names; ///< parameter names (with units)
+    FitResult modulus, damping;     ///< G/G0 fit, then D fit
+    double fixed_curvature = 1.0;   ///< Menq's a from its pressure law [-]
+    double fixed_scaling = 1.0;     ///< Menq's b at N = 10 [-]
+    std::vector<double> all_parameters() const;
+  };
+
+  /**
+   * @brief Fits a model to G/G0(gamma) and D(gamma) (strain and damping in
+   * percent). Residuals: G/G0 in absolute terms, D in percentage points.
+   * Menq: a fixed by its pressure law at `stress_ratio`, b from N = 10.
+   */
+  DegradationFit fit_degradation(const std::string &model,
+                                 const std::vector<double> &gamma_percent,
+                                 const std::vector<double> &modulus_ratio,
+                                 const std::vector<double> &damping_percent,
+                                 double stress_ratio);
+
+  /** @brief Evaluates a fit: G/G0 and D [%] at gamma [%]. */
+  void evaluate_fit(const DegradationFit &fit, double gamma_percent,
+                    double &modulus_ratio, double &damping_percent);
+} // namespace torshear::coupling
+
+#endif

@@ -1,0 +1,199 @@
+#include "dem/specimen/state.h"
+
+#include "dem/dem_solver.h"
+#include "dem/specimen/builder.h"
+#include "dem/specimen/measurement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace torshear::dem
+{
+  double rms_speed(const DemSolver &solver)
+  {
+    const auto &p = solver.particles();
+    const auto &groups = solver.motion_groups();
+    double sum = 0.0;
+    unsigned int n = 0;
+    for (unsigned int i = 0; i < p.n_local; ++i)
+      {
+        if (p.group[i] == 0)
+          {
+            sum += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+            ++n;
+          }
+      }
+    for (const auto &g : groups)
+      if (g.kind == MotionGroup::Kind::rigid_body)
+        {
+          sum += g.z_velocity * g.z_velocity;
+          ++n;
+        }
+    return n > 0 ? std::sqrt(sum / n) : 0.0;
+  }
+
+  double rigid_body_imbalance(const DemSolver &solver)
+  {
+    double worst = 0.0;
+    for (const auto &g : solver.motion_groups())
+      if (g.kind == MotionGroup::Kind::rigid_body && g.translation_free)
+        {
+          const double scale = std::max(std::abs(g.applied_force), 1e-30);
+          worst = std::max(worst, std::abs(g.body_force) / scale);
+        }
+    return worst;
+  }
+
+  double membrane_servo_error(const DemSolver &solver)
+  {
+    double worst = 0.0;
+    for (const auto &g : solver.motion_groups())
+      if (g.kind == MotionGroup::Kind::tethered && g.target_contact_force > 0.0)
+        worst = std::max(
+          worst, std::abs(g.last_contact_force / g.target_contact_force - 1.0));
+    return worst;
+  }
+
+  SpecimenSummary summarize_specimen(const DemSolver &solver,
+                                     const SpecimenBuilder &builder,
+                                     const double slice,
+                                     const unsigned int n_strips)
+  {
+    const auto &all = solver.particles();
+    const unsigned int soil = builder.soil_type();
+    ParticleArrays p; // the soil only: the stress of cap and membrane
+                      // spheres is not the soil's
+    double solid = 0.0, top = 0.0;
+    for (unsigned int i = 0; i < all.n_local; ++i)
+      if (all.type[i] == soil)
+        {
+          p.add(all.id[i], all.x[i], all.y[i], all.z[i], all.radius[i], 1.0,
+                all.type[i]);
+          solid += 4.0 / 3.0 * M_PI * std::pow(all.radius[i], 3);
+          top = std::max(top, all.z[i] + all.radius[i]);
+        }
+    SpecimenSummary s;
+    s.n_soil = p.size();
+    const double R = builder.radius(), area = M_PI * R * R;
+    const double cap = builder.cap_bottom(all);
+    s.height = cap < 1.0e299 ? cap : top;
+    s.void_ratio = area * s.height / solid - 1.0;
+    {
+      // cylinder slab 0.2 H - 0.8 H, particles by their centres
+      double v = 0.0;
+      for (unsigned int i = 0; i < p.size(); ++i)
+        if (p.z[i] >= 0.2 * s.height && p.z[i] < 0.8 * s.height)
+          v += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
+      s.void_ratio_core = area * 0.6 * s.height / v - 1.0;
+    }
+    s.rms_speed = rms_speed(solver);
+    const auto contacts = solver.contact_forces();
+    std::vector<ContactRecord> soil_soil;
+    std::vector<unsigned char> is_soil;
+    {
+      std::uint64_t max_id = 0;
+      for (const auto id : all.id)
+        max_id = std::max(max_id, id);
+      is_soil.assign(max_id + 1, 0);
+      for (unsigned int i = 0; i < all.n_local; ++i)
+        is_soil[all.id[i]] = all.type[i] == soil;
+    }
+    for (const auto &c : contacts)
+      if (is_soil[c.id_i] && is_soil[c.id_j])
+        soil_soil.push_back(c);
+    s.coordination = coordination_number(soil_soil, s.n_soil);
+    {
+      // the rigid body is motion group 1 from phase 2 on
+      std::vector<unsigned char> in_body(is_soil.size(), 0),
+        is_membrane(is_soil.size(), 0);
+      for (unsigned int i = 0; i < all.n_local; ++i)
+        {
+          const auto &groups = solver.motion_groups();
+          in_body[all.id[i]] =
+            all.group[i] > 0 &&
+            groups[all.group[i] - 1].kind == MotionGroup::Kind::rigid_body;
+          is_membrane[all.id[i]] = all.type[i] == builder.membrane_type();
+        }
+      for (const auto &c : contacts)
+        {
+          const bool bi = in_body[c.id_i], bj = in_body[c.id_j];
+          if (bi == bj)
+            continue;
+          const double fz = bi ? c.fz : -c.fz; // on the body
+          const std::uint64_t other = bi ? c.id_j : c.id_i;
+          (is_membrane[other] ? s.cap_force_membrane : s.cap_force_soil) += fz;
+        }
+    }
+    {
+      // the confinement as the soil feels it: outward radial contact force
+      // on the tethered membrane spheres, split by partner
+      std::vector<unsigned char> tethered(is_soil.size(), 0);
+      std::size_t n_tethered = 0;
+      for (const auto &g : solver.motion_groups())
+        if (g.kind == MotionGroup::Kind::tethered)
+          for (const auto id : g.member_ids)
+            {
+              tethered[id] = 1;
+              ++n_tethered;
+            }
+      for (const auto &c : contacts)
+        for (int side = 0; side < 2; ++side)
+          {
+            const std::uint64_t me = side == 0 ? c.id_i : c.id_j;
+            const std::uint64_t other = side == 0 ? c.id_j : c.id_i;
+            if (!tethered[me])
+              continue;
+            const double x = side == 0 ? c.xi : c.xj,
+                         y = side == 0 ? c.yi : c.yj;
+            const double h = std::hypot(x, y);
+            if (h == 0.0)
+              continue;
+            const double sign = side == 0 ? 1.0 : -1.0; // force on me
+            const double fr = sign * (c.fx * x + c.fy * y) / h;
+            (is_soil[other] ? s.membrane_force_soil :
+                              s.membrane_force_membrane) += fr;
+          }
+      if (n_tethered > 0)
+        s.lateral_pressure = s.membrane_force_soil /
+                             (builder.membrane_tributary_area() * n_tethered);
+    }
+    // Love-Weber sums every contact of a particle, walls (the base plane)
+    // included
+    auto with_walls = contacts;
+    for (const auto &c : solver.wall_contact_forces())
+      with_walls.push_back(c);
+    const auto boxes = slice_strips(R, slice, 0.0, s.height, n_strips);
+    double sum = 0.0;
+    for (const auto &b : boxes)
+      {
+        const auto sigma = local_stress(p, with_walls, b);
+        s.strips.z_mid.push_back(0.5 * (b.lo[2] + b.hi[2]));
+        s.strips.mean_stress.push_back(mean_stress(sigma));
+        s.strips.sigma_xx.push_back(-sigma[0]);
+        s.strips.sigma_zz.push_back(-sigma[8]);
+        s.strips.void_ratio.push_back(void_ratio(p, b));
+        unsigned int n = 0;
+        for (unsigned int i = 0; i < p.size(); ++i)
+          n += b.contains(p.x[i], p.y[i], p.z[i]);
+        s.strips.n_particles.push_back(n);
+        sum += s.strips.mean_stress.back();
+      }
+    s.strip_mean_stress = boxes.empty() ? 0.0 : sum / boxes.size();
+    return s;
+  }
+
+  std::string strips_csv(const StripProfile &s)
+  {
+    std::ostringstream o;
+    o.precision(6);
+    o << "# strip,z_mid [m],mean_stress [Pa],sigma_xx [Pa],sigma_zz [Pa],"
+         "void_ratio [-],particles [-]\n"
+      << "strip,z_mid,mean_stress,sigma_xx,sigma_zz,void_ratio,particles\n";
+    for (std::size_t k = 0; k < s.z_mid.size(); ++k)
+      o << k << ',' << s.z_mid[k] << ',' << s.mean_stress[k] << ','
+        << s.sigma_xx[k] << ',' << s.sigma_zz[k] << ',' << s.void_ratio[k]
+        << ',' << s.n_particles[k] << '\n';
+    return o.str();
+  }
+} // namespace torshear::dem

@@ -1,0 +1,242 @@
+#include "dem/specimen/torsion_test.h"
+
+#include "common/errors.h"
+#include "dem/dem_solver.h"
+#include "dem/series_file.h"
+#include "dem/specimen/measurement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace torshear::dem
+{
+  std::vector<TwistSegment>
+  twist_schedule(const TorsionTestParameters &t, const double height,
+                 const double radius, const double bulk_density,
+                 const double mean_diameter, const double pressure)
+  {
+    std::vector<TwistSegment> out;
+    double t0 = t.settle_time;
+    for (const double a : t.amplitudes_percent)
+      {
+        TwistSegment s;
+        s.amplitude_percent = a;
+        // eq. (1): gamma at r = 0.8 R from the top twist
+        s.theta0 = 1e-2 * a * height / (t.representative_radius * radius);
+        const double g = t.g0_estimate / (1.0 + a / t.reference_strain_percent);
+        s.transit_time = height / std::sqrt(g / bulk_density);
+        if (t.loading == LoadingRule::quasi_static)
+          s.period = t.period_factor * s.transit_time;
+        else // the study's theta0 sin(0.5 pi t / t0), t0 = theta0 / (2 pi f)
+          s.period = 4.0 * s.theta0 / (2.0 * M_PI * t.study_frequency);
+        // eq. (2): peak strain rate 2 pi gamma_a / T, grains of 2500 kg/m^3
+        s.inertial_number = 2.0 * M_PI * 1e-2 * a / s.period * mean_diameter /
+                            std::sqrt(pressure / 2500.0);
+        // whole periods: the drive runs on without a jump into the first
+        // analysed cycle
+        s.drive_start = t0;
+        s.t_start = t0 + (out.empty() ? t.conditioning_cycles : 0u) * s.period;
+        t0 = s.t_start + t.cycles * s.period;
+        out.push_back(s);
+      }
+    return out;
+  }
+
+  std::vector<std::array<double, 3>>
+  motion_schedule(const std::vector<TwistSegment> &s)
+  {
+    std::vector<std::array<double, 3>> m;
+    for (const auto &k : s)
+      m.push_back({{k.drive_start, k.theta0, 1.0 / k.period}});
+    return m;
+  }
+
+  TwistRecorder::TwistRecorder(
+    const std::string &directory, const std::vector<TwistSegment> &segments,
+    const TorsionTestParameters &t, const double height, const double radius,
+    const ParticleArrays &start, const double resume_time,
+    const unsigned int soil_type, const double start_time)
+    : directory_(directory)
+    , segments_(segments)
+    , t_(t)
+    , height_(height)
+    , radius_(radius)
+    , soil_type_(soil_type)
+  {
+    std::filesystem::create_directories(directory);
+    positions_by_id(start, x_start_, y_start_, z_start_);
+    // the strips of the twist profile and the radii of the cumulative
+    // torque, recorded with every row (the analysis takes their
+    // amplitude at the drive frequency: coupling/torsion/profile_lockin.h)
+    for (unsigned int j = 1; j <= 20; ++j)
+      torque_radii_.push_back(radius * j / 20.0);
+    std::ostringstream strips_header, strips_columns, torque_header;
+    strips_header
+      << "twist (least-squares rigid rotation) of the soil spheres (r > 0.2 R) of each of "
+      << t.profile_strips << " horizontal strips over H = " << height
+      << " m, from the start of the test [rad]; strip j spans "
+         "[j, j + 1] H / n ("
+      << (t.strip_membership == StripMembership::start ?
+            "the grains whose centre was in it at the start" :
+            "the grains in it now")
+      << ")";
+    strips_columns << "time";
+    for (unsigned int j = 0; j < t.profile_strips; ++j)
+      strips_columns << ",twist_" << j;
+    strips_columns << "\n";
+    torque_header << "# cumulative torque T(r) through z = H/2 (soil-soil "
+                     "contacts, contact point inside r) [N m]; r_k = k R / 20\n"
+                     "time";
+    for (unsigned int j = 0; j < torque_radii_.size(); ++j)
+      torque_header << ",T_" << j + 1;
+    torque_header << "\n";
+    open_series(
+      series_, directory + "/series.csv",
+      "# time [s],segment [-],theta top [rad],gamma at r [-],torque on the "
+      "soil from the cap's rigid body [N m],torque on the soil from the base band "
+      "[N m],tau = r T / J_p [Pa],vertical load on the cap [N],cap height "
+      "change [m],then the means over the interval before the row: time "
+      "[s],theta [rad],gamma [-],torque from the cap band [N m],from the "
+      "base band [N m],tau [Pa],samples [-]\n"
+      "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z,"
+      "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
+      "tau_mean,samples\n",
+      resume_time > 0.0, resume_time);
+    std::ostringstream cut;
+    if (t.strip_outlier_cut > 0.0)
+      cut << "; grains further than " << t.strip_outlier_cut
+          << " x 1.4826 MAD from the strip's median angle left out "
+             "(every grain: strip_twist_all.csv)";
+    open_series(strips_, directory + "/strip_twist.csv",
+                "# " + strips_header.str() + cut.str() + "\n" +
+                  strips_columns.str(),
+                resume_time > 0.0, resume_time);
+    if (t.strip_outlier_cut > 0.0)
+      {
+        open_series(strips_all_, directory + "/strip_twist_all.csv",
+                    "# " + strips_header.str() +
+                      "; every grain, none left out as an outlier\n" +
+                      strips_columns.str(),
+                    resume_time > 0.0, resume_time);
+        strips_all_.precision(10);
+      }
+    open_series(plane_torque_, directory + "/plane_torque.csv",
+                torque_header.str(), resume_time > 0.0, resume_time);
+    series_.precision(12);
+    strips_.precision(10);
+    plane_torque_.precision(10);
+    next_record_ =
+      resume_time > 0.0 ?
+        start_time +
+          (std::floor((resume_time - start_time) / t.record_interval + 1e-9) +
+           1) *
+            t.record_interval :
+        start_time;
+    next_average_ =
+      next_record_ - t.record_interval * (1.0 - 1.0 / t.torque_samples);
+    // (after a resume the first row's mean covers only the rest of its
+    // interval: the samples column says how many it has)
+  }
+
+  void TwistRecorder::observe(const DemSolver &solver)
+  {
+    // the means: torque_samples evenly spaced samples, the last at the row
+    const double step = t_.record_interval / t_.torque_samples;
+    if (solver.time() >= next_average_ * (1.0 - 1e-12))
+      {
+        accumulate(solver);
+        next_average_ = next_record_ - t_.record_interval + (n_sum_ + 1) * step;
+      }
+    if (solver.time() >= next_record_ * (1.0 - 1e-12))
+      {
+        sample(solver);
+        next_record_ += t_.record_interval;
+        next_average_ = next_record_ - t_.record_interval + step;
+      }
+  }
+
+  std::array<double, 2>
+  TwistRecorder::band_torques(const DemSolver &solver) const
+  {
+    // the torque the cap's rigid body (glued band, cap spheres, membrane
+    // rings sealed to it) passes to the free soil, and the base band's:
+    // the study's band torque plus the few direct cap-soil contacts
+    // (membrane-soil contacts of the tethered membrane are left out)
+    const auto type = static_cast<std::uint16_t>(soil_type_);
+    const auto t = solver.band_torques_z({{1, 2}}, type);
+    return {{-t[0], -t[1]}};
+  }
+
+  void TwistRecorder::accumulate(const DemSolver &solver)
+  {
+    const auto t = band_torques(solver);
+    sum_time_ += solver.time();
+    sum_theta_ += solver.motion_groups()[0].body_angle;
+    sum_top_ += t[0];
+    sum_base_ += t[1];
+    ++n_sum_;
+  }
+
+  void TwistRecorder::sample(const DemSolver &solver)
+  {
+    const auto &g = solver.motion_groups();
+    const auto t = band_torques(solver);
+    const double theta = g[0].body_angle;
+    const double r = t_.representative_radius * radius_;
+    const double jp = M_PI * std::pow(radius_, 4) / 2.0;
+    unsigned int seg = 0;
+    for (unsigned int k = 0; k < segments_.size(); ++k)
+      if (segments_[k].t_start <= solver.time())
+        seg = k;
+    const double n = std::max(1u, n_sum_);
+    const double theta_mean = n_sum_ ? sum_theta_ / n : theta;
+    const double top_mean = n_sum_ ? sum_top_ / n : t[0];
+    series_ << solver.time() << ',' << seg << ',' << theta << ','
+            << theta * r / height_ << ',' << t[0] << ',' << t[1] << ','
+            << r * t[0] / jp << ',' << -g[0].body_force + g[0].applied_force
+            << ',' << g[0].z_offset << ','
+            << (n_sum_ ? sum_time_ / n : solver.time()) << ',' << theta_mean
+            << ',' << theta_mean * r / height_ << ',' << top_mean << ','
+            << (n_sum_ ? sum_base_ / n : t[1]) << ',' << r * top_mean / jp
+            << ',' << n_sum_ << '\n';
+    series_.flush();
+    profiles(solver);
+    sum_time_ = sum_theta_ = sum_top_ = sum_base_ = 0.0;
+    n_sum_ = 0;
+  }
+
+  void TwistRecorder::profiles(const DemSolver &solver)
+  {
+    // the soil, bands included
+    const auto tw =
+      strip_twist(solver.particles(), x_start_, y_start_, 0.0, height_,
+                  t_.profile_strips, 0.2 * radius_,
+                  static_cast<int>(soil_type_),
+                  t_.strip_membership == StripMembership::start ? z_start_ :
+                                                                  no_z_,
+                  t_.strip_outlier_cut);
+    strips_ << solver.time();
+    for (const double v : tw.twist)
+      strips_ << ',' << v;
+    strips_ << '\n';
+    strips_.flush();
+    if (strips_all_.is_open())
+      {
+        strips_all_ << solver.time();
+        for (const double v : tw.twist_all)
+          strips_all_ << ',' << v;
+        strips_all_ << '\n';
+        strips_all_.flush();
+      }
+    const auto tr =
+      solver.plane_torque_z(0.5 * height_, torque_radii_,
+                            static_cast<std::uint16_t>(soil_type_));
+    plane_torque_ << solver.time();
+    for (const double v : tr)
+      plane_torque_ << ',' << v;
+    plane_torque_ << '\n';
+    plane_torque_.flush();
+  }
+} // namespace torshear::dem
