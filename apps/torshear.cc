@@ -56,6 +56,19 @@ int main(int argc, char **argv)
   const std::vector<std::string> args(argv + 2, argv + argc);
   try
     {
+      // only the continuum model distributes over MPI ranks (the DEM runs
+      // on the threads of one process): any other command on several ranks
+      // would run the same job once per rank into the same files
+      const unsigned int n_ranks =
+        dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+      if (n_ranks > 1 && command != "continuum")
+        throw torshear::InputError(
+          "'torshear " + command +
+          "' runs on one MPI rank (its DEM uses the "
+          "threads of one process; 'continuum' alone distributes), but it "
+          "was started on " +
+          std::to_string(n_ranks) +
+          " ranks: run it without mpirun, or with -np 1.");
       // the commands that step a solver in this process stop at a
       // checkpoint on SIGTERM / SIGINT (the gap diagnosis's children and
       // pool keep the default: a killed child's run is made again)

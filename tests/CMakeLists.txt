@@ -143,3 +143,10 @@ set_tests_properties(layout_library_boundaries PROPERTIES LABELS unit)
 add_test(NAME format_check
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/format_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format_check PROPERTIES LABELS unit)
+# A command that does not distribute refuses more than one MPI rank.
+add_test(NAME cli_run_on_two_ranks_refused
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/mpi_ranks_test.sh
+    $<TARGET_FILE:torshear> ${TORSHEAR_MPIEXEC}
+    ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_run_on_two_ranks_refused PROPERTIES
+  LABELS unit PROCESSORS 2)
