@@ -131,9 +131,14 @@ add_test(NAME cli_gap_twin_confinements
 add_test(NAME cli_gap_confinement_not_at_rest_exits_2
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/gap_confinement_rest_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
-set_tests_properties(cli_gap_small_twins cli_gap_effect_signatures
-  cli_gap_twin_confinements cli_gap_confinement_not_at_rest_exits_2 PROPERTIES
+set_tests_properties(cli_gap_small_twins cli_gap_effect_signatures PROPERTIES
   LABELS verification PROCESSORS 2 TIMEOUT 400
+  FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
+# The two second-confinement tests build a specimen of their own (301 s and
+# 200 s measured on 2 cores): label slow, run with ctest -L slow.
+set_tests_properties(cli_gap_twin_confinements
+  cli_gap_confinement_not_at_rest_exits_2 PROPERTIES
+  LABELS slow PROCESSORS 2 TIMEOUT 600
   FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
 # The library boundaries of docs/architecture.md (includes, file names).
 add_test(NAME layout_library_boundaries
