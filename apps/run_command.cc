@@ -1,4 +1,5 @@
-// torshear run CASE.prm [--resume | --analyse] [--threads N]: the cyclic torsional shear
+// torshear run CASE.prm [--resume | --analyse | --rebuild] [--threads N]: the
+// cyclic torsional shear
 // test end to end (coupling/torsion/torsion_run.h): the specimen (built once, then
 // taken from its phase-3 checkpoint), the cyclic twist of the cap and glued
 // band, G and D per amplitude against the lab, the continuum reference,
@@ -6,6 +7,7 @@
 #include "apps/commands.h"
 #include "common/errors.h"
 #include "coupling/torsion/torsion_run.h"
+#include "dem/specimen/driver.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -16,14 +18,17 @@ namespace torshear::apps
   int run_command(const std::vector<std::string> &args)
   {
     const std::string usage = "usage: torshear run CASE.prm [--resume | "
-                              "--analyse] [--threads N]";
+                              "--analyse | --rebuild] [--threads N]";
     if (args.empty())
       throw InputError(usage);
     // --analyse: the analysis and report of a finished twist again (other
     // harmonics, lab test, continuum exponent), without stepping.
     // --threads N overrides dem/simulation/threads (the numbers do not
-    // depend on it: 'force partitions'), e.g. for runs side by side
+    // depend on it: 'force partitions'), e.g. for runs side by side.
+    // --rebuild: the specimen built again, though one exists (a specimen
+    // made from other inputs is refused otherwise, naming the entries)
     auto mode = coupling::TorsionRunMode::fresh;
+    bool rebuild = false;
     unsigned int threads = 0;
     for (std::size_t k = 1; k < args.size(); ++k)
       if (args[k] == "--resume" && mode == coupling::TorsionRunMode::fresh)
@@ -31,6 +36,8 @@ namespace torshear::apps
       else if (args[k] == "--analyse" &&
                mode == coupling::TorsionRunMode::fresh)
         mode = coupling::TorsionRunMode::analyse;
+      else if (args[k] == "--rebuild" && !rebuild)
+        rebuild = true;
       else if (args[k] == "--threads" && threads == 0 && k + 1 < args.size())
         {
           const std::string &v = args[++k];
@@ -57,8 +64,22 @@ namespace torshear::apps
         prm.leave_subsection();
         prm.leave_subsection();
       }
+    if (rebuild && mode != coupling::TorsionRunMode::fresh)
+      throw InputError("'--rebuild' builds the specimen and twists it anew: "
+                       "not with --resume or --analyse.\n" +
+                       usage);
+    if (rebuild && !tp.specimen_from.empty())
+      throw InputError("'--rebuild' builds this case's own specimen, but "
+                       "'torsional test/specimen from' = '" +
+                       tp.specimen_from + "' twists another case's.");
     std::ostringstream text;
     prm.print_parameters(text, dealii::ParameterHandler::PRM);
+    if (rebuild)
+      {
+        dem::SpecimenRunOptions o; // from phase 1, the old states replaced
+        o.parameters_text = text.str();
+        dem::run_specimen(base, sp, o, std::cout);
+      }
     const std::string report =
       coupling::run_torsion_test(base, sp, tp, text.str(), mode,
                                  TORSHEAR_SCRIPT_DIR, std::cout);

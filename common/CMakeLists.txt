@@ -5,5 +5,11 @@ add_library(torshear_common
   errors.cc
   csv_table.cc
   process_pool.cc
+  inputs_record.cc
+  version.cc
+  default_text.cc
 )
 torshear_setup_target(torshear_common)
+# one source of the version: project() in the top CMakeLists.txt
+set_source_files_properties(version.cc PROPERTIES
+  COMPILE_DEFINITIONS TORSHEAR_VERSION="${PROJECT_VERSION}")

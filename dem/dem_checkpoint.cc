@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <hdf5.h>
+
 #include <filesystem>
 #include <sstream>
 
@@ -102,6 +104,28 @@ namespace torshear::dem
     internal::read_particles(f, p);
   }
 
+  std::string read_checkpoint_inputs(const std::string &file_name)
+  {
+    using dealii::HDF5::File;
+    if (!std::filesystem::exists(file_name))
+      throw InputError("checkpoint '" + file_name + "' does not exist.");
+    {
+      File f(file_name, File::FileAccessMode::open);
+      if (f.get_attribute<std::string>("format") != "torshear dem checkpoint 1")
+        throw InputError("'" + file_name + "' is not a torshear checkpoint.");
+    }
+    // deal.II's HDF5 wrapper cannot ask whether an attribute exists
+    const hid_t file = H5Fopen(file_name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (file < 0)
+      throw InputError("cannot open checkpoint '" + file_name + "'.");
+    const htri_t has = H5Aexists(file, "inputs");
+    H5Fclose(file);
+    if (has <= 0)
+      return std::string();
+    File f(file_name, File::FileAccessMode::open);
+    return f.get_attribute<std::string>("inputs");
+  }
+
   std::vector<std::vector<double>>
   read_checkpoint_motion_states(const std::string &file_name)
   {
@@ -126,6 +150,8 @@ namespace torshear::dem
     {
       File f(temporary, File::FileAccessMode::create);
       f.set_attribute("format", std::string("torshear dem checkpoint 1"));
+      if (!inputs_record_.empty())
+        f.set_attribute("inputs", inputs_record_);
       f.set_attribute("time", time_);
       f.set_attribute("time_step", dt_);
       f.set_attribute("n_steps", static_cast<unsigned int>(n_steps_));

@@ -1,5 +1,7 @@
 #include "dem/dem_parameters.h"
 
+#include "common/default_text.h"
+
 #include "common/errors.h"
 #include "dem/particle_grading.h"
 #include "dem/wall_motion_parameters.h"
@@ -35,44 +37,55 @@ namespace torshear::dem
 
     void declare_material(dealii::ParameterHandler &prm)
     {
-      prm.declare_entry("name", "glass", dealii::Patterns::Anything(),
+      const Material d;
+      prm.declare_entry("name", default_text(d.name),
+                        dealii::Patterns::Anything(),
                         "Name used to refer to this material [-].");
-      prm.declare_entry("young modulus", "63e9", Double(1.0e3, 1.0e30),
+      prm.declare_entry("young modulus", default_text(d.young_modulus),
+                        Double(1.0e3, 1.0e30),
                         "Young modulus E [Pa]. Range [1e3, 1e30]; use 1e30 "
                         "for a rigid wall.");
-      prm.declare_entry("poisson ratio", "0.256", Double(0.0, 0.49),
+      prm.declare_entry("poisson ratio", default_text(d.poisson_ratio),
+                        Double(0.0, 0.49),
                         "Poisson ratio nu [-]. Range [0, 0.49].");
-      prm.declare_entry("density", "2500", Double(1.0, 1.0e30),
+      prm.declare_entry("density", default_text(d.density), Double(1.0, 1.0e30),
                         "Density rho [kg/m^3]. Range [1, 1e30].");
-      prm.declare_entry("restitution", "0.2", Double(0.01, 1.0),
+      prm.declare_entry("restitution", default_text(d.restitution),
+                        Double(0.01, 1.0),
                         "Coefficient of restitution e [-]; a pair takes the "
                         "smaller value of its two materials. Range [0.01, 1].");
-      prm.declare_entry("friction", "0.2", Double(0.0, 2.0),
+      prm.declare_entry("friction", default_text(d.friction), Double(0.0, 2.0),
                         "Sliding friction coefficient mu [-]; a pair takes "
                         "the smaller value. Range [0, 2].");
-      prm.declare_entry("rolling friction", "0", Double(0.0, 1.0),
+      prm.declare_entry("rolling friction", default_text(d.rolling_friction),
+                        Double(0.0, 1.0),
                         "Rolling friction coefficient mu_r [-] (used by the "
                         "epsd rolling model). Range [0, 1].");
     }
     void declare_simulation(dealii::ParameterHandler &prm)
     {
+      const DemParameters d;
       prm.enter_subsection("simulation");
-      prm.declare_entry("end time", "0.1", Double(0.0, 1.0e6),
+      prm.declare_entry("end time", default_text(d.end_time),
+                        Double(0.0, 1.0e6),
                         "Simulated time at which the run stops [s]. "
                         "Range [0, 1e6].");
-      prm.declare_entry("time step", "0", Double(0.0, 1.0),
+      prm.declare_entry("time step", default_text(d.time_step),
+                        Double(0.0, 1.0),
                         "Time step [s]; 0 selects 'time step fraction' of the "
                         "Rayleigh time step of the smallest particle. Range "
                         "[0, 1]; refused above 0.3 Rayleigh or 0.2 Hertz "
                         "contact times.");
-      prm.declare_entry("time step fraction", "0.1", Double(1.0e-4, 0.3),
+      prm.declare_entry("time step fraction",
+                        default_text(d.time_step_fraction), Double(1.0e-4, 0.3),
                         "Time step as a fraction of the Rayleigh time step "
                         "[-]. Range [1e-4, 0.3].");
-      prm.declare_entry("threads", "0", Integer(0, 256),
+      prm.declare_entry("threads", default_text(d.n_threads), Integer(0, 256),
                         "Number of threads; 0 uses all cores [-]. Range "
                         "[0, 256]. The results do not depend on it (see "
                         "'force partitions').");
-      prm.declare_entry("force partitions", "2", Integer(1, 256),
+      prm.declare_entry("force partitions", default_text(d.n_force_partitions),
+                        Integer(1, 256),
                         "Blocks of particles whose contact forces are summed "
                         "separately and then in block order [-]. The results "
                         "are bitwise the same for any number of threads at "
@@ -80,9 +93,10 @@ namespace torshear::dem
                         "(another realisation of the same run, round-off "
                         "apart at first). At most this many threads share "
                         "the contact loops. Range [1, 256].");
-      prm.declare_entry("gravity", "0, 0, -9.81", internal::vector_pattern,
+      prm.declare_entry("gravity", default_text(d.gravity),
+                        internal::vector_pattern,
                         "Gravitational acceleration g_x, g_y, g_z [m/s^2].");
-      prm.declare_entry("neighbor skin", "4e-4", Double(0.0, 1.0),
+      prm.declare_entry("neighbor skin", default_text(d.skin), Double(0.0, 1.0),
                         "Verlet list skin [m]; the list is rebuilt when a "
                         "particle moved more than half of it. Range [0, 1].");
       prm.leave_subsection();
@@ -90,6 +104,7 @@ namespace torshear::dem
 
     void declare_particles(dealii::ParameterHandler &prm)
     {
+      const DemParameters d;
       prm.enter_subsection("particles");
       prm.declare_entry("source",
                         keyword_of(particle_source_keywords,
@@ -97,19 +112,25 @@ namespace torshear::dem
                         Selection(selection_pattern(particle_source_keywords)),
                         "Where the particles come from [-]: insert (random "
                         "non-overlapping placement) or csv.");
-      prm.declare_entry("csv file", "", dealii::Patterns::Anything(),
+      prm.declare_entry("csv file", default_text(d.csv_file),
+                        dealii::Patterns::Anything(),
                         "CSV with header x,y,z,vx,vy,vz,wx,wy,wz,radius,"
                         "material (SI units, material by name), relative to "
                         "the .prm file.");
       prm.enter_subsection("insertion");
-      prm.declare_entry("number of particles", "100", Integer(1, 100000000),
+      prm.declare_entry("number of particles",
+                        default_text(d.insertion.n_particles),
+                        Integer(1, 100000000),
                         "Number of spheres [-]. Range [1, 1e8].");
-      prm.declare_entry("radius min", "1.5e-3", Double(1.0e-7, 1.0),
+      prm.declare_entry("radius min", default_text(d.insertion.radius_min),
+                        Double(1.0e-7, 1.0),
                         "Smallest radius [m]; radii are uniform in "
                         "[min, max]. Range [1e-7, 1].");
-      prm.declare_entry("radius max", "1.5e-3", Double(1.0e-7, 1.0),
+      prm.declare_entry("radius max", default_text(d.insertion.radius_max),
+                        Double(1.0e-7, 1.0),
                         "Largest radius [m]. Range [1e-7, 1].");
-      prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
+      prm.declare_entry("material", default_text(d.insertion.material),
+                        dealii::Patterns::Anything(),
                         "Material name of the inserted spheres [-].");
       prm.declare_entry("region",
                         keyword_of(insertion_region_keywords,
@@ -117,31 +138,43 @@ namespace torshear::dem
                         Selection(selection_pattern(insertion_region_keywords)),
                         "Insertion region [-]: box or vertical cylinder "
                         "about the z axis.");
-      prm.declare_entry("box min", "-0.02, -0.02, 0", internal::vector_pattern,
+      prm.declare_entry("box min", default_text(d.insertion.box_min),
+                        internal::vector_pattern,
                         "Lower corner of the box [m].");
-      prm.declare_entry("box max", "0.02, 0.02, 0.04", internal::vector_pattern,
+      prm.declare_entry("box max", default_text(d.insertion.box_max),
+                        internal::vector_pattern,
                         "Upper corner of the box [m].");
-      prm.declare_entry("cylinder radius", "0.025", Double(1.0e-6, 1.0e3),
+      prm.declare_entry("cylinder radius",
+                        default_text(d.insertion.cylinder_radius),
+                        Double(1.0e-6, 1.0e3),
                         "Radius of the cylindrical region [m].");
-      prm.declare_entry("cylinder z min", "0", Double(),
+      prm.declare_entry("cylinder z min",
+                        default_text(d.insertion.cylinder_z_min), Double(),
                         "Bottom of the cylindrical region [m].");
-      prm.declare_entry("cylinder z max", "0.1", Double(),
+      prm.declare_entry("cylinder z max",
+                        default_text(d.insertion.cylinder_z_max), Double(),
                         "Top of the cylindrical region [m].");
-      prm.declare_entry("velocity", "0, 0, 0", internal::vector_pattern,
+      prm.declare_entry("velocity", default_text(d.insertion.velocity),
+                        internal::vector_pattern,
                         "Initial velocity of every sphere [m/s].");
-      prm.declare_entry("seed", "1", Integer(0),
+      prm.declare_entry("seed", default_text(d.insertion.seed), Integer(0),
                         "Random seed [-]; the same seed gives the same "
                         "particles.");
-      prm.declare_entry("grading", "", dealii::Patterns::Anything(),
+      prm.declare_entry("grading", default_text(d.insertion.grading),
+                        dealii::Patterns::Anything(),
                         "Grading by mass: 'd_min d_max mass_fraction; ...' "
                         "(m, m, -), diameters uniform in each range; "
                         "fractions must sum to 1. Empty: radii uniform in "
                         "[radius min, radius max].");
-      prm.declare_entry("target void ratio", "0", Double(0.0, 3.0),
+      prm.declare_entry("target void ratio",
+                        default_text(d.insertion.target_void_ratio),
+                        Double(0.0, 3.0),
                         "If > 0, the number of particles is the one that "
                         "fills the cylinder region up to 'target height' at "
                         "this void ratio [-]. Range {0} or [0.35, 3].");
-      prm.declare_entry("target height", "0.1", Double(1e-6, 100.0),
+      prm.declare_entry("target height",
+                        default_text(d.insertion.target_height),
+                        Double(1e-6, 100.0),
                         "Height of the settled specimen for 'target void "
                         "ratio' [m]. Range [1e-6, 100].");
       prm.leave_subsection();
@@ -181,6 +214,7 @@ namespace torshear::dem
 
   void DemParameters::declare(dealii::ParameterHandler &prm)
   {
+    const DemParameters d;
     prm.enter_subsection("dem");
     {
       internal::declare_simulation(prm);
@@ -198,27 +232,29 @@ namespace torshear::dem
       prm.leave_subsection();
 
       prm.enter_subsection("contact");
-      prm.declare_entry("normal model", "hertz", Selection("hertz"),
-                        "Normal force model [-]: hertz.");
-      prm.declare_entry("damping model", "viscoelastic",
+      prm.declare_entry("normal model", default_text(d.law.normal),
+                        Selection("hertz"), "Normal force model [-]: hertz.");
+      prm.declare_entry("damping model", default_text(d.law.damping),
                         Selection("viscoelastic|none"),
                         "Contact dashpots [-]: viscoelastic (LIGGGHTS' "
                         "restitution-based Hertz damping) or none.");
-      prm.declare_entry("tangential model", "mindlin",
+      prm.declare_entry("tangential model", default_text(d.law.tangential),
                         Selection("mindlin|mindlin_incremental|none"),
                         "Tangential force model [-]: mindlin (no-slip spring "
                         "on the total displacement with the current "
                         "stiffness, Coulomb limit; LIGGGHTS), "
                         "mindlin_incremental (force updated by k_t d xi; "
                         "YADE, Kratos) or none.");
-      prm.declare_entry("rolling model", "none", Selection("none|epsd"),
+      prm.declare_entry("rolling model", default_text(d.law.rolling),
+                        Selection("none|epsd"),
                         "Rolling resistance [-]: none or epsd "
                         "(elastic-plastic spring).");
-      prm.declare_entry("allow tension", "true", Bool(),
+      prm.declare_entry("allow tension", default_text(d.allow_tension), Bool(),
                         "Let the damped normal force become attractive while "
                         "the spheres overlap (LIGGGHTS default, "
                         "limitForce off) [-].");
-      prm.declare_entry("tangential damping", "true", Bool(),
+      prm.declare_entry("tangential damping",
+                        default_text(d.tangential_damping), Bool(),
                         "Add the tangential dashpot while sticking "
                         "(LIGGGHTS default tangential_damping on) [-].");
       prm.leave_subsection();
@@ -230,22 +266,27 @@ namespace torshear::dem
       internal::declare_motion(prm);
 
       prm.enter_subsection("output");
-      prm.declare_entry("directory", "output", dealii::Patterns::Anything(),
+      prm.declare_entry("directory", default_text(d.output_directory),
+                        dealii::Patterns::Anything(),
                         "Output directory, relative to the working "
                         "directory [-].");
-      prm.declare_entry("interval", "1e-3", Double(1.0e-12, 1.0e6),
+      prm.declare_entry("interval", default_text(d.output_interval),
+                        Double(1.0e-12, 1.0e6),
                         "Simulated time between two output rows [s]. Range "
                         "[1e-12, 1e6].");
       prm.declare_entry("tracked particles", "", List(Integer(0)),
                         "Global ids (0-based row of the input) whose time "
                         "series are written [-].");
-      prm.declare_entry("progress interval", "2", Double(0.0, 1.0e6),
+      prm.declare_entry("progress interval", default_text(d.progress_interval),
+                        Double(0.0, 1.0e6),
                         "Wall-clock time between progress lines [s].");
-      prm.declare_entry("snapshot interval", "0", Double(0.0, 1.0e6),
+      prm.declare_entry("snapshot interval", default_text(d.snapshot_interval),
+                        Double(0.0, 1.0e6),
                         "Simulated time between HDF5 snapshots of particles "
                         "and contact network, indexed by snapshots.xmf "
                         "(ParaView); 0: none [s]. Range [0, 1e6].");
-      prm.declare_entry("checkpoint interval", "0", Double(0.0, 1.0e6),
+      prm.declare_entry("checkpoint interval",
+                        default_text(d.checkpoint_interval), Double(0.0, 1.0e6),
                         "Simulated time between checkpoints written to "
                         "checkpoint.h5 in the output directory (temporary "
                         "name, then renamed); 0: none [s]. Range [0, 1e6].");

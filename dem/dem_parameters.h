@@ -69,12 +69,12 @@ namespace torshear::dem
     struct PlaneSpec
     {
       WallPlane wall;
-      std::string material;
+      std::string material = "glass";
     };
     struct CylinderSpec
     {
       WallCylinder wall;
-      std::string material;
+      std::string material = "glass";
     };
     std::vector<PlaneSpec> planes;
     std::vector<CylinderSpec> cylinders;
@@ -86,7 +86,7 @@ namespace torshear::dem
     {
       unsigned int n_particles = 100;
       double radius_min = 1.5e-3, radius_max = 1.5e-3; ///< [m]
-      std::string material;
+      std::string material = "glass";
       InsertionRegion region = InsertionRegion::box;
       std::array<double, 3> box_min{{-0.02, -0.02, 0.0}};
       std::array<double, 3> box_max{{0.02, 0.02, 0.04}};

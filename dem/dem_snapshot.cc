@@ -4,15 +4,28 @@
 
 #include <deal.II/base/hdf5.h>
 
+#include <hdf5.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <unordered_map>
 
 namespace torshear::dem
 {
+  namespace
+  {
+    std::string snapshot_name(const unsigned int k)
+    {
+      char name[64];
+      std::snprintf(name, sizeof name, "snapshot_%05u.h5", k);
+      return name;
+    }
+  } // namespace
+
   DemSnapshot::DemSnapshot(const std::string &directory)
     : directory_(directory)
   {}
@@ -46,6 +59,86 @@ namespace torshear::dem
     }
   } // namespace
 
+  DemSnapshot::DemSnapshot(const std::string &directory,
+                           const double restart_time)
+    : DemSnapshot(directory)
+  {
+    take_over(restart_time);
+  }
+
+  namespace
+  {
+    /** What the index needs of a written snapshot; false if unreadable. */
+    bool read_entry(const std::string &file, double &time,
+                    unsigned int &n_particles, unsigned int &n_contacts)
+    {
+      const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      if (f < 0)
+        return false;
+      bool ok = false;
+      const hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
+      if (a >= 0)
+        {
+          ok = H5Aread(a, H5T_NATIVE_DOUBLE, &time) >= 0;
+          H5Aclose(a);
+        }
+      const auto rows = [&](const char *path) -> long {
+        if (H5Lexists(f, path, H5P_DEFAULT) <= 0)
+          return -1;
+        const hid_t d = H5Dopen2(f, path, H5P_DEFAULT);
+        const hid_t space = H5Dget_space(d);
+        hsize_t dims[2] = {0, 0};
+        H5Sget_simple_extent_dims(space, dims, nullptr);
+        H5Sclose(space);
+        H5Dclose(d);
+        return static_cast<long>(dims[0]);
+      };
+      const long np = H5Lexists(f, "/particles", H5P_DEFAULT) > 0 ?
+                        rows("/particles/radius") :
+                        -1;
+      const long nc = H5Lexists(f, "/contacts", H5P_DEFAULT) > 0 ?
+                        rows("/contacts/connectivity") :
+                        -1;
+      H5Fclose(f);
+      n_particles = np < 0 ? 0 : static_cast<unsigned int>(np);
+      n_contacts = nc < 0 ? 0 : static_cast<unsigned int>(nc);
+      return ok && np >= 0;
+    }
+  } // namespace
+
+  void DemSnapshot::take_over(const double restart_time)
+  {
+    namespace fs = std::filesystem;
+    if (!fs::is_directory(directory_))
+      return;
+    std::vector<std::string> names;
+    for (const auto &e : fs::directory_iterator(directory_))
+      {
+        const std::string n = e.path().filename().string();
+        if (n.size() == 17 && n.rfind("snapshot_", 0) == 0 &&
+            n.substr(14) == ".h5")
+          names.push_back(n);
+      }
+    std::sort(names.begin(), names.end());
+    bool keep = true;
+    for (const auto &n : names)
+      {
+        Entry e{0.0, n, 0, 0};
+        // kept while numbered in sequence, readable and not after the
+        // checkpoint; the rest is written again by the resumed run
+        keep = keep && n == snapshot_name(n_written()) &&
+               read_entry(directory_ + "/" + n, e.time, e.n_particles,
+                          e.n_contacts) &&
+               e.time <= restart_time * (1.0 + 1e-12);
+        if (keep)
+          entries_.push_back(e);
+        else
+          fs::remove(directory_ + "/" + n);
+      }
+    if (!entries_.empty())
+      write_index();
+  }
+
   void DemSnapshot::write(const DemSolver &solver)
   {
     using dealii::HDF5::File;
@@ -76,8 +169,7 @@ namespace torshear::dem
     const auto &connectivity = fields.connectivity;
     const auto &normal_force = fields.normal_force;
     const auto &tangential_force = fields.tangential_force;
-    char name[64];
-    std::snprintf(name, sizeof name, "snapshot_%05u.h5", n_written());
+    const std::string name = snapshot_name(n_written());
     const std::string file = directory_ + "/" + name;
     {
       File f(file + ".tmp", File::FileAccessMode::create);

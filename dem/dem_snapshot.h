@@ -20,6 +20,15 @@ namespace torshear::dem
   public:
     explicit DemSnapshot(const std::string &directory);
 
+    /**
+     * @brief On a restart from a checkpoint at time `restart_time` [s]:
+     * takes over the snapshots of the directory's earlier run up to that
+     * time (their numbers and index entries), removes the later ones (the
+     * run writes them again), so that the numbering and snapshots.xmf
+     * continue as if the run had not stopped.
+     */
+    DemSnapshot(const std::string &directory, double restart_time);
+
     /** @brief Writes snapshot_NNNNN.h5 and rewrites snapshots.xmf. */
     void write(const DemSolver &solver);
 
@@ -36,6 +45,7 @@ namespace torshear::dem
       unsigned int n_particles, n_contacts;
     };
     void write_index() const;
+    void take_over(double restart_time);
 
     std::string directory_;
     std::vector<Entry> entries_;

@@ -133,40 +133,11 @@ namespace torshear::dem
      * history (nothing is modified; serial, outside the time loop).
      * select(i, j) runs before any geometry, so a cheap filter keeps a
      * partial sweep cheap; visit(i, j, kin, force) receives the pair
-     * (dem/pair_forces.h). The band and plane torques below are the same
-     * sweeps, kept here: compiled in another translation unit, the EPSD
-     * law's observed torque moved in its last digit (docs/architecture.md).
+     * (dem/pair_forces.h). The band and plane torques of the specimen
+     * (dem/specimen/boundary_torques.h) are such sweeps.
      */
     template <class Select, class Visit>
     void visit_touching_pairs(Select &&select, Visit &&visit) const;
-
-    /**
-     * @brief Moment about the z axis of the contact forces, taken at the
-     * contact points, on the members of motion group `group` (1-based)
-     * from particles of material `type` outside it [N m]: the torque a
-     * glued band receives (band_torques_z for one group).
-     */
-    double band_torque_z(std::uint16_t group, std::uint16_t type) const;
-
-    /**
-     * @brief Moments about the z axis of the contact forces on the members
-     * of each of two groups, whatever their material (cap spheres, glued
-     * soil, sealed membrane), from particles of material `type` outside
-     * the group, in one sweep [N m]: the torque a rigid body passes to the
-     * soil (minus it).
-     */
-    std::array<double, 2> band_torques_z(std::array<std::uint16_t, 2> groups,
-                                         std::uint16_t type) const;
-
-    /**
-     * @brief Cumulative torque through the plane z = z0: for each r_k, the
-     * moment about the z axis of the contact forces on the upper particle
-     * of the pairs of material `type` that straddle the plane, with the
-     * contact point inside r_k of the axis [N m] (radii increasing).
-     */
-    std::vector<double> plane_torque_z(double z0,
-                                       const std::vector<double> &radii,
-                                       std::uint16_t type) const;
 
     /**
      * @brief Writes the complete state (particles, forces, contact list and
@@ -175,6 +146,13 @@ namespace torshear::dem
      * never leaves a corrupt checkpoint (docs/theory/checkpoint.md).
      */
     void save_checkpoint(const std::string &file_name) const;
+
+    /**
+     * @brief The inputs the state is made from (InputsRecord::text(), the
+     * caller's), written into every checkpoint from now on so that a reuse
+     * can be checked (read_checkpoint_inputs).
+     */
+    void set_inputs_record(const std::string &text) { inputs_record_ = text; }
 
     /**
      * @brief Restores a state written by save_checkpoint() into a solver
@@ -210,6 +188,7 @@ namespace torshear::dem
     std::vector<unsigned int> index_of_id_;
     ContactTally tally_;
     std::vector<std::string> warnings_;
+    std::string inputs_record_;
 
     unsigned int n_threads_ = 1;
     double dt_ = 0.0;
@@ -241,6 +220,13 @@ namespace torshear::dem
       },
       tables_);
   }
+
+  /**
+   * @brief The inputs record stored in a checkpoint (set_inputs_record); empty
+   * when it has none (written before records, or by a caller without one).
+   * InputError if the file is missing or not a checkpoint.
+   */
+  std::string read_checkpoint_inputs(const std::string &file_name);
 
   /** @brief The body_state() of every motion group of a checkpoint. */
   std::vector<std::vector<double>>

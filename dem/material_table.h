@@ -9,7 +9,7 @@ namespace torshear::dem
   /** @brief Properties of one material (SI units). */
   struct Material
   {
-    std::string name;
+    std::string name = "glass";
     double young_modulus = 63.0e9; ///< E [Pa]
     double poisson_ratio = 0.256;  ///< nu [-]
     double density = 2500.0;       ///< rho [kg/m^3]

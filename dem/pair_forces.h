@@ -6,6 +6,7 @@
 #include "dem/force_accumulator.h"
 #include "dem/index_partition.h"
 #include "dem/neighbor_list.h"
+#include "dem/pair_kinematics.h"
 #include "dem/particle_arrays.h"
 
 #include <cmath>
@@ -34,9 +35,7 @@ namespace torshear::dem
     const unsigned int n_parts = acc.n_partitions();
     std::vector<ContactTally> tallies(n_parts);
     const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
-    const double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
-    const double *wx = p.wx.data(), *wy = p.wy.data(), *wz = p.wz.data();
-    const double *rad = p.radius.data(), *mass = p.mass.data();
+    const double *rad = p.radius.data();
     const std::uint16_t *type = p.type.data();
     const std::uint32_t *first = nl.first.data();
     const std::uint32_t *partner = nl.partner.data();
@@ -76,35 +75,8 @@ namespace torshear::dem
                       continue;
                     }
                   touching[k] = 1;
-                  const double d = std::sqrt(d2);
-                  const double inv_d = 1.0 / d;
-                  Kinematics kin;
-                  kin.nx = dx * inv_d;
-                  kin.ny = dy * inv_d;
-                  kin.nz = dz * inv_d;
-                  kin.overlap = rsum - d;
-                  kin.r_star = ri * rad[j] / rsum;
-                  kin.m_star = mass[i] * mass[j] / (mass[i] + mass[j]);
-                  kin.lever_i = ri - 0.5 * kin.overlap;
-                  kin.lever_j = rad[j] - 0.5 * kin.overlap;
-                  // eq. (7): v_rel = v_i - v_j - (a_i w_i + a_j w_j) x n
-                  const double ax = kin.lever_i * wx[i] + kin.lever_j * wx[j];
-                  const double ay = kin.lever_i * wy[i] + kin.lever_j * wy[j];
-                  const double az = kin.lever_i * wz[i] + kin.lever_j * wz[j];
-                  const double rvx =
-                    vx[i] - vx[j] - (ay * kin.nz - az * kin.ny);
-                  const double rvy =
-                    vy[i] - vy[j] - (az * kin.nx - ax * kin.nz);
-                  const double rvz =
-                    vz[i] - vz[j] - (ax * kin.ny - ay * kin.nx);
-                  const double vn = rvx * kin.nx + rvy * kin.ny + rvz * kin.nz;
-                  kin.normal_velocity = vn;
-                  kin.vtx = rvx - vn * kin.nx;
-                  kin.vty = rvy - vn * kin.ny;
-                  kin.vtz = rvz - vn * kin.nz;
-                  kin.wrx = wx[i] - wx[j];
-                  kin.wry = wy[i] - wy[j];
-                  kin.wrz = wz[i] - wz[j];
+                  const Kinematics kin =
+                    pair_kinematics(p, i, j, dx, dy, dz, d2, rsum);
 
                   typename Law::History h{{sx[k], sy[k], sz[k]},
                                           {rx[k], ry[k], rz[k]}};
@@ -181,33 +153,11 @@ namespace torshear::dem
             continue;
           const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j],
                        dz = p.z[i] - p.z[j];
-          const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+          const double d2 = dx * dx + dy * dy + dz * dz;
           const double rsum = p.radius[i] + p.radius[j];
-          if (d >= rsum)
+          if (d2 >= rsum * rsum)
             continue;
-          Kinematics kin;
-          kin.nx = dx / d;
-          kin.ny = dy / d;
-          kin.nz = dz / d;
-          kin.overlap = rsum - d;
-          kin.r_star = p.radius[i] * p.radius[j] / rsum;
-          kin.m_star = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-          kin.lever_i = p.radius[i] - 0.5 * kin.overlap;
-          kin.lever_j = p.radius[j] - 0.5 * kin.overlap;
-          const double ax = kin.lever_i * p.wx[i] + kin.lever_j * p.wx[j];
-          const double ay = kin.lever_i * p.wy[i] + kin.lever_j * p.wy[j];
-          const double az = kin.lever_i * p.wz[i] + kin.lever_j * p.wz[j];
-          const double rvx = p.vx[i] - p.vx[j] - (ay * kin.nz - az * kin.ny);
-          const double rvy = p.vy[i] - p.vy[j] - (az * kin.nx - ax * kin.nz);
-          const double rvz = p.vz[i] - p.vz[j] - (ax * kin.ny - ay * kin.nx);
-          const double vn = rvx * kin.nx + rvy * kin.ny + rvz * kin.nz;
-          kin.normal_velocity = vn;
-          kin.vtx = rvx - vn * kin.nx;
-          kin.vty = rvy - vn * kin.ny;
-          kin.vtz = rvz - vn * kin.nz;
-          kin.wrx = p.wx[i] - p.wx[j];
-          kin.wry = p.wy[i] - p.wy[j];
-          kin.wrz = p.wz[i] - p.wz[j];
+          const Kinematics kin = pair_kinematics(p, i, j, dx, dy, dz, d2, rsum);
           // the stored history is the one after the last step: evaluate
           // with a zero-length increment so that it is reproduced, not moved
           typename Law::History h{{nl.spring_x[k], nl.spring_y[k],

@@ -28,7 +28,10 @@ namespace torshear::dem
     double next_output = next_after(parameters.output_interval);
     double next_checkpoint = next_after(parameters.checkpoint_interval);
     double next_snapshot = next_after(parameters.snapshot_interval);
-    DemSnapshot snapshots(output.directory());
+    // a restart continues the numbering and index of the earlier snapshots
+    DemSnapshot snapshots = loop.restart ?
+                              DemSnapshot(output.directory(), solver.time()) :
+                              DemSnapshot(output.directory());
     double last_snapshot = -1.0;
     if (parameters.snapshot_interval > 0.0 && !loop.restart)
       {

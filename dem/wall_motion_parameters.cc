@@ -1,8 +1,11 @@
 #include "dem/wall_motion_parameters.h"
 
+#include "common/default_text.h"
+
 #include <deal.II/base/utilities.h>
 
 #include <string>
+#include <vector>
 
 namespace torshear::dem::internal
 {
@@ -33,14 +36,23 @@ namespace torshear::dem::internal
     for (unsigned int k = 0; k < max_planes; ++k)
       {
         prm.enter_subsection("plane " + std::to_string(k));
-        prm.declare_entry("point", "0, 0, 0", vector_pattern,
-                          "A point of the plane [m].");
-        prm.declare_entry("normal", "0, 0, 1", vector_pattern,
+        const DemParameters::PlaneSpec d;
+        const WallPlane &wp = d.wall;
+        prm.declare_entry("point",
+                          default_text(
+                            std::vector<double>{wp.px, wp.py, wp.pz}),
+                          vector_pattern, "A point of the plane [m].");
+        prm.declare_entry("normal",
+                          default_text(
+                            std::vector<double>{wp.nx, wp.ny, wp.nz}),
+                          vector_pattern,
                           "Normal pointing to the particles [-]; need not "
                           "be unit length, must not be zero.");
-        prm.declare_entry("velocity", "0, 0, 0", vector_pattern,
-                          "Constant velocity of the plane [m/s].");
-        prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
+        prm.declare_entry(
+          "velocity", default_text(std::vector<double>{wp.vx, wp.vy, wp.vz}),
+          vector_pattern, "Constant velocity of the plane [m/s].");
+        prm.declare_entry("material", default_text(d.material),
+                          dealii::Patterns::Anything(),
                           "Name of the plane's material [-].");
         prm.leave_subsection();
       }
@@ -50,17 +62,23 @@ namespace torshear::dem::internal
     for (unsigned int k = 0; k < max_cylinders; ++k)
       {
         prm.enter_subsection("cylinder " + std::to_string(k));
-        prm.declare_entry("axis point", "0, 0", List(Double(), 2, 2),
-                          "x, y of the vertical axis [m].");
-        prm.declare_entry("radius", "0.025", Double(1.0e-6, 1.0e3),
+        const DemParameters::CylinderSpec d;
+        prm.declare_entry(
+          "axis point", default_text(std::vector<double>{d.wall.cx, d.wall.cy}),
+          List(Double(), 2, 2), "x, y of the vertical axis [m].");
+        prm.declare_entry("radius", default_text(d.wall.radius),
+                          Double(1.0e-6, 1.0e3),
                           "Inner radius [m]. Range [1e-6, 1e3].");
-        prm.declare_entry("z min", "0", Double(),
+        prm.declare_entry("z min", default_text(d.wall.z_min), Double(),
                           "Lower end of the cylinder [m].");
-        prm.declare_entry("z max", "0.15", Double(),
+        prm.declare_entry("z max", default_text(d.wall.z_max), Double(),
                           "Upper end of the cylinder [m]; above 'z min'.");
-        prm.declare_entry("angular velocity", "0", Double(-1.0e4, 1.0e4),
+        prm.declare_entry("angular velocity",
+                          default_text(d.wall.angular_velocity),
+                          Double(-1.0e4, 1.0e4),
                           "Spin about +z [rad/s]. Range [-1e4, 1e4].");
-        prm.declare_entry("material", "glass", dealii::Patterns::Anything(),
+        prm.declare_entry("material", default_text(d.material),
+                          dealii::Patterns::Anything(),
                           "Name of the cylinder's material [-].");
         prm.leave_subsection();
       }
@@ -124,6 +142,7 @@ namespace torshear::dem::internal
     for (unsigned int k = 0; k < max_motion_groups; ++k)
       {
         prm.enter_subsection("group " + std::to_string(k));
+        const DemParameters::MotionSpec d;
         prm.declare_entry("kind",
                           keyword_of(motion_kind_keywords, MotionGroup().kind),
                           Selection(selection_pattern(motion_kind_keywords)),
@@ -134,53 +153,79 @@ namespace torshear::dem::internal
                           "about the axis, free or prescribed, under an "
                           "axial load), tethered (integrated, spring to the "
                           "initial position plus an inward radial force).");
-        prm.declare_entry("translation free", "true", Bool(),
+        prm.declare_entry("translation free",
+                          default_text(d.motion.translation_free), Bool(),
                           "rigid_body: vertical translation free [-].");
-        prm.declare_entry("rotation free", "false", Bool(),
+        prm.declare_entry("rotation free", default_text(d.motion.rotation_free),
+                          Bool(),
                           "rigid_body: rotation about the axis free under "
                           "'applied torque'; else theta(t) as for "
                           "rotation [-].");
-        prm.declare_entry("applied force", "0", Double(-1e9, 1e9),
+        prm.declare_entry("applied force", default_text(d.motion.applied_force),
+                          Double(-1e9, 1e9),
                           "rigid_body: axial force on the body, negative "
                           "downwards [N].");
-        prm.declare_entry("applied torque", "0", Double(-1e9, 1e9),
+        prm.declare_entry("applied torque",
+                          default_text(d.motion.applied_torque),
+                          Double(-1e9, 1e9),
                           "rigid_body: torque about the axis [N m].");
-        prm.declare_entry("body mass", "0", Double(0.0, 1e9),
+        prm.declare_entry("body mass", default_text(d.motion.body_mass),
+                          Double(0.0, 1e9),
                           "rigid_body: mass [kg]; 0: sum of the members.");
-        prm.declare_entry("body inertia", "0", Double(0.0, 1e9),
+        prm.declare_entry("body inertia", default_text(d.motion.body_inertia),
+                          Double(0.0, 1e9),
                           "rigid_body: moment of inertia about the axis "
                           "[kg m^2]; 0: from the members.");
-        prm.declare_entry("tether stiffness", "100", Double(0.0, 1e12),
+        prm.declare_entry("tether stiffness",
+                          default_text(d.motion.tether_stiffness),
+                          Double(0.0, 1e12),
                           "tethered: spring k of F = -k (x - x0) [N/m].");
-        prm.declare_entry("radial force", "0", Double(0.0, 1e9),
+        prm.declare_entry("radial force", default_text(d.motion.radial_force),
+                          Double(0.0, 1e9),
                           "tethered: inward force on each member, e.g. "
                           "confining pressure x tributary area [N].");
-        prm.declare_entry("tether damping", "0", Double(0.0, 1e9),
+        prm.declare_entry("tether damping",
+                          default_text(d.motion.tether_damping),
+                          Double(0.0, 1e9),
                           "tethered: drag c of F = -c v [N s/m]. Range "
                           "[0, 1e9].");
-        prm.declare_entry("tether radial", "true", dealii::Patterns::Bool(),
+        prm.declare_entry("tether radial", default_text(d.motion.tether_radial),
+                          dealii::Patterns::Bool(),
                           "tethered: false keeps only the tangential and "
                           "vertical part of the spring [-].");
-        prm.declare_entry("tether reference radius", "0", Double(0.0, 1e3),
+        prm.declare_entry("tether reference radius",
+                          default_text(d.motion.tether_reference_radius),
+                          Double(0.0, 1e3),
                           "tethered: > 0 moves each member's reference "
                           "radially to this distance from the axis; 0: "
                           "the initial position [m]. Range [0, 1e3].");
-        prm.declare_entry("id min", "0", Integer(0),
+        prm.declare_entry("id min", default_text(d.id_min), Integer(0),
                           "Members: global ids in [id min, id max] [-].");
-        prm.declare_entry("id max", "0", Integer(0), "See 'id min' [-].");
-        prm.declare_entry("z min", "-1e9", Double(),
+        prm.declare_entry("id max", default_text(d.id_max), Integer(0),
+                          "See 'id min' [-].");
+        prm.declare_entry("z min", default_text(d.z_min), Double(),
                           "Members must also lie at z >= z min at t = 0 [m].");
-        prm.declare_entry("z max", "1e9", Double(),
+        prm.declare_entry("z max", default_text(d.z_max), Double(),
                           "Members must also lie at z <= z max at t = 0 [m].");
-        prm.declare_entry("velocity", "0, 0, 0", vector_pattern,
+        prm.declare_entry("velocity",
+                          default_text(std::vector<double>{d.motion.vx,
+                                                           d.motion.vy,
+                                                           d.motion.vz}),
+                          vector_pattern,
                           "Velocity for kind = velocity [m/s].");
-        prm.declare_entry("axis point", "0, 0", List(Double(), 2, 2),
+        prm.declare_entry("axis point",
+                          default_text(std::vector<double>{d.motion.axis_x,
+                                                           d.motion.axis_y}),
+                          List(Double(), 2, 2),
                           "x, y of the rotation axis [m].");
-        prm.declare_entry("amplitude", "0", Double(-10.0, 10.0),
+        prm.declare_entry("amplitude", default_text(d.motion.amplitude),
+                          Double(-10.0, 10.0),
                           "Angle amplitude theta_0 [rad]. Range [-10, 10].");
-        prm.declare_entry("frequency", "0", Double(0.0, 1.0e6),
+        prm.declare_entry("frequency", default_text(d.motion.frequency),
+                          Double(0.0, 1.0e6),
                           "Frequency f [Hz]. Range [0, 1e6].");
-        prm.declare_entry("angular rate", "0", Double(-1.0e4, 1.0e4),
+        prm.declare_entry("angular rate", default_text(d.motion.angular_rate),
+                          Double(-1.0e4, 1.0e4),
                           "Constant rate omega_0 [rad/s]. Range [-1e4, 1e4].");
         prm.leave_subsection();
       }

@@ -1,5 +1,6 @@
 #include "fem/fem_parameters.h"
 
+#include "common/default_text.h"
 #include "common/errors.h"
 #include "fem/fem_errors.h"
 
@@ -37,6 +38,7 @@ namespace torshear::fem
   {
     void declare_material(dealii::ParameterHandler &prm)
     {
+      const FemParameters d;
       prm.enter_subsection("material");
       prm.declare_entry("law",
                         keyword_of(ShearStressLaw::keywords,
@@ -45,27 +47,36 @@ namespace torshear::fem
                         "Shear stress-strain law [-]: elastic, or a hyperbolic "
                         "backbone (Hardin-Drnevich, Darendeli) with Masing "
                         "unloading and reloading.");
-      prm.declare_entry("shear modulus", "100e6", Double(1.0, 1e13),
+      prm.declare_entry("shear modulus", default_text(d.shear_modulus),
+                        Double(1.0, 1e13),
                         "Small-strain shear modulus G_ref at p_ref [Pa]. Range "
                         "[1, 1e13].");
-      prm.declare_entry("reference pressure", "100e3", Double(1.0, 1e10),
+      prm.declare_entry("reference pressure",
+                        default_text(d.reference_pressure), Double(1.0, 1e10),
                         "p_ref of G0 = G_ref (p'/p_ref)^n [Pa].");
-      prm.declare_entry("pressure exponent", "0", Double(0.0, 1.0),
+      prm.declare_entry("pressure exponent", default_text(d.pressure_exponent),
+                        Double(0.0, 1.0),
                         "n of G0 = G_ref (p'/p_ref)^n [-]: 0.5 sand-like, 1/3 "
                         "Hertzian. Range [0, 1].");
-      prm.declare_entry("confining pressure", "100e3", Double(0.0, 1e10),
+      prm.declare_entry("confining pressure",
+                        default_text(d.confining_pressure), Double(0.0, 1e10),
                         "Mean effective stress at the top, p_c [Pa]. Range "
                         "[0, 1e10].");
-      prm.declare_entry("unit weight", "0", Double(0.0, 1e6),
+      prm.declare_entry("unit weight", default_text(d.unit_weight),
+                        Double(0.0, 1e6),
                         "Effective unit weight gamma_d for the self-weight "
                         "gradient [N/m^3]; 0: none. Range [0, 1e6].");
-      prm.declare_entry("earth pressure coefficient", "0.5", Double(0.0, 3.0),
+      prm.declare_entry("earth pressure coefficient",
+                        default_text(d.earth_pressure_coefficient),
+                        Double(0.0, 3.0),
                         "K0: p'(z) = p_c + gamma_d (1 + 2 K0)/3 (H - z) [-]. "
                         "Range [0, 3].");
-      prm.declare_entry("reference strain", "6e-4", Double(1e-9, 1.0),
+      prm.declare_entry("reference strain", default_text(d.reference_strain),
+                        Double(1e-9, 1.0),
                         "gamma_r of the hyperbolic backbone [-] (not %). Range "
                         "[1e-9, 1].");
-      prm.declare_entry("curvature", "1", Double(0.3, 2.0),
+      prm.declare_entry("curvature", default_text(d.curvature),
+                        Double(0.3, 2.0),
                         "a of the Darendeli backbone [-]. Range [0.3, 2].");
       prm.leave_subsection();
     }
@@ -73,21 +84,24 @@ namespace torshear::fem
 
   void FemParameters::declare(dealii::ParameterHandler &prm)
   {
+    const FemParameters d;
     prm.enter_subsection("continuum");
     prm.enter_subsection("geometry");
-    prm.declare_entry("radius", "0.025", Double(1e-4, 10.0),
+    prm.declare_entry("radius", default_text(d.radius), Double(1e-4, 10.0),
                       "Outer radius R [m]. Range [1e-4, 10].");
-    prm.declare_entry("inner radius", "0", Double(0.0, 10.0),
+    prm.declare_entry("inner radius", default_text(d.inner_radius),
+                      Double(0.0, 10.0),
                       "Inner radius R_i [m]; 0 for the solid specimen. Range "
                       "[0, R).");
-    prm.declare_entry("height", "0.1", Double(1e-4, 100.0),
+    prm.declare_entry("height", default_text(d.height), Double(1e-4, 100.0),
                       "Height H [m]. Range [1e-4, 100].");
-    prm.declare_entry("rigid band height", "0", Double(0.0, 100.0),
+    prm.declare_entry("rigid band height", default_text(d.band_height),
+                      Double(0.0, 100.0),
                       "Height of the rigid top band (the glued layer) [m]; 0: "
                       "only the top face is rigid. Range [0, H).");
-    prm.declare_entry("degree", "2", Integer(1, 4),
+    prm.declare_entry("degree", default_text(d.degree), Integer(1, 4),
                       "Lagrange element degree [-]. Range [1, 4].");
-    prm.declare_entry("refinements", "3", Integer(0, 9),
+    prm.declare_entry("refinements", default_text(d.refinements), Integer(0, 9),
                       "Global refinements of the 1 x 4 coarse mesh [-]. Range "
                       "[0, 9].");
     prm.leave_subsection();
@@ -103,33 +117,37 @@ namespace torshear::fem
     prm.declare_entry("amplitudes", "1e-4", List(Double(0.0, 1e9), 1, 100),
                       "Amplitudes, twist [rad] or torque [N m], applied in "
                       "order.");
-    prm.declare_entry("cycles", "2", Integer(0, 1000),
+    prm.declare_entry("cycles", default_text(d.cycles), Integer(0, 1000),
                       "Analysed sinusoidal cycles per amplitude, after one "
                       "lead-in cycle; 0: one monotonic ramp [-]. Range "
                       "[0, 1000].");
-    prm.declare_entry("steps per cycle", "80", Integer(8, 100000),
+    prm.declare_entry("steps per cycle", default_text(d.steps_per_cycle),
+                      Integer(8, 100000),
                       "Quasi-static load steps per cycle (or per ramp) [-]. "
                       "Range [8, 1e5].");
-    prm.declare_entry("representative radius", "0.8", Double(0.0, 1.0),
+    prm.declare_entry("representative radius",
+                      default_text(d.representative_radius), Double(0.0, 1.0),
                       "r/R at which the lab defines gamma = theta r / H and "
                       "tau = r T / J [-]. Range (0, 1].");
     prm.leave_subsection();
 
     prm.enter_subsection("solver");
-    prm.declare_entry("newton tolerance", "1e-10", Double(1e-15, 1e-2),
+    prm.declare_entry("newton tolerance", default_text(d.newton_tolerance),
+                      Double(1e-15, 1e-2),
                       "Newton stops when the residual fell by this factor "
                       "[-]. Range [1e-15, 1e-2].");
-    prm.declare_entry("newton iterations", "30", Integer(1, 1000),
+    prm.declare_entry("newton iterations",
+                      default_text(d.newton_max_iterations), Integer(1, 1000),
                       "Maximum Newton iterations per load step [-].");
     prm.leave_subsection();
 
     prm.enter_subsection("output");
-    prm.declare_entry("directory", "output/continuum",
+    prm.declare_entry("directory", default_text(d.output_directory),
                       dealii::Patterns::Anything(), "Output directory [-].");
     prm.declare_entry("profile heights", "0.5", List(Double(0.0, 1.0), 1, 20),
                       "z/H of the tau(r) and cumulative torque T(r) profiles "
                       "[-].");
-    prm.declare_entry("write vtu", "true", Bool(),
+    prm.declare_entry("write vtu", default_text(d.write_vtu), Bool(),
                       "Write .vtu/.pvtu/.pvd fields at every amplitude peak "
                       "[-].");
     prm.leave_subsection();

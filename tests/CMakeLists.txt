@@ -140,6 +140,14 @@ set_tests_properties(cli_gap_twin_confinements
   cli_gap_confinement_not_at_rest_exits_2 PROPERTIES
   LABELS slow PROCESSORS 2 TIMEOUT 600
   FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
+# A specimen or twist made from other inputs is refused, naming the
+# entries (seconds: every refusal comes before any stepping).
+add_test(NAME cli_stale_cache_refused
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/stale_cache_test.sh
+    $<TARGET_FILE:torshear>)
+set_tests_properties(cli_stale_cache_refused PROPERTIES
+  LABELS verification TIMEOUT 120
+  FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
 # The library boundaries of docs/architecture.md (includes, file names).
 add_test(NAME layout_library_boundaries
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/layout_check.sh ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "coupling/analysis/curves_parameters.h"
 
+#include "common/default_text.h"
 #include "common/errors.h"
 
 #include <deal.II/base/utilities.h>
@@ -16,8 +17,9 @@ namespace torshear::coupling
 
   void CurvesParameters::declare(dealii::ParameterHandler &prm)
   {
+    const CurvesParameters d;
     prm.enter_subsection("curves");
-    prm.declare_entry("lab data", "data/lab/lab_tests.csv", Anything(),
+    prm.declare_entry("lab data", default_text(d.lab_data), Anything(),
                       "Laboratory table (data/lab/README.md), relative to the "
                       ".prm file [-].");
     prm.declare_entry("tests", "TS1-100-01, TS2-100-01", List(Anything(), 1),
@@ -46,9 +48,9 @@ namespace torshear::coupling
     prm.declare_entry("torque profiles", "", List(Anything()),
                       "CSV files with columns r,torque (m, N m): cumulative "
                       "torque against radius [-].");
-    prm.declare_entry("output directory", "output/curves", Anything(),
-                      "Where tables and plots are written [-].");
-    prm.declare_entry("plot", "true", Bool(),
+    prm.declare_entry("output directory", default_text(d.output_directory),
+                      Anything(), "Where tables and plots are written [-].");
+    prm.declare_entry("plot", default_text(d.plot), Bool(),
                       "Draw the PNG and SVG figures with matplotlib [-].");
     prm.leave_subsection();
   }

@@ -1,5 +1,6 @@
 #include "coupling/gap/parameters.h"
 
+#include "common/default_text.h"
 #include "common/errors.h"
 #include "coupling/gap/effects.h"
 
@@ -66,17 +67,18 @@ namespace torshear::gap
   {
     void declare_inputs(dealii::ParameterHandler &prm)
     {
+      const GapParameters defaults;
       prm.declare_entry(
-        "screening case", "g1_screening.prm", Anything(),
+        "screening case", default_text(defaults.screening_case), Anything(),
         "Torsional test case of the cheap screening model (same "
         "material and law, a smaller specimen), relative to this "
         "file [-].");
       prm.declare_entry(
-        "full case", "g1_ts_test.prm", Anything(),
+        "full case", default_text(defaults.full_case), Anything(),
         "Torsional test case of the full specimen: the baseline "
         "model of the lab comparison; run if it has not been "
         "[-].");
-      prm.declare_entry("lab data", "../data/lab/lab_tests.csv", Anything(),
+      prm.declare_entry("lab data", default_text(defaults.lab_data), Anything(),
                         "Laboratory table, relative to this file [-].");
       prm.declare_entry("fit tests", "TS1-100-01@0.1", List(Anything(), 1),
                         "Lab tests the effects are fitted on: ID or "
@@ -111,10 +113,12 @@ namespace torshear::gap
                               const GapParameters &defaults)
     {
       prm.declare_entry(
-        "twins", "true", Bool(),
+        "twins", default_text(defaults.twins), Bool(),
         "Twin experiments: every candidate planted in turn, plus "
         "a null twin [-].");
-      prm.declare_entry("twin planted fraction", "0.63", Double(0.05, 1.0),
+      prm.declare_entry("twin planted fraction",
+                        default_text(defaults.twin_planted_fraction),
+                        Double(0.05, 1.0),
                         "How far each effect is planted: this fraction of the "
                         "way from where 'twin planted from' counts (off the "
                         "computed grid; not told to the diagnosis). Range "
@@ -156,7 +160,8 @@ namespace torshear::gap
         "emulation error (with 'twin model noise = emulation "
         "error'); first, the screening case's confinement's "
         "floor at every confinement [-].");
-      prm.declare_entry("twin noise seed", "1", Integer(0),
+      prm.declare_entry("twin noise seed",
+                        default_text(defaults.twin_noise_seed), Integer(0),
                         "Seed of the noise drawn on the twins' truths [-].");
       prm.declare_entry("twin model noise",
                         keyword_of(twin_model_noise_keywords,
@@ -224,11 +229,13 @@ namespace torshear::gap
         "below its start's (the baseline, exact: the drawn "
         "noise), the likelihood ratio [-].");
       prm.declare_entry(
-        "twin noise draws", "5", Integer(1, 100),
+        "twin noise draws", default_text(defaults.twin_noise_draws),
+        Integer(1, 100),
         "Noise realisations per planted case (seeds: noise seed "
         "+ 1000 draw + case); the confusion matrix counts every "
         "draw. Range [1, 100] [-].");
-      prm.declare_entry("confirm on full specimen", "1", Integer(0, 3),
+      prm.declare_entry("confirm on full specimen",
+                        default_text(defaults.confirm_top), Integer(0, 3),
                         "How many of the attributed effects (greedy order) are "
                         "run on the full specimen to confirm the screening "
                         "answer [-].");
@@ -236,13 +243,15 @@ namespace torshear::gap
                         List(Double(1.0e-8, 10.0), 1, 8),
                         "Edges between strain bands [%], increasing [-].");
       prm.declare_entry(
-        "effect settle time", "0.02", Double(0.0, 10.0),
+        "effect settle time", default_text(defaults.effect_settle_time),
+        Double(0.0, 10.0),
         "Time at rest before the first amplitude of a run whose "
         "contact law or loading differs from its case's (at "
         "least the case's own 'settle time'): the confined "
         "specimen re-equilibrates with the changed law [s]. "
         "Range [0, 10].");
-      prm.declare_entry("response unsteadiness limit", "0.5", Double(0.0),
+      prm.declare_entry("response unsteadiness limit",
+                        default_text(defaults.unsteadiness_limit), Double(0.0),
                         "Quality gate on effect runs: an amplitude whose "
                         "torque, over the analysed cycles, departs from a "
                         "steady periodic loop (least-squares offset, drift and "
@@ -252,7 +261,8 @@ namespace torshear::gap
                         "brackets the value with its neighbours) and listed "
                         "in the report [-]. Range [0, inf); a large value "
                         "turns the gate off.");
-      prm.declare_entry("parallel runs", "2", Integer(1, 64),
+      prm.declare_entry("parallel runs", default_text(defaults.parallel_runs),
+                        Integer(1, 64),
                         "How many DEM runs of the diagnosis are made at the "
                         "same time, each as its own process with one thread "
                         "(the baselines if missing, the screening responses, "
@@ -274,7 +284,8 @@ namespace torshear::gap
     declare_inputs(prm);
     declare_twin_entries(prm, defaults);
     declare_fit_entries(prm, defaults);
-    prm.declare_entry("output directory", "output/g1_gap", Anything(),
+    prm.declare_entry("output directory",
+                      default_text(defaults.output_directory), Anything(),
                       "Where the report, tables and runs are written [-].");
     for (const auto &n : effect_names())
       {
@@ -282,7 +293,9 @@ namespace torshear::gap
         prm.declare_entry("range", "", List(Double(), 0, 2),
                           "LOW, HIGH of the effect's parameter (unit: the "
                           "catalogue's); empty: the catalogue's range [-].");
-        prm.declare_entry("grid points", "0", Integer(0, 20),
+        prm.declare_entry("grid points",
+                          default_text(EffectRange().grid_points),
+                          Integer(0, 20),
                           "Runs over the range for a DEM-level effect (0: the "
                           "catalogue's; measurement effects are exact) [-].");
         prm.leave_subsection();

@@ -9,6 +9,7 @@
 #include "dem/dem_output.h"
 #include "dem/dem_solver.h"
 #include "dem/specimen/builder.h"
+#include "dem/specimen/cached_inputs.h"
 #include "dem/specimen/driver.h"
 #include "dem/specimen/rest.h"
 #include "dem/specimen/stage_record.h"
@@ -25,6 +26,10 @@ namespace torshear::coupling
 {
   namespace
   {
+    const std::string twist_remedy =
+      "Run the twist again without --resume and --analyse, or change the "
+      "entries back.";
+
     namespace fs = std::filesystem;
 
     /** The state a twist starts from and its schedule. */
@@ -64,9 +69,18 @@ namespace torshear::coupling
           o.parameters_text = parameters_text;
           dem::run_specimen(base, sp, o, log);
         }
+      else if (tp.specimen_from.empty())
+        {
+          dem::require_same_inputs(
+            specimen, dem::specimen_inputs_record(base, sp),
+            "Rerun with --rebuild to build it again, or name its directory "
+            "in 'torsional test/specimen from' to twist it as it is.");
+          log << "specimen: " << specimen << " (built before from the same "
+              << "inputs; --rebuild builds it again)\n";
+        }
       else
-        log << "specimen: " << specimen << " (built before; delete it "
-            << "to rebuild)\n";
+        log << "specimen: " << specimen << " ('specimen from', reused as "
+            << "it is)\n";
       return {specimen_dir, specimen};
     }
 
@@ -113,7 +127,8 @@ namespace torshear::coupling
                                  const dem::TorsionTestParameters &tp,
                                  const TwistStart &start,
                                  const std::string &out,
-                                 const TorsionRunMode mode, std::ostream &log)
+                                 const TorsionRunMode mode,
+                                 const InputsRecord &record, std::ostream &log)
     {
       dem::RestSettings rs;
       rs.window = start.segments.front().period;
@@ -135,13 +150,14 @@ namespace torshear::coupling
                          std::to_string(rs.window) + ", 10] s.");
       if (mode != TorsionRunMode::analyse)
         return dem::run_rest_stage(builder, specimen, rs,
-                                   mode == TorsionRunMode::resume, log);
+                                   mode == TorsionRunMode::resume, record, log);
       const std::string state = out + "/rest.h5";
       if (!fs::exists(state))
         throw InputError("--analyse: " + state +
                          " does not exist; the rest before the test "
                          "has not finished (run without --analyse, "
                          "or --resume).");
+      dem::require_same_inputs(state, record, twist_remedy);
       return state;
     }
 
@@ -170,14 +186,16 @@ namespace torshear::coupling
                    const dem::SpecimenBuilder &builder,
                    const dem::TorsionTestParameters &tp, const TwistStart &t,
                    const double end, const std::string &out, const bool resume,
-                   std::ostream &log)
+                   const InputsRecord &record, std::ostream &log)
     {
       dem::DemSolver solver(st.parameters, &st.initial);
+      solver.set_inputs_record(record.text());
       const std::string running =
         st.parameters.output_directory + "/checkpoint.h5";
       const bool restart = resume && fs::exists(running);
       if (restart)
         {
+          dem::require_same_inputs(running, record, twist_remedy);
           solver.load_checkpoint(running);
           log << "resumed from " << running << " at t = " << solver.time()
               << " s\n";
@@ -214,6 +232,7 @@ namespace torshear::coupling
     const bool analyse_only = mode == TorsionRunMode::analyse;
     const dem::SpecimenBuilder builder(base, sp); // validates, writes nothing
     const std::string out = base.output_directory;
+    const InputsRecord record = dem::twist_inputs_record(base, sp, tp);
     const std::string lab_csv =
       (fs::path(base.input_directory) / tp.lab_data).string();
     if (!fs::exists(lab_csv))
@@ -229,8 +248,8 @@ namespace torshear::coupling
     if (tp.rest_max_time > 0.0)
       {
         rest_csv = out + "/rest/rest.csv";
-        start_state =
-          rest_before_test(builder, specimen, tp, start, out, mode, log);
+        start_state = rest_before_test(builder, specimen, tp, start, out, mode,
+                                       record, log);
         start = twist_start(start_state, builder, sp, tp);
       }
     const auto &segments = start.segments;
@@ -247,9 +266,11 @@ namespace torshear::coupling
                        "/twist.h5 does not exist; the "
                        "twist has not finished (run without --analyse, or "
                        "--resume).");
-    if (!analyse_only)
+    if (analyse_only)
+      dem::require_same_inputs(out + "/twist.h5", record, twist_remedy);
+    else
       run_twist(st, start_state, builder, tp, start, end, out,
-                mode == TorsionRunMode::resume, log);
+                mode == TorsionRunMode::resume, record, log);
     CyclicTwist c;
     c.specimen_directory = specimen_dir;
     c.twist_directory = st.parameters.output_directory;

@@ -12,6 +12,8 @@ add_library(torshear_specimen
   stage_record.cc
   torsion_test_parameters.cc
   torsion_test.cc
+  boundary_torques.cc
+  cached_inputs.cc
 )
 torshear_setup_target(torshear_specimen)
 target_link_libraries(torshear_specimen torshear_dem torshear_common)

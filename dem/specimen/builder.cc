@@ -19,15 +19,6 @@ namespace torshear::dem
       return s.str();
     }
 
-    void check_timing(const StageTiming &t, const std::string &path)
-    {
-      if (t.min_time > t.max_time)
-        throw InputError(out_of_range_message(path + "/min time",
-                                              number(t.min_time), "s",
-                                              "[0, max time] = [0, " +
-                                                number(t.max_time) + "]"));
-    }
-
     unsigned int find_material(const DemParameters &p, const std::string &name)
     {
       for (unsigned int k = 0; k < p.materials.size(); ++k)
@@ -116,39 +107,8 @@ namespace torshear::dem
         "(0, R - d/2) = (0, " + number(radius_ - 0.5 * s.cap_sphere_diameter) +
           ")",
         "the cap must fit inside the mould."));
-    if (s.cap_inner_radius > s.cap_outer_radius)
-      throw InputError(out_of_range_message(
-        "specimen/phase 2/cap inner radius", number(s.cap_inner_radius), "m",
-        "[0, cap outer radius] = [0, " + number(s.cap_outer_radius) + "]"));
-    if (s.cap_spacing < s.cap_sphere_diameter)
-      throw InputError(
-        out_of_range_message("specimen/phase 2/cap spacing",
-                             number(s.cap_spacing), "m",
-                             "[cap sphere diameter, 0.1] = [" +
-                               number(s.cap_sphere_diameter) + ", 0.1]",
-                             "neighbouring cap spheres would overlap."));
-    if (s.band_fraction + s.base_band_fraction >= 0.9)
-      throw InputError(
-        out_of_range_message("specimen/phase 2/band fraction",
-                             number(s.band_fraction), "-",
-                             "[0, 0.9 - base band fraction] = [0, " +
-                               number(0.9 - s.base_band_fraction) + "]"));
-    if (s.base_band_fraction <= 0.0)
-      throw InputError(out_of_range_message(
-        "specimen/phase 2/base band fraction", number(s.base_band_fraction),
-        "-", "(0, 0.5]",
-        "the base must carry the torque and the membrane is sealed to it."));
     membrane_layout(s, radius_); // refuses overlapping membrane spheres
-    check_timing(s.deposition, "specimen/phase 1");
-    check_timing(s.seating, "specimen/phase 2/seating");
-    check_timing(s.gluing, "specimen/phase 2/gluing");
-    check_timing(s.confinement, "specimen/phase 3/confinement");
-    if (s.seating.min_time < s.load_ramp_time)
-      throw InputError(out_of_range_message(
-        "specimen/phase 2/seating/min time", number(s.seating.min_time), "s",
-        "[load ramp time, max time] = [" + number(s.load_ramp_time) + ", " +
-          number(s.seating.max_time) + "]",
-        "the cap cannot be at rest before the load is complete."));
+    s.validate();
   }
 
   double SpecimenBuilder::membrane_tributary_area() const

@@ -5,6 +5,7 @@
 #include "dem/dem_output.h"
 #include "dem/dem_solver.h"
 #include "dem/specimen/builder.h"
+#include "dem/specimen/cached_inputs.h"
 #include "dem/specimen/stage_record.h"
 #include "dem/stepping_loop.h"
 
@@ -15,6 +16,14 @@
 
 namespace torshear::dem
 {
+  namespace
+  {
+    const std::string resume_remedy =
+      "Build the specimen again from the start (torshear specimen without "
+      "--resume and --from-phase, or torshear run --rebuild), or change the "
+      "entries back.";
+  } // namespace
+
   namespace
   {
     namespace fs = std::filesystem;
@@ -128,14 +137,19 @@ namespace torshear::dem
                                   const SpecimenParameters &sp,
                                   const unsigned int k, const bool restart,
                                   const std::string &end_file,
+                                  const InputsRecord &record,
                                   ParticleArrays &previous, std::ostream &log)
     {
       const SpecimenStage st = builder.stage(k, previous);
       DemSolver solver(st.parameters, k == 0 ? nullptr : &st.initial);
+      solver.set_inputs_record(record.text());
       const std::string running =
         st.parameters.output_directory + "/checkpoint.h5";
       if (restart)
-        solver.load_checkpoint(running);
+        {
+          require_same_inputs(running, record, resume_remedy);
+          solver.load_checkpoint(running);
+        }
       log << "== " << st.title << " (" << st.name
           << "): " << solver.particles().n_local << " particles, at most "
           << st.timing.max_time << " s ==\n"
@@ -215,6 +229,9 @@ namespace torshear::dem
     auto end_file = [&](unsigned int k) {
       return out + "/" + names[k] + ".h5";
     };
+    const auto record = [&](const unsigned int stage) {
+      return specimen_inputs_record(base, sp, SpecimenBuilder::phase_of(stage));
+    };
 
     unsigned int start = SpecimenBuilder::first_stage_of(from_phase);
     bool restart_running = false;
@@ -228,6 +245,8 @@ namespace torshear::dem
             start = k + 1;
         if (start == SpecimenBuilder::n_stages)
           {
+            require_same_inputs(end_file(start - 1), record(start - 1),
+                                resume_remedy);
             log << "specimen complete: " << end_file(start - 1) << "\n";
             write_report(out, builder);
             return results;
@@ -238,6 +257,9 @@ namespace torshear::dem
     ParticleArrays previous;
     if (start > 0)
       {
+        // the end state taken over was made from the same inputs
+        require_same_inputs(end_file(start - 1), record(start - 1),
+                            resume_remedy);
         double t = 0.0;
         read_checkpoint_particles(end_file(start - 1), previous, t);
       }
@@ -254,8 +276,8 @@ namespace torshear::dem
     for (unsigned int k = start; k < SpecimenBuilder::n_stages; ++k)
       {
         const bool restart = k == start && restart_running;
-        results.push_back(
-          run_stage(builder, sp, k, restart, end_file(k), previous, log));
+        results.push_back(run_stage(builder, sp, k, restart, end_file(k),
+                                    record(k), previous, log));
         write_report(out, builder);
       }
     return results;

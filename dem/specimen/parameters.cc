@@ -1,5 +1,10 @@
 #include "dem/specimen/parameters.h"
 
+#include "common/default_text.h"
+#include "common/errors.h"
+
+#include <sstream>
+
 namespace torshear::dem
 {
   using dealii::Patterns::Double;
@@ -11,17 +16,34 @@ namespace torshear::dem
     void declare_timing(dealii::ParameterHandler &prm, const StageTiming &d,
                         const std::string &what)
     {
-      prm.declare_entry("min time", std::to_string(d.min_time),
+      prm.declare_entry("min time", default_text(d.min_time),
                         Double(0.0, 100.0),
                         "Simulated time of " + what +
                           " before the rest test is applied [s]. Range "
                           "[0, 100].");
-      prm.declare_entry("max time", std::to_string(d.max_time),
+      prm.declare_entry("max time", default_text(d.max_time),
                         Double(1.0e-6, 100.0),
                         "Simulated time after which " + what +
                           " ends even if not at rest (reported) [s]. Range "
                           "[1e-6, 100].");
     }
+    std::string number(const double v)
+    {
+      std::ostringstream s;
+      s.precision(6);
+      s << v;
+      return s.str();
+    }
+
+    void check_timing(const StageTiming &t, const std::string &path)
+    {
+      if (t.min_time > t.max_time)
+        throw InputError(out_of_range_message(path + "/min time",
+                                              number(t.min_time), "s",
+                                              "[0, max time] = [0, " +
+                                                number(t.max_time) + "]"));
+    }
+
     StageTiming parse_timing(dealii::ParameterHandler &prm)
     {
       return {prm.get_double("min time"), prm.get_double("max time")};
@@ -39,33 +61,41 @@ namespace torshear::dem
         Selection(selection_pattern(cap_kind_keywords)),
         "clump: the study's 3 discs x 16 rings; plate: a single "
         "disc of the same rings (lighter) [-].");
-      prm.declare_entry("cap mass", "0.5", Double(1.0e-6, 1.0e3),
+      prm.declare_entry("cap mass", default_text(d.cap_mass),
+                        Double(1.0e-6, 1.0e3),
                         "Mass of the actuator; sets the density of the cap "
                         "spheres [kg]. Range [1e-6, 1e3].");
-      prm.declare_entry("cap sphere diameter", "1e-3", Double(1.0e-5, 0.01),
-                        "[m]. Range [1e-5, 0.01].");
-      prm.declare_entry("cap outer radius", "23.5e-3", Double(1.0e-4, 1.0),
+      prm.declare_entry("cap sphere diameter",
+                        default_text(d.cap_sphere_diameter),
+                        Double(1.0e-5, 0.01), "[m]. Range [1e-5, 0.01].");
+      prm.declare_entry("cap outer radius", default_text(d.cap_outer_radius),
+                        Double(1.0e-4, 1.0),
                         "Centre radius of the outermost ring [m]. Range "
                         "[1e-4, 1].");
       prm.declare_entry(
-        "cap inner radius", "1e-3", Double(0.0, 1.0),
+        "cap inner radius", default_text(d.cap_inner_radius), Double(0.0, 1.0),
         "Centre radius of the innermost ring [m]. Range [0, 1].");
-      prm.declare_entry("cap rings", "16", Integer(1, 1000),
+      prm.declare_entry("cap rings", default_text(d.cap_rings),
+                        Integer(1, 1000),
                         "Rings per disc [-]. Range [1, 1000].");
-      prm.declare_entry("cap discs", "3", Integer(1, 100),
+      prm.declare_entry("cap discs", default_text(d.cap_discs), Integer(1, 100),
                         "Stacked discs of the clump (the plate always has 1) "
                         "[-]. Range [1, 100].");
-      prm.declare_entry("cap spacing", "1.5e-3", Double(1.0e-5, 0.1),
+      prm.declare_entry("cap spacing", default_text(d.cap_spacing),
+                        Double(1.0e-5, 0.1),
                         "Centre spacing along each ring, at least the sphere "
                         "diameter [m]. Range [1e-5, 0.1].");
-      prm.declare_entry("load ramp time", "5e-3", Double(0.0, 10.0),
+      prm.declare_entry("load ramp time", default_text(d.load_ramp_time),
+                        Double(0.0, 10.0),
                         "The axial load rises linearly to p pi R^2 over this "
                         "time [s]. Range [0, 10].");
-      prm.declare_entry("band fraction", "0.1", Double(0.0, 0.5),
+      prm.declare_entry("band fraction", default_text(d.band_fraction),
+                        Double(0.0, 0.5),
                         "Soil centred above (1 - fraction) H is glued to the "
                         "cap, H the height of the cap's bottom [-]. Range "
                         "[0, 0.5].");
-      prm.declare_entry("base band fraction", "0.1", Double(0.0, 0.5),
+      prm.declare_entry("base band fraction",
+                        default_text(d.base_band_fraction), Double(0.0, 0.5),
                         "Soil centred below fraction x H is fixed (the base "
                         "stone; carries the torque of the test) [-]. Range "
                         "[0, 0.5].");
@@ -82,29 +112,36 @@ namespace torshear::dem
                         const SpecimenParameters &d)
     {
       prm.enter_subsection("phase 3");
-      prm.declare_entry("membrane rings", "110", Integer(1, 100000),
-                        "[-]. Range [1, 1e5].");
-      prm.declare_entry("membrane spheres per ring", "154", Integer(3, 100000),
+      prm.declare_entry("membrane rings", default_text(d.membrane_rings),
+                        Integer(1, 100000), "[-]. Range [1, 1e5].");
+      prm.declare_entry("membrane spheres per ring",
+                        default_text(d.membrane_per_ring), Integer(3, 100000),
                         "[-]. Range [3, 1e5].");
-      prm.declare_entry("membrane sphere diameter", "1e-3",
-                        Double(1.0e-5, 0.01),
+      prm.declare_entry("membrane sphere diameter",
+                        default_text(d.membrane_diameter), Double(1.0e-5, 0.01),
                         "The spheres touch the specimen surface r = R [m]. "
                         "Range [1e-5, 0.01].");
-      prm.declare_entry("membrane height", "0.11", Double(1.0e-3, 10.0),
-                        "[m]. Range [1e-3, 10].");
-      prm.declare_entry("membrane density", "1000", Double(1.0, 1.0e5),
-                        "[kg/m^3]. Range [1, 1e5].");
-      prm.declare_entry("membrane young modulus", "1e9", Double(1.0e5, 1.0e12),
+      prm.declare_entry("membrane height", default_text(d.membrane_height),
+                        Double(1.0e-3, 10.0), "[m]. Range [1e-3, 10].");
+      prm.declare_entry("membrane density", default_text(d.membrane_density),
+                        Double(1.0, 1.0e5), "[kg/m^3]. Range [1, 1e5].");
+      prm.declare_entry("membrane young modulus",
+                        default_text(d.membrane_young_modulus),
+                        Double(1.0e5, 1.0e12),
                         "Not given by the study; below the glass value so that "
                         "the light spheres do not set the time step [Pa]. "
                         "Range [1e5, 1e12].");
-      prm.declare_entry("tether stiffness", "100", Double(0.0, 1.0e9),
+      prm.declare_entry("tether stiffness", default_text(d.tether_stiffness),
+                        Double(0.0, 1.0e9),
                         "k of F = -k (x - x0) [N/m]. Range [0, 1e9].");
-      prm.declare_entry("membrane damping ratio", "1", Double(0.0, 100.0),
+      prm.declare_entry("membrane damping ratio",
+                        default_text(d.membrane_damping_ratio),
+                        Double(0.0, 100.0),
                         "Drag on the membrane spheres, c = ratio x 2 sqrt(k m) "
                         "(the surrounding cell fluid; damps the tether "
                         "oscillation) [-]. Range [0, 100].");
-      prm.declare_entry("membrane servo time", "5e-3", Double(0.0, 10.0),
+      prm.declare_entry("membrane servo time",
+                        default_text(d.membrane_servo_time), Double(0.0, 10.0),
                         "> 0: the inward force (the same on every tethered "
                         "sphere) is servo-controlled so that the soil's "
                         "outward contact force on the membrane equals p x the "
@@ -112,7 +149,9 @@ namespace torshear::dem
                         "study's constant p x tributary area, of which the "
                         "spheres that hang between surface grains and the "
                         "tethers keep about a third [s]. Range [0, 10].");
-      prm.declare_entry("membrane servo tolerance", "0.01", Double(1.0e-4, 0.5),
+      prm.declare_entry("membrane servo tolerance",
+                        default_text(d.membrane_servo_tolerance),
+                        Double(1.0e-4, 0.5),
                         "Phase 3 is at rest only when the soil's outward force "
                         "on the membrane is within this fraction of its target "
                         "[-]. Range [1e-4, 0.5].");
@@ -149,18 +188,22 @@ namespace torshear::dem
                       dealii::Patterns::Anything(),
                       "Name of the soil material in dem/materials; the "
                       "inserted particles must be of it [-].");
-    prm.declare_entry("confining pressure", "100e3", Double(1.0, 1.0e8),
+    prm.declare_entry("confining pressure", default_text(d.confining_pressure),
+                      Double(1.0, 1.0e8),
                       "Confining pressure p: axial load p pi R^2 on the cap, "
                       "inward force p x tributary area on every membrane "
                       "sphere [Pa]. Range [1, 1e8].");
-    prm.declare_entry("test friction", "0.2", Double(0.0, 2.0),
+    prm.declare_entry("test friction", default_text(d.test_friction),
+                      Double(0.0, 2.0),
                       "Soil friction coefficient from phase 2 on (phase 1 "
                       "uses the material's own value, 0 in the study) [-]. "
                       "Range [0, 2].");
-    prm.declare_entry("rest speed", "2e-3", Double(1.0e-9, 10.0),
+    prm.declare_entry("rest speed", default_text(d.rest_speed),
+                      Double(1.0e-9, 10.0),
                       "A stage is at rest when the rms speed of the free "
                       "particles is below this [m/s]. Range [1e-9, 10].");
-    prm.declare_entry("rest check interval", "2e-3", Double(1.0e-6, 10.0),
+    prm.declare_entry("rest check interval",
+                      default_text(d.rest_check_interval), Double(1.0e-6, 10.0),
                       "Simulated time between rest tests [s]. Range "
                       "[1e-6, 10].");
 
@@ -227,5 +270,43 @@ namespace torshear::dem
     prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();
+    validate();
+  }
+
+  void SpecimenParameters::validate() const
+  {
+    if (cap_inner_radius > cap_outer_radius)
+      throw InputError(out_of_range_message("specimen/phase 2/cap inner radius",
+                                            number(cap_inner_radius), "m",
+                                            "[0, cap outer radius] = [0, " +
+                                              number(cap_outer_radius) + "]"));
+    if (cap_spacing < cap_sphere_diameter)
+      throw InputError(
+        out_of_range_message("specimen/phase 2/cap spacing",
+                             number(cap_spacing), "m",
+                             "[cap sphere diameter, 0.1] = [" +
+                               number(cap_sphere_diameter) + ", 0.1]",
+                             "neighbouring cap spheres would overlap."));
+    if (band_fraction + base_band_fraction >= 0.9)
+      throw InputError(
+        out_of_range_message("specimen/phase 2/band fraction",
+                             number(band_fraction), "-",
+                             "[0, 0.9 - base band fraction] = [0, " +
+                               number(0.9 - base_band_fraction) + "]"));
+    if (base_band_fraction <= 0.0)
+      throw InputError(out_of_range_message(
+        "specimen/phase 2/base band fraction", number(base_band_fraction), "-",
+        "(0, 0.5]",
+        "the base must carry the torque and the membrane is sealed to it."));
+    check_timing(deposition, "specimen/phase 1");
+    check_timing(seating, "specimen/phase 2/seating");
+    check_timing(gluing, "specimen/phase 2/gluing");
+    check_timing(confinement, "specimen/phase 3/confinement");
+    if (seating.min_time < load_ramp_time)
+      throw InputError(out_of_range_message(
+        "specimen/phase 2/seating/min time", number(seating.min_time), "s",
+        "[load ramp time, max time] = [" + number(load_ramp_time) + ", " +
+          number(seating.max_time) + "]",
+        "the cap cannot be at rest before the load is complete."));
   }
 } // namespace torshear::dem

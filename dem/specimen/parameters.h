@@ -92,7 +92,16 @@ namespace torshear::dem
     StageTiming confinement{0.01, 0.05};
 
     static void declare(dealii::ParameterHandler &prm);
+    /** @brief Reads the entries, then validate(). */
     void parse(dealii::ParameterHandler &prm);
+
+    /**
+     * @brief The checks between entries (the ranges of single entries are
+     * the patterns'): InputError naming the entry, its value and the allowed
+     * range. The checks that need the mould (the 'dem' subsection) are the
+     * SpecimenBuilder's.
+     */
+    void validate() const;
   };
 } // namespace torshear::dem
 

@@ -6,6 +6,7 @@
 #include "dem/dem_solver.h"
 #include "dem/series_file.h"
 #include "dem/specimen/builder.h"
+#include "dem/specimen/cached_inputs.h"
 #include "dem/specimen/measurement.h"
 #include "dem/stepping_loop.h"
 
@@ -163,7 +164,7 @@ namespace torshear::dem
   std::string run_rest_stage(const SpecimenBuilder &builder,
                              const std::string &specimen,
                              const RestSettings &settings, const bool resume,
-                             std::ostream &log)
+                             const InputsRecord &record, std::ostream &log)
   {
     namespace fs = std::filesystem;
     ParticleArrays confined;
@@ -177,8 +178,11 @@ namespace torshear::dem
     const std::string dir = st.parameters.output_directory;
     const std::string out = fs::path(dir).parent_path().string();
     const std::string rested = out + "/rest.h5";
+    const std::string remedy =
+      "Run the test again without --resume, or change the entries back.";
     if (resume && fs::exists(rested))
       {
+        require_same_inputs(rested, record, remedy);
         log << "rest: " << rested << " (finished before)\n";
         return rested;
       }
@@ -191,6 +195,9 @@ namespace torshear::dem
         fs::remove(running);
       }
     DemSolver solver(st.parameters, &st.initial);
+    solver.set_inputs_record(record.text());
+    if (restart)
+      require_same_inputs(running, record, remedy);
     solver.load_checkpoint(restart ? running : specimen);
     log << "rest before the test: until no strip turns by more than "
         << settings.drift_limit << " rad in " << settings.window

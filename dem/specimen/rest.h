@@ -1,6 +1,8 @@
 #ifndef TORSHEAR_DEM_SPECIMEN_REST_H
 #define TORSHEAR_DEM_SPECIMEN_REST_H
 
+#include "common/inputs_record.h"
+
 #include <fstream>
 #include <ostream>
 #include <string>
@@ -87,7 +89,7 @@ namespace torshear::dem
   std::string run_rest_stage(const SpecimenBuilder &builder,
                              const std::string &specimen,
                              const RestSettings &settings, bool resume,
-                             std::ostream &log);
+                             const InputsRecord &record, std::ostream &log);
 } // namespace torshear::dem
 
 #endif

@@ -3,6 +3,7 @@
 #include "common/errors.h"
 #include "dem/dem_solver.h"
 #include "dem/series_file.h"
+#include "dem/specimen/boundary_torques.h"
 #include "dem/specimen/measurement.h"
 
 #include <algorithm>
@@ -165,7 +166,7 @@ namespace torshear::dem
     // the study's band torque plus the few direct cap-soil contacts
     // (membrane-soil contacts of the tethered membrane are left out)
     const auto type = static_cast<std::uint16_t>(soil_type_);
-    const auto t = solver.band_torques_z({{1, 2}}, type);
+    const auto t = band_torques_z(solver, {{1, 2}}, type);
     return {{-t[0], -t[1]}};
   }
 
@@ -230,9 +231,8 @@ namespace torshear::dem
         strips_all_ << '\n';
         strips_all_.flush();
       }
-    const auto tr =
-      solver.plane_torque_z(0.5 * height_, torque_radii_,
-                            static_cast<std::uint16_t>(soil_type_));
+    const auto tr = plane_torque_z(solver, 0.5 * height_, torque_radii_,
+                                   static_cast<std::uint16_t>(soil_type_));
     plane_torque_ << solver.time();
     for (const double v : tr)
       plane_torque_ << ',' << v;

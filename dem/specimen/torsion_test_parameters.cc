@@ -1,8 +1,11 @@
 #include "dem/specimen/torsion_test_parameters.h"
 
+#include "common/default_text.h"
 #include "common/errors.h"
 
 #include <deal.II/base/utilities.h>
+
+#include <sstream>
 
 namespace torshear::dem
 {
@@ -16,28 +19,33 @@ namespace torshear::dem
     void declare_schedule(dealii::ParameterHandler &prm,
                           const TorsionTestParameters &defaults)
     {
-      prm.declare_entry("amplitudes", "1e-4, 4e-4, 1e-3, 4e-3, 1e-2, 4e-2",
+      prm.declare_entry("amplitudes", default_text(defaults.amplitudes_percent),
                         List(Double(1e-7, 10.0), 1, 100),
                         "Single shear strain amplitudes at r = 0.8 R, in "
                         "increasing order [%]. Each in [1e-7, 10].");
-      prm.declare_entry("cycles", "2", Integer(1, 100),
+      prm.declare_entry("cycles", default_text(defaults.cycles),
+                        Integer(1, 100),
                         "Cycles per amplitude; the study analysed the first "
                         "two [-]. Range [1, 100].");
-      prm.declare_entry("settle time", "0.015", Double(0.0, 10.0),
+      prm.declare_entry("settle time", default_text(defaults.settle_time),
+                        Double(0.0, 10.0),
                         "The cap is held still this long before the first "
                         "amplitude: the confined specimen still relaxes (on "
                         "the G1 specimen its strips turned by up to 4e-5 rad, "
                         "eight times the top twist of 1e-4 %, within 15 ms "
                         "of the end of confinement, and then stopped) [s]. "
                         "Range [0, 10].");
-      prm.declare_entry("conditioning cycles", "0", Integer(0, 100),
+      prm.declare_entry("conditioning cycles",
+                        default_text(defaults.conditioning_cycles),
+                        Integer(0, 100),
                         "Cycles at the first amplitude, after the settle time "
                         "and before the analysed ones, that are run but not "
                         "analysed (the seating cycles of lab practice): they "
                         "shake down what is left of the relaxation after the "
                         "confinement. 0: the first analysed cycle is the "
                         "first one, as in the study [-]. Range [0, 100].");
-      prm.declare_entry("rest max time", "0", Double(0.0, 10.0),
+      prm.declare_entry("rest max time", default_text(defaults.rest_max_time),
+                        Double(0.0, 10.0),
                         "Longest rest stage before the test: the cap held "
                         "still, the confinement on, until the specimen is at "
                         "rest (see 'rest drift tolerance') or this time has "
@@ -47,7 +55,9 @@ namespace torshear::dem
                         "on the G2 specimen its strips turned by 1e-5 rad, "
                         "twice the top twist of 1e-4 %, over the first "
                         "amplitude. 0: no rest stage [s]. Range [0, 10].");
-      prm.declare_entry("rest drift tolerance", "0.05", Double(1e-6, 1e3),
+      prm.declare_entry("rest drift tolerance",
+                        default_text(defaults.rest_drift_tolerance),
+                        Double(1e-6, 1e3),
                         "The rest ends when no strip of the twist profile "
                         "turned by more than this fraction of the first "
                         "amplitude's top twist over one of its periods "
@@ -59,18 +69,26 @@ namespace torshear::dem
                         "transit time H / sqrt(G/rho) with G from the "
                         "hyperbolic guess; study rate: theta0 sin(0.5 pi t / "
                         "t0), t0 = theta0 / (2 pi f) (period 4 t0) [-].");
-      prm.declare_entry("period factor", "20", Double(1.0, 1e4),
+      prm.declare_entry("period factor", default_text(defaults.period_factor),
+                        Double(1.0, 1e4),
                         "Loading period over the transit time [-]. Range "
                         "[1, 1e4].");
-      prm.declare_entry("G0 estimate", "150e6", Double(1e5, 1e11),
+      prm.declare_entry("G0 estimate", default_text(defaults.g0_estimate),
+                        Double(1e5, 1e11),
                         "Small-strain G for the transit time [Pa]. Range "
                         "[1e5, 1e11].");
-      prm.declare_entry("reference strain", "0.05", Double(1e-6, 10.0),
+      prm.declare_entry("reference strain",
+                        default_text(defaults.reference_strain_percent),
+                        Double(1e-6, 10.0),
                         "gamma_r of the guess G = G0 / (1 + gamma / gamma_r) "
                         "used only for the period [%]. Range [1e-6, 10].");
-      prm.declare_entry("study frequency", "0.1", Double(1e-4, 100.0),
+      prm.declare_entry("study frequency",
+                        default_text(defaults.study_frequency),
+                        Double(1e-4, 100.0),
                         "f of the study's rate law [Hz]. Range [1e-4, 100].");
-      prm.declare_entry("representative radius", "0.8", Double(0.1, 1.0),
+      prm.declare_entry("representative radius",
+                        default_text(defaults.representative_radius),
+                        Double(0.1, 1.0),
                         "r / R at which gamma = theta r / H and tau = r T / "
                         "J_p (the same radius, so that tau / gamma is G of an "
                         "elastic specimen) [-]. Range [0.1, 1].");
@@ -80,28 +98,36 @@ namespace torshear::dem
                               const TorsionTestParameters &defaults)
     {
       prm.declare_entry(
-        "record interval", "2e-5", Double(1e-8, 1.0),
+        "record interval", default_text(defaults.record_interval),
+        Double(1e-8, 1.0),
         "Time between rows of series.csv [s]. Range [1e-8, 1].");
       prm.declare_entry(
-        "torque samples per record", "10", Integer(1, 10000),
+        "torque samples per record", default_text(defaults.torque_samples),
+        Integer(1, 10000),
         "Each row also holds the mean of twist and band torques "
         "over this many evenly spaced samples of the interval "
         "before it (the analysis uses the means: they filter "
         "the contact vibrations that instant samples alias) "
         "[-]. Range [1, 10000].");
-      prm.declare_entry("loop harmonics", "7", Integer(0, 50),
+      prm.declare_entry("loop harmonics", default_text(defaults.loop_harmonics),
+                        Integer(0, 50),
                         "G and D of each cycle from its periodic fit with this "
                         "many harmonics (drift and noise above them removed; "
                         "docs/theory/hysteresis_analysis.md); 0: from the raw "
                         "samples [-]. Range [0, 50].");
-      prm.declare_entry("continuum pressure exponent", "0.5", Double(0.0, 1.0),
+      prm.declare_entry("continuum pressure exponent",
+                        default_text(defaults.continuum_pressure_exponent),
+                        Double(0.0, 1.0),
                         "n of G0 = G_ref (p / p_ref)^n in the continuum "
                         "reference run alongside (its G_ref is the DEM's "
                         "small-strain G) [-]. Range [0, 1].");
-      prm.declare_entry("continuum refinements", "3", Integer(1, 7),
+      prm.declare_entry("continuum refinements",
+                        default_text(defaults.continuum_refinements),
+                        Integer(1, 7),
                         "Global refinements of the continuum reference's mesh "
                         "[-]. Range [1, 7].");
-      prm.declare_entry("profile strips", "10", Integer(2, 100),
+      prm.declare_entry("profile strips", default_text(defaults.profile_strips),
+                        Integer(2, 100),
                         "Strips of the twist profile along the height [-]. "
                         "Range [2, 100].");
       prm.declare_entry("strip membership",
@@ -116,7 +142,9 @@ namespace torshear::dem
                         "this entry the only one; on the G2 rest the glued "
                         "band's strip jumped by 1e-5 rad as grains crossed "
                         "into it) [-].");
-      prm.declare_entry("strip outlier cut", "0", Double(0.0, 100.0),
+      prm.declare_entry("strip outlier cut",
+                        default_text(defaults.strip_outlier_cut),
+                        Double(0.0, 100.0),
                         "The grains of a strip of the twist profile (and of "
                         "the rest's criterion) whose angle is further than "
                         "this many scaled median absolute deviations (1.4826 "
@@ -128,7 +156,9 @@ namespace torshear::dem
                         "grain [-]. Range 0 or [2, 100] (below 2 a normal "
                         "strip loses a twentieth of its grains).");
       prm.declare_entry(
-        "membrane tangential drag", "false", dealii::Patterns::Bool(),
+        "membrane tangential drag",
+        default_text(defaults.membrane_tangential_drag),
+        dealii::Patterns::Bool(),
         "During the test, whether the drag of the membrane "
         "spheres (specimen/membrane damping ratio, there to damp "
         "the tether oscillation) also acts about the axis: "
@@ -144,17 +174,20 @@ namespace torshear::dem
     const TorsionTestParameters defaults; // the typed options' one source
     declare_schedule(prm, defaults);
     declare_measurements(prm, defaults);
-    prm.declare_entry("specimen from", "", dealii::Patterns::Anything(),
+    prm.declare_entry("specimen from", default_text(defaults.specimen_from),
+                      dealii::Patterns::Anything(),
                       "Empty: the specimen is built in (or taken from) this "
                       "case's output directory; else the output directory of "
                       "another case whose specimen to twist (its phase3.h5; "
                       "the specimen subsection must be the same) [-].");
-    prm.declare_entry("lab data", "../data/lab/lab_tests.csv",
+    prm.declare_entry("lab data", default_text(defaults.lab_data),
                       dealii::Patterns::Anything(),
                       "Lab tests CSV, relative to the .prm file [-].");
-    prm.declare_entry("lab test", "TS1-100-01", dealii::Patterns::Anything(),
+    prm.declare_entry("lab test", default_text(defaults.lab_test),
+                      dealii::Patterns::Anything(),
                       "Lab test to compare with [-].");
-    prm.declare_entry("lab frequency", "0.1", Double(0.0, 100.0),
+    prm.declare_entry("lab frequency", default_text(defaults.lab_frequency),
+                      Double(0.0, 100.0),
                       "Frequency of the lab curve [Hz]. Range [0, 100].");
     prm.leave_subsection();
   }
@@ -166,11 +199,6 @@ namespace torshear::dem
     for (const auto &a :
          dealii::Utilities::split_string_list(prm.get("amplitudes"), ','))
       amplitudes_percent.push_back(dealii::Utilities::string_to_double(a));
-    for (std::size_t k = 1; k < amplitudes_percent.size(); ++k)
-      if (amplitudes_percent[k] <= amplitudes_percent[k - 1])
-        throw InputError(
-          "'torsional test/amplitudes' = " + prm.get("amplitudes") +
-          " is not in increasing order.");
     cycles = prm.get_integer("cycles");
     settle_time = prm.get_double("settle time");
     conditioning_cycles = prm.get_integer("conditioning cycles");
@@ -195,14 +223,33 @@ namespace torshear::dem
       from_keyword(strip_membership_keywords, prm.get("strip membership"),
                    "torsional test/strip membership");
     strip_outlier_cut = prm.get_double("strip outlier cut");
-    if (strip_outlier_cut > 0.0 && strip_outlier_cut < 2.0)
-      throw InputError(
-        "'torsional test/strip outlier cut' = " + prm.get("strip outlier cut") +
-        ": allowed 0 (every grain) or [2, 100] scaled median "
-        "absolute deviations.");
     lab_data = prm.get("lab data");
     lab_test = prm.get("lab test");
     lab_frequency = prm.get_double("lab frequency");
     prm.leave_subsection();
+    validate();
+  }
+
+  void TorsionTestParameters::validate() const
+  {
+    const auto number = [](const double v) {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    };
+    for (std::size_t k = 1; k < amplitudes_percent.size(); ++k)
+      if (amplitudes_percent[k] <= amplitudes_percent[k - 1])
+        {
+          std::string list;
+          for (const double a : amplitudes_percent)
+            list += (list.empty() ? "" : ", ") + number(a);
+          throw InputError("'torsional test/amplitudes' = " + list +
+                           " is not in increasing order.");
+        }
+    if (strip_outlier_cut > 0.0 && strip_outlier_cut < 2.0)
+      throw InputError(
+        "'torsional test/strip outlier cut' = " + number(strip_outlier_cut) +
+        ": allowed 0 (every grain) or [2, 100] scaled median "
+        "absolute deviations.");
   }
 } // namespace torshear::dem

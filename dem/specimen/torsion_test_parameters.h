@@ -57,12 +57,21 @@ namespace torshear::dem
     double strip_outlier_cut = 0.0;        ///< scaled MADs; 0: every grain [-]
     std::string specimen_from;             ///< another case's output directory
     bool membrane_tangential_drag = false; ///< drag about the axis too
-    std::string lab_data = "data/lab/lab_tests.csv"; ///< relative to the .prm
+    std::string lab_data =
+      "../data/lab/lab_tests.csv"; ///< relative to the .prm
     std::string lab_test = "TS1-100-01";
     double lab_frequency = 0.1; ///< [Hz]
 
     static void declare(dealii::ParameterHandler &prm);
+    /** @brief Reads the entries, then validate(). */
     void parse(dealii::ParameterHandler &prm);
+
+    /**
+     * @brief The checks beyond one entry's pattern: amplitudes increasing,
+     * the outlier cut 0 or at least 2. InputError naming the entry, its
+     * value and the allowed values.
+     */
+    void validate() const;
   };
 } // namespace torshear::dem
 

@@ -2,6 +2,7 @@
 #include "../../common/scenario.h"
 #include "dem/dem_solver.h"
 #include "dem/particle_insertion.h"
+#include "dem/specimen/boundary_torques.h"
 #include "dem/specimen/measurement.h"
 #include "dem/wall_forces.h"
 
@@ -301,14 +302,14 @@ TEST(SpecimenMeasurement, SolverBandAndPlaneTorquesMatchTheContactList)
   const double top = dem::band_torque(contacts, in_group(1));
   const double bottom = dem::band_torque(contacts, in_group(2));
   ASSERT_GT(std::abs(top), 1e-9);
-  const auto both = s.band_torques_z({{1, 2}}, 0);
+  const auto both = dem::band_torques_z(s, {{1, 2}}, 0);
   EXPECT_NEAR(both[0], top, 1e-12 * std::abs(top));
   EXPECT_NEAR(both[1], bottom, 1e-12 * std::abs(bottom));
-  EXPECT_NEAR(s.band_torque_z(1, 0), top, 1e-12 * std::abs(top));
+  EXPECT_NEAR(dem::band_torque_z(s, 1, 0), top, 1e-12 * std::abs(top));
   // (one material here: every member is soil, so the rigid-body torque of
   // band_torques_z is the band torque of the contact list)
   const std::vector<double> radii{0.004, 0.008, 0.02};
-  const auto plane = s.plane_torque_z(2.5 * d, radii, 0);
+  const auto plane = dem::plane_torque_z(s, 2.5 * d, radii, 0);
   const auto list = dem::cumulative_torque(contacts, 2.5 * d, radii);
   for (std::size_t k = 0; k < radii.size(); ++k)
     EXPECT_NEAR(plane[k], list[k], 1e-12 * std::abs(list.back()));

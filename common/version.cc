@@ -1,0 +1,9 @@
+#include "common/version.h"
+
+namespace torshear
+{
+  const char *version()
+  {
+    return TORSHEAR_VERSION;
+  }
+} // namespace torshear
