@@ -27,9 +27,12 @@ namespace torshear::dem
             continue;
           }
         // a row cut by a kill has fewer fields: drop it with the rows
-        // written after the checkpoint
+        // written after the checkpoint. Times are printed to 12 digits
+        // (relative error up to 5e-12): the row at the checkpoint's own
+        // time must be kept though its printed time may be above it (the
+        // next row is at least a step later, 1e-9 relative and more)
         if (std::count(line.begin(), line.end(), ',') == n_commas &&
-            std::strtod(line.c_str(), nullptr) <= t_end * (1.0 + 1e-12))
+            std::strtod(line.c_str(), nullptr) <= t_end * (1.0 + 2e-11))
           keep.push_back(line);
       }
     in.close();

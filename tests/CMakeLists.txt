@@ -148,6 +148,14 @@ add_test(NAME cli_stale_cache_refused
 set_tests_properties(cli_stale_cache_refused PROPERTIES
   LABELS verification TIMEOUT 120
   FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
+# The reduced pipeline killed six times and resumed ends byte for byte as
+# the uninterrupted run (about 5 minutes: label slow).
+add_test(NAME cli_kill_resume_is_bitwise_identical
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/kill_resume_test.sh
+    $<TARGET_FILE:torshear>)
+set_tests_properties(cli_kill_resume_is_bitwise_identical PROPERTIES
+  LABELS slow PROCESSORS 2 TIMEOUT 900
+  FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
 # The library boundaries of docs/architecture.md (includes, file names).
 add_test(NAME layout_library_boundaries
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/layout_check.sh ${PROJECT_SOURCE_DIR})

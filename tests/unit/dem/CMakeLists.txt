@@ -5,4 +5,5 @@ torshear_add_gtest(dem_unit_tests unit
   parameters_test.cc
   particle_grading_test.cc
   force_partition_test.cc
+  series_file_test.cc
 )
