@@ -1,6 +1,7 @@
 // torshear dem CASE.prm: a DEM scenario from a .prm file.
 #include "apps/commands.h"
 #include "common/errors.h"
+#include "common/version.h"
 #include "dem/dem_output.h"
 #include "dem/dem_parameters.h"
 #include "dem/dem_solver.h"
@@ -32,6 +33,7 @@ namespace torshear::apps
     dem::DemOutput output(solver, parameters.output_directory, restart);
     {
       std::ofstream used(output.directory() + "/parameters_used.prm");
+      used << "# " << provenance(solver.n_threads()) << "\n";
       prm.print_parameters(used, dealii::ParameterHandler::PRM);
     }
     dem::SteppingLoop loop;

@@ -1,6 +1,7 @@
 // torshear: one front door with subcommands.
 #include "apps/commands.h"
 #include "common/errors.h"
+#include "common/version.h"
 #include "dem/stop_request.h"
 #include "fem/fem_errors.h"
 
@@ -13,7 +14,7 @@ namespace
 {
   void usage(std::ostream &out)
   {
-    out << "usage: torshear <command> [arguments]\n"
+    out << "usage: torshear <command> [arguments]   (torshear --version)\n"
            "commands:\n"
            "  dem CASE.prm            run a DEM scenario\n"
            "  prm-template [--markdown]\n"
@@ -28,7 +29,7 @@ namespace
            "specimen\n"
            "  measure CASE.prm [N]   stress and void ratio profile of the "
            "case's particles\n"
-           "  run CASE.prm [--resume | --analyse] [--threads N]\n"
+           "  run CASE.prm [--resume | --analyse | --rebuild] [--threads N]\n"
            "                          the cyclic torsional shear test end "
            "to end\n"
            "  gap CASE.prm            sim-to-real gap diagnosis: where, "
@@ -94,6 +95,13 @@ int main(int argc, char **argv)
         return torshear::apps::gap_command(args);
       if (command == "specimen")
         return torshear::apps::specimen_command(args);
+      if (command == "--version" || command == "version")
+        {
+          std::cout << "torshear " << torshear::version() << "\ncommit "
+                    << torshear::git_commit() << "\nbuild "
+                    << torshear::build_flags() << "\n";
+          return 0;
+        }
       if (command == "-h" || command == "--help" || command == "help")
         {
           usage(std::cout);

@@ -3,6 +3,7 @@
 #include "common/errors.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
@@ -93,6 +94,20 @@ namespace torshear
         r.entries_[entry] = line.substr(eq + 3);
       }
     return r;
+  }
+
+  std::string text_hash(const std::string &text)
+  {
+    std::uint64_t h = 14695981039346656037ull;
+    for (const char c : text)
+      {
+        h ^= static_cast<unsigned char>(c);
+        h *= 1099511628211ull;
+      }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(h));
+    return hex;
   }
 
   std::vector<RecordDifference> differences(const InputsRecord &cached,

@@ -64,6 +64,9 @@ namespace torshear
     std::string requested; ///< "(absent)" when the request lacks it
   };
 
+  /** @brief FNV-1a 64-bit hash of a text, 16 hexadecimal digits. */
+  std::string text_hash(const std::string &text);
+
   /** @brief The entries that differ, in path order. */
   std::vector<RecordDifference> differences(const InputsRecord &cached,
                                             const InputsRecord &requested);

@@ -1,6 +1,7 @@
 #include "coupling/gap/report.h"
 
 #include "common/errors.h"
+#include "common/version.h"
 #include "coupling/gap/report_sections.h"
 
 #include <cstdlib>
@@ -18,6 +19,7 @@ namespace torshear::gap
     {
       md
         << "# Sim-to-real gap diagnosis\n\n"
+        << "Made by " << build_provenance() << ".\n\n"
         << "Models: the **full** specimen (" << results.n_soil_full
         << " soil spheres) is the baseline of the lab comparison; the "
            "**screening** model ("

@@ -1,5 +1,6 @@
 #include "coupling/torsion/continuum_report.h"
 
+#include "common/version.h"
 #include "coupling/analysis/hysteresis_loops.h"
 #include "fem/torsion_solver.h"
 
@@ -155,6 +156,10 @@ namespace torshear::coupling
       {
         fs::create_directories(dir);
         std::ofstream used(dir + "/parameters_used.prm");
+        used << "# "
+             << provenance(1, dealii::Utilities::MPI::n_mpi_processes(
+                                MPI_COMM_WORLD))
+             << "\n";
         prm.print_parameters(used, dealii::ParameterHandler::PRM);
         *out << "torshear continuum: " << solver.n_dofs() << " dofs, law "
              << keyword_of(fem::ShearStressLaw::keywords, p.law) << ", "

@@ -1,6 +1,7 @@
 #include "coupling/torsion/torsion_results.h"
 
 #include "common/csv_table.h"
+#include "common/version.h"
 
 #include "common/report_format.h"
 #include "coupling/analysis/response_quality.h"
@@ -248,6 +249,7 @@ namespace torshear::coupling
     write_comparison_tables(out, t, res, lab);
     std::ostringstream md;
     md << "# Cyclic torsional shear test: DEM report\n\n"
+       << "Made by " << build_provenance() << ".\n\n"
        << specimen_summary << "\n\n"
        << "Loading: " << keyword_of(dem::loading_rule_keywords, t.loading)
        << ", " << t.cycles << " cycles per amplitude"

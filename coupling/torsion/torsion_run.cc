@@ -232,7 +232,6 @@ namespace torshear::coupling
     const bool analyse_only = mode == TorsionRunMode::analyse;
     const dem::SpecimenBuilder builder(base, sp); // validates, writes nothing
     const std::string out = base.output_directory;
-    const InputsRecord record = dem::twist_inputs_record(base, sp, tp);
     const std::string lab_csv =
       (fs::path(base.input_directory) / tp.lab_data).string();
     if (!fs::exists(lab_csv))
@@ -241,6 +240,11 @@ namespace torshear::coupling
     // 1. the specimen; 2. the schedule from the state the test starts from
     const auto [specimen_dir, specimen] =
       ensure_specimen(base, sp, tp, parameters_text, log);
+    const InputsRecord record =
+      dem::twist_inputs_record(base, sp, tp,
+                               tp.specimen_from.empty() ?
+                                 std::string() :
+                                 dem::read_checkpoint_inputs(specimen));
     TwistStart start = twist_start(specimen, builder, sp, tp);
     // 2b. the rest until the specimen is still (optional), and the
     // schedule again from the rested state

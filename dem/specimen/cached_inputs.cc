@@ -76,9 +76,20 @@ namespace torshear::dem
 
   InputsRecord twist_inputs_record(const DemParameters &dem,
                                    const SpecimenParameters &s,
-                                   const TorsionTestParameters &t)
+                                   const TorsionTestParameters &t,
+                                   const std::string &reused_specimen_record)
   {
-    InputsRecord r = specimen_inputs_record(dem, s, 3);
+    InputsRecord r;
+    if (t.specimen_from.empty())
+      r = specimen_inputs_record(dem, s, 3);
+    else
+      {
+        r = dem_inputs_record(dem);
+        r.add("torshear/version", version());
+        r.add("torsional test/specimen from", t.specimen_from);
+        r.add("torsional test/specimen from (inputs hash)",
+              text_hash(reused_specimen_record));
+      }
     const std::string p = "torsional test/";
     r.add(p + "amplitudes", t.amplitudes_percent);
     r.add(p + "cycles", t.cycles);

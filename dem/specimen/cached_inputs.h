@@ -27,11 +27,15 @@ namespace torshear::dem
    * rest before it, twist.h5): the confined specimen's and the
    * 'torsional test' entries that change the motion (schedule, loading,
    * rest, recording); not those of the analysis alone (loop harmonics,
-   * strips, continuum, lab).
+   * strips, continuum, lab). A twist of another case's specimen ('specimen
+   * from', reused as it is) records that directory and a hash of the
+   * reused state's own record (`reused_specimen_record`) in place of the
+   * 'specimen' entries: a rebuilt source specimen invalidates the twist.
    */
   InputsRecord twist_inputs_record(const DemParameters &dem,
                                    const SpecimenParameters &specimen,
-                                   const TorsionTestParameters &test);
+                                   const TorsionTestParameters &test,
+                                   const std::string &reused_specimen_record);
 
   /**
    * @brief Before a cached state `file` is reused: InputError (exit 2)

@@ -2,6 +2,7 @@
 
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/version.h"
 #include "dem/dem_output.h"
 #include "dem/dem_solver.h"
 #include "dem/specimen/builder.h"
@@ -72,6 +73,7 @@ namespace torshear::dem
       std::ostringstream r;
       r.precision(4);
       r << "# Specimen report\n\n"
+        << "Made by " << build_provenance() << ".\n\n"
         << "Confining pressure " << b.specimen().confining_pressure
         << " Pa, mould radius R = " << b.radius()
         << " m. H is the height of the cap's lower face (phase 1: the top "
@@ -270,7 +272,7 @@ namespace torshear::dem
     fs::create_directories(out);
     {
       std::ofstream used(out + "/parameters_used.prm");
-      used << o.parameters_text;
+      used << "# " << provenance(base.n_threads) << "\n" << o.parameters_text;
     }
 
     for (unsigned int k = start; k < SpecimenBuilder::n_stages; ++k)

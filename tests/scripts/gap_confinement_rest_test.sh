@@ -1,8 +1,9 @@
 #!/bin/bash
 # A twin confinement whose specimen does not come to rest stops the gap
 # diagnosis: the reduced specimen's preparation cut to 1 ms of membrane
-# confinement (its 100 kPa run, the fixture, is reused as built), so the
-# specimen built at 50 kPa is still moving. Checks: exit 2 with the entry,
+# confinement, so the specimen built at 50 kPa is still moving; the 100 kPa
+# runs twist the fixture's specimen (built with 20 ms) through 'specimen
+# from', the explicit reuse of a specimen made from other inputs. Checks: exit 2 with the entry,
 # the value and the stage's rms speed; no run twists that specimen; the
 # 100 kPa runs made beside it are kept.
 # usage: gap_confinement_rest_test.sh TORSHEAR CASE.prm
@@ -12,6 +13,10 @@ exe=$1; case_file=$2
 gap_case "$case_file" gap_rest
 sed -i -e '/subsection phase 3/,$ s|^\( *set min time\) = 8e-3|\1 = 1e-3|' -e '/subsection phase 3/,$ s|^\( *set max time\) = 0.02$|\1 = 1e-3|' gap_rest_case.prm
 grep -q "set max time = 1e-3" gap_rest_case.prm || { echo "the confinement stage was not shortened"; exit 1; }
+sed -i -e 's|set directory .*|set directory = gap_rest_baseline|' \
+  -e 's|^subsection torsional test$|&\n  set specimen from = run_small_out|' gap_rest_case.prm
+grep -q "set specimen from = run_small_out" gap_rest_case.prm || { echo "no specimen from"; exit 1; }
+rm -rf gap_rest_baseline
 rm -rf gap_rest_out
 gap_three_twins gap_rest '  set twin confinements = 50' > gap_rest.prm
 "$exe" gap gap_rest.prm > gap_rest.log 2> gap_rest.err; status=$?
