@@ -22,6 +22,7 @@ add_library(torshear_dem
   dem_snapshot.cc
   stop_request.cc
   stepping_loop.cc
+  watchdog.cc
   dem_inputs_record.cc
 )
 torshear_setup_target(torshear_dem)

@@ -291,6 +291,21 @@ namespace torshear::dem
                         "checkpoint.h5 in the output directory (temporary "
                         "name, then renamed); 0: none [s]. Range [0, 1e6].");
       prm.leave_subsection();
+
+      prm.enter_subsection("watchdog");
+      prm.declare_entry("overlap limit", default_text(d.overlap_limit),
+                        Double(1.0e-6, 1.0),
+                        "The run stops (exit 3) when a particle-particle "
+                        "overlap exceeds this fraction of the smaller radius "
+                        "[-]. Range [1e-6, 1].");
+      prm.declare_entry("domain min", default_text(d.domain_min),
+                        List(Double(), 3, 3),
+                        "Lower corner of the box a particle centre may not "
+                        "leave (exit 3) [m].");
+      prm.declare_entry("domain max", default_text(d.domain_max),
+                        List(Double(), 3, 3),
+                        "Upper corner of that box [m]; above 'domain min'.");
+      prm.leave_subsection();
     }
     prm.leave_subsection();
   }
@@ -358,6 +373,11 @@ namespace torshear::dem
       checkpoint_interval = prm.get_double("checkpoint interval");
       snapshot_interval = prm.get_double("snapshot interval");
       prm.leave_subsection();
+      prm.enter_subsection("watchdog");
+      overlap_limit = prm.get_double("overlap limit");
+      domain_min = internal::vector3(prm.get("domain min"));
+      domain_max = internal::vector3(prm.get("domain max"));
+      prm.leave_subsection();
     }
     prm.leave_subsection();
   }
@@ -412,6 +432,14 @@ namespace torshear::dem
 
   void DemParameters::validate() const
   {
+    for (unsigned int k = 0; k < 3; ++k)
+      if (!(domain_min[k] < domain_max[k]))
+        throw InputError("'dem/watchdog/domain max' must be above "
+                         "'dem/watchdog/domain min' in every coordinate; "
+                         "coordinate " +
+                         std::to_string(k) + ": " +
+                         default_text(domain_min[k]) +
+                         " >= " + default_text(domain_max[k]) + " m.");
     std::set<std::string> names;
     for (unsigned int k = 0; k < materials.size(); ++k)
       if (!names.insert(materials[k].name).second)

@@ -121,6 +121,11 @@ namespace torshear::dem
     double checkpoint_interval = 0.0; ///< simulated time, 0: none [s]
     double snapshot_interval = 0.0;   ///< HDF5 + XDMF, 0: none [s]
 
+    // subsection watchdog (docs/theory/checkpoint.md, "Watchdogs")
+    double overlap_limit = 1.0; ///< stop above delta / min(r_i, r_j) [-]
+    std::array<double, 3> domain_min{{-100.0, -100.0, -100.0}}; ///< [m]
+    std::array<double, 3> domain_max{{100.0, 100.0, 100.0}};    ///< [m]
+
     /** Directory of the .prm file; relative paths are resolved from it. */
     std::string input_directory = ".";
 

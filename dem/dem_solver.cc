@@ -1,5 +1,7 @@
 #include "dem/dem_solver.h"
 
+#include "dem/watchdog.h"
+
 #include "common/errors.h"
 #include "dem/pair_forces.h"
 #include "dem/particle_insertion.h"
@@ -283,7 +285,8 @@ namespace torshear::dem
             accumulate_wall_forces<Law>(tables.walls[k], planes_[k], particles_,
                                         wall_histories_[k], dt_, n_threads_,
                                         parameters_.n_force_partitions, tally_,
-                                        plane_forces_[k].data());
+                                        plane_forces_[k].data(),
+                                        parameters_.overlap_limit);
           }
         for (unsigned int k = 0; k < cylinders_.size(); ++k)
           {
@@ -294,35 +297,24 @@ namespace torshear::dem
                                         particles_, wall_histories_[w], dt_,
                                         n_threads_,
                                         parameters_.n_force_partitions, tally_,
-                                        force);
+                                        force, parameters_.overlap_limit);
           }
       },
       tables_);
 
     const auto &g = parameters_.gravity;
-    bool finite = true;
+    bool sane = true; // the watchdog's test, fused into this loop
     for (unsigned int i = 0; i < particles_.n_local; ++i)
       {
         particles_.fx[i] += particles_.mass[i] * g[0];
         particles_.fy[i] += particles_.mass[i] * g[1];
         particles_.fz[i] += particles_.mass[i] * g[2];
-        finite = finite && std::isfinite(particles_.fx[i] + particles_.fy[i] +
-                                         particles_.fz[i]);
+        sane &= particle_sane(particles_, i, parameters_);
       }
     for (auto &g : motion_groups_)
       g.add_forces(particles_, index_of_id_, dt_);
-    if (!finite)
-      throw PhysicsError("non-finite force at step " +
-                         std::to_string(n_steps_) +
-                         " (t = " + std::to_string(time_) + " s).");
-    if (tally_.worst_overlap_ratio > 1.0)
-      throw PhysicsError(
-        "overlap larger than the smaller radius at step " +
-        std::to_string(n_steps_) + " between particles " +
-        std::to_string(particles_.id[tally_.worst_i]) + " and " +
-        std::to_string(particles_.id[tally_.worst_j]) +
-        " (delta / r = " + std::to_string(tally_.worst_overlap_ratio) +
-        "); the time step is too large for the impact speeds.");
+    if (!sane || tally_.worst_overlap_ratio > parameters_.overlap_limit)
+      report_watchdog(particles_, parameters_, tally_, time_, n_steps_);
   }
 
   void DemSolver::step()

@@ -6,12 +6,55 @@
 #include "dem/dem_solver.h"
 #include "dem/stop_request.h"
 
+#include "common/errors.h"
+
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace torshear::dem
 {
+  namespace
+  {
+    /**
+     * One step; when a watchdog stops it (PhysicsError), the state of that
+     * moment is written for ParaView and for inspection (watchdog/
+     * checkpoint.h5, watchdog/snapshot_00000.h5 and snapshots.xmf) and the
+     * error rethrown naming them.
+     */
+    void step_or_keep_evidence(DemSolver &solver, const std::string &directory,
+                               const std::string &phase)
+    {
+      try
+        {
+          solver.step();
+        }
+      catch (const PhysicsError &e)
+        {
+          const std::string dir = directory + "/watchdog";
+          std::string kept = " The state of that moment: " + dir +
+                             "/checkpoint.h5 and " + dir +
+                             "/snapshots.xmf (ParaView).";
+          try
+            {
+              std::filesystem::create_directories(dir);
+              solver.save_checkpoint(dir + "/checkpoint.h5");
+              DemSnapshot(dir).write(solver);
+            }
+          catch (const std::exception &w)
+            {
+              kept = std::string(" Writing the state failed: ") + w.what();
+            }
+          const std::string what = e.what(), prefix = "PhysicsError: ";
+          throw PhysicsError(
+            "[" + phase + "] " +
+            (what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what) +
+            kept);
+        }
+    }
+  } // namespace
+
   double run_stepping_loop(DemSolver &solver, const DemParameters &parameters,
                            DemOutput &output, const SteppingLoop &loop,
                            std::ostream &log)
@@ -43,7 +86,7 @@ namespace torshear::dem
     const double end = loop.end_time;
     while (solver.time() < end * (1.0 - 1.0e-12))
       {
-        solver.step();
+        step_or_keep_evidence(solver, output.directory(), loop.phase);
         const bool stop = loop.stop && loop.stop(solver);
         if (solver.time() >= next_output * (1.0 - 1.0e-12) || stop)
           {

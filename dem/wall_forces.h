@@ -63,12 +63,12 @@ namespace torshear::dem
    * @param[out] wall_force total force of the particles on the wall [N]
    */
   template <class Law, class Wall>
-  void accumulate_wall_forces(const std::vector<typename Law::Params> &params,
-                              const Wall &wall, ParticleArrays &p,
-                              WallHistory &h, const double dt,
-                              const unsigned int n_threads,
-                              const unsigned int n_parts, ContactTally &tally,
-                              double wall_force[3])
+  void
+  accumulate_wall_forces(const std::vector<typename Law::Params> &params,
+                         const Wall &wall, ParticleArrays &p, WallHistory &h,
+                         const double dt, const unsigned int n_threads,
+                         const unsigned int n_parts, ContactTally &tally,
+                         double wall_force[3], const double overlap_limit = 1.0)
   {
     const unsigned int n = p.n_local;
     // per partition: elastic, dissipated, wall force x, y, z, worst ratio
@@ -149,9 +149,9 @@ namespace torshear::dem
         worst = std::max(worst, in[5]);
         n_contacts += counts[part];
       }
-    // the offending particle is only needed when the guard trips (rare)
+    // the offending particle is only needed when the watchdog trips (rare)
     unsigned int worst_i = 0;
-    if (worst > 1.0)
+    if (worst > overlap_limit)
       for (unsigned int i = 0; i < n; ++i)
         {
           double ux, uy, uz;

@@ -156,6 +156,12 @@ add_test(NAME cli_kill_resume_is_bitwise_identical
 set_tests_properties(cli_kill_resume_is_bitwise_identical PROPERTIES
   LABELS slow PROCESSORS 2 TIMEOUT 900
   FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
+# The watchdogs stop a run with a diagnosis and keep its state (seconds).
+add_test(NAME cli_watchdogs_stop_with_diagnosis
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/watchdog_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/restart_case.prm)
+set_tests_properties(cli_watchdogs_stop_with_diagnosis PROPERTIES
+  LABELS verification)
 # The library boundaries of docs/architecture.md (includes, file names).
 add_test(NAME layout_library_boundaries
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/layout_check.sh ${PROJECT_SOURCE_DIR})

@@ -6,4 +6,5 @@ torshear_add_gtest(dem_unit_tests unit
   particle_grading_test.cc
   force_partition_test.cc
   series_file_test.cc
+  watchdog_test.cc
 )
