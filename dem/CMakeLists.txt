@@ -12,6 +12,7 @@ add_library(torshear_dem
   velocity_verlet.cc
   dem_parameters.cc
   wall_motion_parameters.cc
+  output_parameters.cc
   particle_io.cc
   particle_insertion.cc
   particle_grading.cc

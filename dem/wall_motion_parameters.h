@@ -10,8 +10,10 @@
 #include <vector>
 
 /**
- * @file The 'dem/walls' and 'dem/motion' subsections of DemParameters
- * (declared and parsed here, validated in DemParameters::validate()).
+ * @file The 'dem/walls', 'dem/motion', 'dem/output' and 'dem/watchdog'
+ * subsections of DemParameters (declared and parsed in
+ * wall_motion_parameters.cc and output_parameters.cc, validated in
+ * DemParameters::validate()).
  */
 namespace torshear::dem::internal
 {
@@ -28,6 +30,9 @@ namespace torshear::dem::internal
   void declare_motion(dealii::ParameterHandler &prm);
   void parse_motion(dealii::ParameterHandler &prm,
                     std::vector<DemParameters::MotionSpec> &motion_groups);
+  /** @brief 'dem/output' and 'dem/watchdog' (output_parameters.cc). */
+  void declare_output(dealii::ParameterHandler &prm);
+  void parse_output(dealii::ParameterHandler &prm, DemParameters &p);
 } // namespace torshear::dem::internal
 
 #endif

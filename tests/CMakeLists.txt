@@ -89,12 +89,14 @@ add_test(NAME run_state_pack_carries_what_resume_reads
     ${PROJECT_SOURCE_DIR}/scripts/run_state.sh)
 set_tests_properties(run_state_pack_carries_what_resume_reads PROPERTIES LABELS unit)
 # The reduced specimen through the three phases (physics of the end state,
-# byte-identical resume of phase 3 after SIGKILL).
+# byte-identical resume of phase 3 after SIGKILL; 94 s on a clean clone):
+# label slow, so that the default labels stay under 15 minutes (887 s with
+# it on a clean clone of the stop that moved it).
 add_test(NAME cli_specimen_small_three_phases
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/specimen_small_test.sh
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
 set_tests_properties(cli_specimen_small_three_phases PROPERTIES
-  LABELS verification PROCESSORS 2 TIMEOUT 300)
+  LABELS slow PROCESSORS 2 TIMEOUT 300)
 # The cyclic torsional shear test through the whole pipeline on the reduced
 # specimen (physical sanity of G and D, report and figures; 85-110 s measured).
 add_test(NAME cli_run_small_pipeline

@@ -163,7 +163,7 @@ namespace torshear::dem
           std::atan2(xr * p.y[i] - yr * p.x[i], xr * p.x[i] + yr * p.y[i]);
         // least-squares rigid rotation of the strip: a particle's angle
         // weighs with the square of its radius (its arc length per radian)
-        members[k].push_back({angle, p.z[i], xr * xr + yr * yr});
+        members[k].push_back({{angle, p.z[i], xr * xr + yr * yr}});
       }
     StripTwist t;
     t.z.assign(n, 0.0);
