@@ -2,10 +2,9 @@
 
 #include "common/errors.h"
 
-#include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace torshear::dem
@@ -127,21 +126,8 @@ namespace torshear::dem
     std::ifstream in(file_name, std::ios::binary);
     if (!in)
       throw InputError("cannot read '" + file_name + "' to record its hash.");
-    std::uint64_t h = 14695981039346656037ull;
-    char buffer[65536];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
-      {
-        for (std::streamsize k = 0; k < in.gcount(); ++k)
-          {
-            h ^= static_cast<unsigned char>(buffer[k]);
-            h *= 1099511628211ull;
-          }
-        if (!in)
-          break;
-      }
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx",
-                  static_cast<unsigned long long>(h));
-    return text;
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return text_hash(bytes.str()); // the one FNV-1a of common/inputs_record
   }
 } // namespace torshear::dem
