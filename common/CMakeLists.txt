@@ -4,6 +4,7 @@
 add_library(torshear_common
   errors.cc
   csv_table.cc
+  csv_writer.cc
   process_pool.cc
   inputs_record.cc
   version.cc

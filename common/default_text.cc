@@ -57,6 +57,22 @@ namespace torshear
     return s;
   }
 
+  std::string default_text(const std::vector<std::string> &values)
+  {
+    std::string s;
+    for (const auto &v : values)
+      s += (s.empty() ? "" : ", ") + v;
+    return s;
+  }
+
+  std::string default_text(const std::vector<unsigned int> &values)
+  {
+    std::string s;
+    for (const unsigned int v : values)
+      s += (s.empty() ? "" : ", ") + std::to_string(v);
+    return s;
+  }
+
   std::string default_text(const std::array<double, 3> &values)
   {
     return default_text(std::vector<double>(values.begin(), values.end()));

@@ -25,6 +25,10 @@ namespace torshear
   /** @brief "a, b, c" */
   std::string default_text(const std::vector<double> &values);
   std::string default_text(const std::array<double, 3> &values);
+  /** @brief "a, b, c" */
+  std::string default_text(const std::vector<std::string> &values);
+  /** @brief "1, 2, 3" */
+  std::string default_text(const std::vector<unsigned int> &values);
 } // namespace torshear
 
 #endif

@@ -58,7 +58,35 @@ namespace torshear::dem
     parameters_.validate();
     materials_.set_materials(parameters_.materials);
     law_ = make_law(parameters_.law);
+    setup_walls();
+    load_particles(initial);
+    index_particles();
+    assign_groups();
 
+    n_threads_ = parameters_.n_threads > 0 ?
+                   parameters_.n_threads :
+                   static_cast<unsigned int>(std::max(1, omp_get_num_procs()));
+    setup_time_step();
+
+    wall_histories_.resize(planes_.size() + cylinders_.size());
+    for (auto &h : wall_histories_)
+      h.resize(particles_.size());
+    neighbors_.skin = parameters_.skin;
+    prescribed_.assign(motion_groups_.size() + 1, 0);
+    for (std::size_t k = 0; k < motion_groups_.size(); ++k)
+      prescribed_[k + 1] = motion_groups_[k].integrated() ? 0 : 1;
+    for (auto &g : motion_groups_)
+      g.impose(particles_, index_of_id_, 0.0, 0.0);
+    rebuild_neighbors();
+    compute_forces();
+    for (auto &g : motion_groups_)
+      g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_,
+                    time_, false);
+  }
+
+
+  void DemSolver::setup_walls()
+  {
     std::vector<unsigned int> wall_materials;
     for (unsigned int k = 0; k < parameters_.planes.size(); ++k)
       {
@@ -91,7 +119,10 @@ namespace torshear::dem
                                              parameters_.tangential_damping);
       },
       law_);
+  }
 
+  void DemSolver::load_particles(const ParticleArrays *initial)
+  {
     if (initial != nullptr)
       particles_ = *initial;
     else if (parameters_.particle_source == ParticleSource::csv)
@@ -120,9 +151,10 @@ namespace torshear::dem
         throw InputError(out_of_range_message(
           "dem/output/tracked particles", std::to_string(id), "-",
           "[0, " + std::to_string(particles_.size() - 1) + "]"));
+  }
 
-    index_particles();
-
+  void DemSolver::assign_groups()
+  {
     // groups: every particle free, then the selections in order (a later
     // group takes a particle from an earlier one), then the members captured
     std::fill(particles_.group.begin(), particles_.group.end(), 0);
@@ -162,26 +194,6 @@ namespace torshear::dem
                            std::to_string(spec.z_max) + "] m).");
         motion_groups_.push_back(g);
       }
-
-    n_threads_ = parameters_.n_threads > 0 ?
-                   parameters_.n_threads :
-                   static_cast<unsigned int>(std::max(1, omp_get_num_procs()));
-    setup_time_step();
-
-    wall_histories_.resize(planes_.size() + cylinders_.size());
-    for (auto &h : wall_histories_)
-      h.resize(particles_.size());
-    neighbors_.skin = parameters_.skin;
-    prescribed_.assign(motion_groups_.size() + 1, 0);
-    for (std::size_t k = 0; k < motion_groups_.size(); ++k)
-      prescribed_[k + 1] = motion_groups_[k].integrated() ? 0 : 1;
-    for (auto &g : motion_groups_)
-      g.impose(particles_, index_of_id_, 0.0, 0.0);
-    rebuild_neighbors();
-    compute_forces();
-    for (auto &g : motion_groups_)
-      g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_,
-                    time_, false);
   }
 
   void DemSolver::index_particles()

@@ -170,6 +170,12 @@ namespace torshear::dem
     void setup_time_step();
     /** Rebuilds index_of_id_ and max_radius_ from the particle arrays. */
     void index_particles();
+    /** The plane and cylinder walls, normalised, and the contact tables. */
+    void setup_walls();
+    /** The particles: @p initial, the CSV file or the insertion. */
+    void load_particles(const ParticleArrays *initial);
+    /** Group tags from the selections in order, then the groups captured. */
+    void assign_groups();
 
     DemParameters parameters_;
     MaterialTable materials_;

@@ -205,80 +205,75 @@ namespace torshear::dem
       return;
     if (kind == Kind::rigid_body)
       {
-        // eq. (6): first half kick (from finish_step of the last step) done;
-        // drift of the body, then the members follow rigidly
-        if (translation_free)
-          {
-            if (last_body_mass_ > 0.0)
-              z_velocity += 0.5 * dt * body_force / last_body_mass_;
-            z_offset += dt * z_velocity;
-          }
-        if (rotation_free)
-          {
-            if (last_body_inertia_ > 0.0)
-              body_rate += 0.5 * dt * body_torque / last_body_inertia_;
-            body_angle += dt * body_rate;
-          }
-        else
-          {
-            body_angle = angle(time);
-            body_rate = angle_rate(time);
-          }
-        const double c = std::cos(body_angle), s = std::sin(body_angle);
-        for (std::size_t m = 0; m < member_ids.size(); ++m)
-          {
-            const unsigned int i = index_of_id[member_ids[m]];
-            const double dx = x_ref[m] - axis_x, dy = y_ref[m] - axis_y;
-            p.x[i] = axis_x + c * dx - s * dy;
-            p.y[i] = axis_y + s * dx + c * dy;
-            p.z[i] = z_ref[m] + z_offset;
-            p.vx[i] = -body_rate * (p.y[i] - axis_y);
-            p.vy[i] = body_rate * (p.x[i] - axis_x);
-            p.vz[i] = z_velocity;
-            p.wx[i] = p.wy[i] = 0.0;
-            p.wz[i] = body_rate;
-          }
+        drift_body(time, dt);
+        place_rotated(p, index_of_id, body_angle, body_rate, z_offset,
+                      z_velocity);
         return;
       }
-    const double theta = angle(time);
-    const double rate = angle_rate(time);
+    if (kind == Kind::rotation)
+      {
+        place_rotated(p, index_of_id, angle(time), angle_rate(time), 0.0, 0.0);
+        return;
+      }
+    for (std::size_t m = 0; m < member_ids.size(); ++m)
+      {
+        const unsigned int i = index_of_id[member_ids[m]];
+        if (kind == Kind::velocity)
+          {
+            p.vx[i] = vx;
+            p.vy[i] = vy;
+            p.vz[i] = vz;
+            p.x[i] += vx * dt;
+            p.y[i] += vy * dt;
+            p.z[i] += vz * dt;
+          }
+        else // fixed
+          p.vx[i] = p.vy[i] = p.vz[i] = 0.0;
+        p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+      }
+  }
+
+  void MotionGroup::drift_body(const double time, const double dt)
+  {
+    // eq. (6): first half kick (from finish_step of the last step) done;
+    // drift of the body, then the members follow rigidly
+    if (translation_free)
+      {
+        if (last_body_mass_ > 0.0)
+          z_velocity += 0.5 * dt * body_force / last_body_mass_;
+        z_offset += dt * z_velocity;
+      }
+    if (rotation_free)
+      {
+        if (last_body_inertia_ > 0.0)
+          body_rate += 0.5 * dt * body_torque / last_body_inertia_;
+        body_angle += dt * body_rate;
+      }
+    else
+      {
+        body_angle = angle(time);
+        body_rate = angle_rate(time);
+      }
+  }
+
+  void MotionGroup::place_rotated(ParticleArrays &p,
+                                  const std::vector<unsigned int> &index_of_id,
+                                  const double theta, const double rate,
+                                  const double dz, const double vz_body) const
+  {
     const double c = std::cos(theta), s = std::sin(theta);
     for (std::size_t m = 0; m < member_ids.size(); ++m)
       {
         const unsigned int i = index_of_id[member_ids[m]];
-        switch (kind)
-          {
-            case Kind::fixed:
-              p.vx[i] = p.vy[i] = p.vz[i] = 0.0;
-              p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
-              break;
-            case Kind::velocity:
-              p.vx[i] = vx;
-              p.vy[i] = vy;
-              p.vz[i] = vz;
-              p.x[i] += vx * dt;
-              p.y[i] += vy * dt;
-              p.z[i] += vz * dt;
-              p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
-              break;
-            case Kind::rotation:
-              {
-                const double dx = x_ref[m] - axis_x;
-                const double dy = y_ref[m] - axis_y;
-                p.x[i] = axis_x + c * dx - s * dy;
-                p.y[i] = axis_y + s * dx + c * dy;
-                p.z[i] = z_ref[m];
-                p.vx[i] = -rate * (p.y[i] - axis_y);
-                p.vy[i] = rate * (p.x[i] - axis_x);
-                p.vz[i] = 0.0;
-                p.wx[i] = p.wy[i] = 0.0;
-                p.wz[i] = rate;
-                break;
-              }
-            case Kind::rigid_body:
-            case Kind::tethered:
-              break; // handled above
-          }
+        const double dx = x_ref[m] - axis_x, dy = y_ref[m] - axis_y;
+        p.x[i] = axis_x + c * dx - s * dy;
+        p.y[i] = axis_y + s * dx + c * dy;
+        p.z[i] = z_ref[m] + dz;
+        p.vx[i] = -rate * (p.y[i] - axis_y);
+        p.vy[i] = rate * (p.x[i] - axis_x);
+        p.vz[i] = vz_body;
+        p.wx[i] = p.wy[i] = 0.0;
+        p.wz[i] = rate;
       }
   }
 } // namespace torshear::dem

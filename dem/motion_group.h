@@ -143,6 +143,14 @@ namespace torshear::dem
                 double time, double dt);
 
   private:
+    /** The rigid body's drift over dt (its rotation prescribed or free). */
+    void drift_body(double time, double dt);
+    /** The members rotated rigidly by theta about the axis and lifted by dz,
+     *  with the rigid-body velocity of the rate and vertical velocity. */
+    void place_rotated(ParticleArrays &p,
+                       const std::vector<unsigned int> &index_of_id,
+                       double theta, double rate, double dz,
+                       double vz_body) const;
     double last_body_mass_ = 0.0, last_body_inertia_ = 0.0;
 
     /// tethered: |x_ref,h - axis| and its unit vector, per member, for the

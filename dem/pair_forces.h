@@ -4,6 +4,7 @@
 #include "dem/contact_record.h"
 #include "dem/contact_tally.h"
 #include "dem/force_accumulator.h"
+#include "dem/history_slots.h"
 #include "dem/index_partition.h"
 #include "dem/neighbor_list.h"
 #include "dem/pair_kinematics.h"
@@ -39,11 +40,7 @@ namespace torshear::dem
     const std::uint16_t *type = p.type.data();
     const std::uint32_t *first = nl.first.data();
     const std::uint32_t *partner = nl.partner.data();
-    double *sx = nl.spring_x.data(), *sy = nl.spring_y.data(),
-           *sz = nl.spring_z.data();
-    double *rx = nl.roll_x.data(), *ry = nl.roll_y.data(),
-           *rz = nl.roll_z.data();
-    std::uint8_t *touching = nl.touching.data();
+    const HistorySlots history(nl);
 
     // the loop with the frictionless test only where the table needs it
     const auto loop = [&](auto may_skip) {
@@ -66,29 +63,18 @@ namespace torshear::dem
                   const double rsum = ri + rad[j];
                   if (d2 >= rsum * rsum)
                     {
-                      if (touching[k])
-                        {
-                          sx[k] = sy[k] = sz[k] = 0.0;
-                          rx[k] = ry[k] = rz[k] = 0.0;
-                          touching[k] = 0;
-                        }
+                      history.release(k);
                       continue;
                     }
-                  touching[k] = 1;
+                  history.touching[k] = 1;
                   const Kinematics kin =
                     pair_kinematics(p, i, j, dx, dy, dz, d2, rsum);
 
-                  typename Law::History h{{sx[k], sy[k], sz[k]},
-                                          {rx[k], ry[k], rz[k]}};
+                  auto h = history.load<typename Law::History>(k);
                   const PairForce f =
                     Law::template evaluate<decltype(may_skip)::value>(
                       row[type[j]], kin, h, dt);
-                  sx[k] = h.t.sx;
-                  sy[k] = h.t.sy;
-                  sz[k] = h.t.sz;
-                  rx[k] = h.r.mx;
-                  ry[k] = h.r.my;
-                  rz[k] = h.r.mz;
+                  history.store(k, h);
 
                   fxi += f.fx;
                   fyi += f.fy;
@@ -96,30 +82,15 @@ namespace torshear::dem
                   txi += f.tix;
                   tyi += f.tiy;
                   tzi += f.tiz;
-                  s.fx[j] -= f.fx;
-                  s.fy[j] -= f.fy;
-                  s.fz[j] -= f.fz;
-                  s.tx[j] += f.tjx;
-                  s.ty[j] += f.tjy;
-                  s.tz[j] += f.tjz;
+                  s.add(j, -f.fx, -f.fy, -f.fz, f.tjx, f.tjy, f.tjz);
 
                   local.elastic_energy += f.elastic_energy;
                   local.dissipated_energy += f.dissipated_energy;
                   ++local.n_contacts;
-                  const double min_radius = ri < rad[j] ? ri : rad[j];
-                  if (kin.overlap > local.worst_overlap_ratio * min_radius)
-                    {
-                      local.worst_overlap_ratio = kin.overlap / min_radius;
-                      local.worst_i = i;
-                      local.worst_j = j;
-                    }
+                  local.note_overlap(kin.overlap, ri < rad[j] ? ri : rad[j], i,
+                                     j);
                 }
-              s.fx[i] += fxi;
-              s.fy[i] += fyi;
-              s.fz[i] += fzi;
-              s.tx[i] += txi;
-              s.ty[i] += tyi;
-              s.tz[i] += tzi;
+              s.add(i, fxi, fyi, fzi, txi, tyi, tzi);
             }
           tallies[part] = local;
         });

@@ -53,6 +53,23 @@ namespace torshear::dem
             kept);
         }
     }
+    /** Writes the checkpoint of a run stopped by @p signal and throws
+     *  Interrupted naming it. */
+    [[noreturn]] void stop_for_signal(DemSolver &solver, DemOutput &output,
+                                      const SteppingLoop &loop,
+                                      const int signal, std::ostream &log)
+    {
+      output.flush();
+      solver.save_checkpoint(loop.checkpoint_file);
+      std::ostringstream m;
+      m << "[" << loop.phase << "] stopped by signal " << signal
+        << " at t = " << solver.time() << " s (step " << solver.n_steps()
+        << "); checkpoint " << loop.checkpoint_file
+        << " written: continue with --resume (torshear run, specimen) "
+           "or --restart (torshear dem)";
+      log << m.str() << std::endl;
+      throw Interrupted(m.str(), signal);
+    }
   } // namespace
 
   double run_stepping_loop(DemSolver &solver, const DemParameters &parameters,
@@ -110,18 +127,7 @@ namespace torshear::dem
         if (stop)
           break;
         if (const int signal = stop_signal(); signal != 0)
-          {
-            output.flush();
-            solver.save_checkpoint(loop.checkpoint_file);
-            std::ostringstream m;
-            m << "[" << loop.phase << "] stopped by signal " << signal
-              << " at t = " << solver.time() << " s (step " << solver.n_steps()
-              << "); checkpoint " << loop.checkpoint_file
-              << " written: continue with --resume (torshear run, specimen) "
-                 "or --restart (torshear dem)";
-            log << m.str() << std::endl;
-            throw Interrupted(m.str(), signal);
-          }
+          stop_for_signal(solver, output, loop, signal, log);
       }
     if (parameters.snapshot_interval > 0.0 && last_snapshot != solver.time())
       snapshots.write(solver); // the end state is always in the series

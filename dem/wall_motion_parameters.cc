@@ -133,6 +133,108 @@ namespace torshear::dem::internal
     prm.leave_subsection();
   }
 
+  namespace
+  {
+    using MotionSpec = DemParameters::MotionSpec;
+
+    /** The kind of motion and the rigid body's entries. */
+    void declare_group_body(dealii::ParameterHandler &prm, const MotionSpec &d)
+    {
+      prm.declare_entry("kind",
+                        keyword_of(motion_kind_keywords, MotionGroup().kind),
+                        Selection(selection_pattern(motion_kind_keywords)),
+                        "Group motion [-]: fixed, velocity (constant), "
+                        "rotation (about a vertical axis, theta = "
+                        "amplitude sin(2 pi f t) + rate t), rigid_body "
+                        "(one body: vertical translation and rotation "
+                        "about the axis, free or prescribed, under an "
+                        "axial load), tethered (integrated, spring to the "
+                        "initial position plus an inward radial force).");
+      prm.declare_entry("translation free",
+                        default_text(d.motion.translation_free), Bool(),
+                        "rigid_body: vertical translation free [-].");
+      prm.declare_entry("rotation free", default_text(d.motion.rotation_free),
+                        Bool(),
+                        "rigid_body: rotation about the axis free under "
+                        "'applied torque'; else theta(t) as for "
+                        "rotation [-].");
+      prm.declare_entry("applied force", default_text(d.motion.applied_force),
+                        Double(-1e9, 1e9),
+                        "rigid_body: axial force on the body, negative "
+                        "downwards [N].");
+      prm.declare_entry("applied torque", default_text(d.motion.applied_torque),
+                        Double(-1e9, 1e9),
+                        "rigid_body: torque about the axis [N m].");
+      prm.declare_entry("body mass", default_text(d.motion.body_mass),
+                        Double(0.0, 1e9),
+                        "rigid_body: mass [kg]; 0: sum of the members.");
+      prm.declare_entry("body inertia", default_text(d.motion.body_inertia),
+                        Double(0.0, 1e9),
+                        "rigid_body: moment of inertia about the axis "
+                        "[kg m^2]; 0: from the members.");
+    }
+
+    /** The tethered group's entries. */
+    void declare_group_tether(dealii::ParameterHandler &prm,
+                              const MotionSpec &d)
+    {
+      prm.declare_entry("tether stiffness",
+                        default_text(d.motion.tether_stiffness),
+                        Double(0.0, 1e12),
+                        "tethered: spring k of F = -k (x - x0) [N/m].");
+      prm.declare_entry("radial force", default_text(d.motion.radial_force),
+                        Double(0.0, 1e9),
+                        "tethered: inward force on each member, e.g. "
+                        "confining pressure x tributary area [N].");
+      prm.declare_entry("tether damping", default_text(d.motion.tether_damping),
+                        Double(0.0, 1e9),
+                        "tethered: drag c of F = -c v [N s/m]. Range "
+                        "[0, 1e9].");
+      prm.declare_entry("tether radial", default_text(d.motion.tether_radial),
+                        dealii::Patterns::Bool(),
+                        "tethered: false keeps only the tangential and "
+                        "vertical part of the spring [-].");
+      prm.declare_entry("tether reference radius",
+                        default_text(d.motion.tether_reference_radius),
+                        Double(0.0, 1e3),
+                        "tethered: > 0 moves each member's reference "
+                        "radially to this distance from the axis; 0: "
+                        "the initial position [m]. Range [0, 1e3].");
+    }
+
+    /** The members' selection and the prescribed velocity or rotation. */
+    void declare_group_members(dealii::ParameterHandler &prm,
+                               const MotionSpec &d)
+    {
+      prm.declare_entry("id min", default_text(d.id_min), Integer(0),
+                        "Members: global ids in [id min, id max] [-].");
+      prm.declare_entry("id max", default_text(d.id_max), Integer(0),
+                        "See 'id min' [-].");
+      prm.declare_entry("z min", default_text(d.z_min), Double(),
+                        "Members must also lie at z >= z min at t = 0 [m].");
+      prm.declare_entry("z max", default_text(d.z_max), Double(),
+                        "Members must also lie at z <= z max at t = 0 [m].");
+      prm.declare_entry("velocity",
+                        default_text(std::vector<double>{d.motion.vx,
+                                                         d.motion.vy,
+                                                         d.motion.vz}),
+                        vector_pattern, "Velocity for kind = velocity [m/s].");
+      prm.declare_entry("axis point",
+                        default_text(std::vector<double>{d.motion.axis_x,
+                                                         d.motion.axis_y}),
+                        List(Double(), 2, 2), "x, y of the rotation axis [m].");
+      prm.declare_entry("amplitude", default_text(d.motion.amplitude),
+                        Double(-10.0, 10.0),
+                        "Angle amplitude theta_0 [rad]. Range [-10, 10].");
+      prm.declare_entry("frequency", default_text(d.motion.frequency),
+                        Double(0.0, 1.0e6),
+                        "Frequency f [Hz]. Range [0, 1e6].");
+      prm.declare_entry("angular rate", default_text(d.motion.angular_rate),
+                        Double(-1.0e4, 1.0e4),
+                        "Constant rate omega_0 [rad/s]. Range [-1e4, 1e4].");
+    }
+  } // namespace
+
   void declare_motion(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("motion");
@@ -142,91 +244,10 @@ namespace torshear::dem::internal
     for (unsigned int k = 0; k < max_motion_groups; ++k)
       {
         prm.enter_subsection("group " + std::to_string(k));
-        const DemParameters::MotionSpec d;
-        prm.declare_entry("kind",
-                          keyword_of(motion_kind_keywords, MotionGroup().kind),
-                          Selection(selection_pattern(motion_kind_keywords)),
-                          "Group motion [-]: fixed, velocity (constant), "
-                          "rotation (about a vertical axis, theta = "
-                          "amplitude sin(2 pi f t) + rate t), rigid_body "
-                          "(one body: vertical translation and rotation "
-                          "about the axis, free or prescribed, under an "
-                          "axial load), tethered (integrated, spring to the "
-                          "initial position plus an inward radial force).");
-        prm.declare_entry("translation free",
-                          default_text(d.motion.translation_free), Bool(),
-                          "rigid_body: vertical translation free [-].");
-        prm.declare_entry("rotation free", default_text(d.motion.rotation_free),
-                          Bool(),
-                          "rigid_body: rotation about the axis free under "
-                          "'applied torque'; else theta(t) as for "
-                          "rotation [-].");
-        prm.declare_entry("applied force", default_text(d.motion.applied_force),
-                          Double(-1e9, 1e9),
-                          "rigid_body: axial force on the body, negative "
-                          "downwards [N].");
-        prm.declare_entry("applied torque",
-                          default_text(d.motion.applied_torque),
-                          Double(-1e9, 1e9),
-                          "rigid_body: torque about the axis [N m].");
-        prm.declare_entry("body mass", default_text(d.motion.body_mass),
-                          Double(0.0, 1e9),
-                          "rigid_body: mass [kg]; 0: sum of the members.");
-        prm.declare_entry("body inertia", default_text(d.motion.body_inertia),
-                          Double(0.0, 1e9),
-                          "rigid_body: moment of inertia about the axis "
-                          "[kg m^2]; 0: from the members.");
-        prm.declare_entry("tether stiffness",
-                          default_text(d.motion.tether_stiffness),
-                          Double(0.0, 1e12),
-                          "tethered: spring k of F = -k (x - x0) [N/m].");
-        prm.declare_entry("radial force", default_text(d.motion.radial_force),
-                          Double(0.0, 1e9),
-                          "tethered: inward force on each member, e.g. "
-                          "confining pressure x tributary area [N].");
-        prm.declare_entry("tether damping",
-                          default_text(d.motion.tether_damping),
-                          Double(0.0, 1e9),
-                          "tethered: drag c of F = -c v [N s/m]. Range "
-                          "[0, 1e9].");
-        prm.declare_entry("tether radial", default_text(d.motion.tether_radial),
-                          dealii::Patterns::Bool(),
-                          "tethered: false keeps only the tangential and "
-                          "vertical part of the spring [-].");
-        prm.declare_entry("tether reference radius",
-                          default_text(d.motion.tether_reference_radius),
-                          Double(0.0, 1e3),
-                          "tethered: > 0 moves each member's reference "
-                          "radially to this distance from the axis; 0: "
-                          "the initial position [m]. Range [0, 1e3].");
-        prm.declare_entry("id min", default_text(d.id_min), Integer(0),
-                          "Members: global ids in [id min, id max] [-].");
-        prm.declare_entry("id max", default_text(d.id_max), Integer(0),
-                          "See 'id min' [-].");
-        prm.declare_entry("z min", default_text(d.z_min), Double(),
-                          "Members must also lie at z >= z min at t = 0 [m].");
-        prm.declare_entry("z max", default_text(d.z_max), Double(),
-                          "Members must also lie at z <= z max at t = 0 [m].");
-        prm.declare_entry("velocity",
-                          default_text(std::vector<double>{d.motion.vx,
-                                                           d.motion.vy,
-                                                           d.motion.vz}),
-                          vector_pattern,
-                          "Velocity for kind = velocity [m/s].");
-        prm.declare_entry("axis point",
-                          default_text(std::vector<double>{d.motion.axis_x,
-                                                           d.motion.axis_y}),
-                          List(Double(), 2, 2),
-                          "x, y of the rotation axis [m].");
-        prm.declare_entry("amplitude", default_text(d.motion.amplitude),
-                          Double(-10.0, 10.0),
-                          "Angle amplitude theta_0 [rad]. Range [-10, 10].");
-        prm.declare_entry("frequency", default_text(d.motion.frequency),
-                          Double(0.0, 1.0e6),
-                          "Frequency f [Hz]. Range [0, 1e6].");
-        prm.declare_entry("angular rate", default_text(d.motion.angular_rate),
-                          Double(-1.0e4, 1.0e4),
-                          "Constant rate omega_0 [rad/s]. Range [-1e4, 1e4].");
+        const MotionSpec d;
+        declare_group_body(prm, d);
+        declare_group_tether(prm, d);
+        declare_group_members(prm, d);
         prm.leave_subsection();
       }
     prm.leave_subsection();

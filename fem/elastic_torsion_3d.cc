@@ -18,6 +18,8 @@
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <array>
+
 namespace torshear::fem
 {
   using namespace dealii;
@@ -40,6 +42,97 @@ namespace torshear::fem
     private:
       double theta_;
     };
+
+    /** K of isotropic linear elasticity, sigma = lambda tr(eps) I + 2 G eps,
+     *  with the constraints applied. */
+    void assemble_elasticity(const MappingQ<3> &mapping,
+                             const DoFHandler<3> &dof,
+                             const AffineConstraints<double> &constraints,
+                             const double g, const double lambda,
+                             LA::MPI::SparseMatrix &k, LA::MPI::Vector &rhs)
+    {
+      const auto &fe = dof.get_fe();
+      const QGauss<3> quadrature(fe.degree + 1);
+      FEValues<3> fv(mapping, fe, quadrature,
+                     update_gradients | update_JxW_values);
+      const unsigned int n = fe.n_dofs_per_cell();
+      FullMatrix<double> cell_matrix(n, n);
+      Vector<double> cell_rhs(n);
+      std::vector<types::global_dof_index> dofs(n);
+      for (const auto &cell : dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fv.reinit(cell);
+            cell_matrix = 0.0;
+            cell_rhs = 0.0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const unsigned int ci = fe.system_to_component_index(i).first;
+                  const Tensor<1, 3> gi = fv.shape_grad(i, q);
+                  for (unsigned int j = 0; j < n; ++j)
+                    {
+                      const unsigned int cj =
+                        fe.system_to_component_index(j).first;
+                      const Tensor<1, 3> gj = fv.shape_grad(j, q);
+                      cell_matrix(i, j) +=
+                        (lambda * gi[ci] * gj[cj] + g * gi[cj] * gj[ci] +
+                         (ci == cj ? g * (gi * gj) : 0.0)) *
+                        fv.JxW(q);
+                    }
+                }
+            cell->get_dof_indices(dofs);
+            constraints.distribute_local_to_global(cell_matrix, cell_rhs, dofs,
+                                                   k, rhs);
+          }
+      k.compress(VectorOperation::add);
+      rhs.compress(VectorOperation::add);
+    }
+
+    /** T = int sigma(u) : grad(w), w the unit rotation of the top-face dofs,
+     *  and J = int r^2 dV / L; both summed over the ranks. */
+    std::array<double, 2> top_face_torque(const MappingQ<3> &mapping,
+                                          const DoFHandler<3> &dof,
+                                          const LA::MPI::Vector &ug,
+                                          const LA::MPI::Vector &wg,
+                                          const double g, const double lambda,
+                                          const double length, MPI_Comm comm)
+    {
+      const auto &fe = dof.get_fe();
+      const QGauss<3> quadrature(fe.degree + 1);
+      FEValues<3> fv2(mapping, fe, quadrature,
+                      update_gradients | update_JxW_values |
+                        update_quadrature_points);
+      std::vector<std::vector<Tensor<1, 3>>> du(quadrature.size(),
+                                                std::vector<Tensor<1, 3>>(3)),
+        dw(quadrature.size(), std::vector<Tensor<1, 3>>(3));
+      double torque = 0.0, j_local = 0.0;
+      for (const auto &cell : dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fv2.reinit(cell);
+            fv2.get_function_gradients(ug, du);
+            fv2.get_function_gradients(wg, dw);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                double div = 0.0;
+                for (unsigned int c = 0; c < 3; ++c)
+                  div += du[q][c][c];
+                for (unsigned int a = 0; a < 3; ++a)
+                  for (unsigned int b = 0; b < 3; ++b)
+                    {
+                      const double eps = 0.5 * (du[q][a][b] + du[q][b][a]);
+                      const double sigma =
+                        2.0 * g * eps + (a == b ? lambda * div : 0.0);
+                      torque += sigma * dw[q][a][b] * fv2.JxW(q);
+                    }
+                const Point<3> &x = fv2.quadrature_point(q);
+                j_local += (x[1] * x[1] + x[2] * x[2]) * fv2.JxW(q) / length;
+              }
+          }
+      return {{Utilities::MPI::sum(torque, comm),
+               Utilities::MPI::sum(j_local, comm)}};
+    }
   } // namespace internal
 
   Torsion3dResult elastic_torsion_3d(const double radius, const double length,
@@ -83,42 +176,7 @@ namespace torshear::fem
     LA::MPI::Vector rhs(owned, comm), u(owned, comm);
 
     const double lambda = 2.0 * g * nu / (1.0 - 2.0 * nu);
-    const QGauss<3> quadrature(degree + 1);
-    FEValues<3> fv(mapping, fe, quadrature,
-                   update_gradients | update_JxW_values);
-    const unsigned int n = fe.n_dofs_per_cell();
-    FullMatrix<double> cell_matrix(n, n);
-    Vector<double> cell_rhs(n);
-    std::vector<types::global_dof_index> dofs(n);
-    for (const auto &cell : dof.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          fv.reinit(cell);
-          cell_matrix = 0.0;
-          cell_rhs = 0.0;
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                const unsigned int ci = fe.system_to_component_index(i).first;
-                const Tensor<1, 3> gi = fv.shape_grad(i, q);
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    const unsigned int cj =
-                      fe.system_to_component_index(j).first;
-                    const Tensor<1, 3> gj = fv.shape_grad(j, q);
-                    // sigma = lambda tr(eps) I + 2 G eps
-                    cell_matrix(i, j) +=
-                      (lambda * gi[ci] * gj[cj] + g * gi[cj] * gj[ci] +
-                       (ci == cj ? g * (gi * gj) : 0.0)) *
-                      fv.JxW(q);
-                  }
-              }
-          cell->get_dof_indices(dofs);
-          constraints.distribute_local_to_global(cell_matrix, cell_rhs, dofs, k,
-                                                 rhs);
-        }
-    k.compress(VectorOperation::add);
-    rhs.compress(VectorOperation::add);
+    internal::assemble_elasticity(mapping, dof, constraints, g, lambda, k, rhs);
     SolverControl control(5000, 1e-12 * rhs.l2_norm());
     LA::SolverCG cg(control, comm);
     LA::MPI::PreconditionAMG amg;
@@ -128,43 +186,13 @@ namespace torshear::fem
     cg.solve(k, u, rhs, amg);
     constraints.distribute(u);
 
-    // T = int sigma(u) : grad(w), w the unit rotation of the top-face dofs
     LA::MPI::Vector w_owned(owned, comm);
     top.distribute(w_owned);
     LA::MPI::Vector ug(owned, relevant, comm), wg(owned, relevant, comm);
     ug = u;
     wg = w_owned;
-    FEValues<3> fv2(mapping, fe, quadrature,
-                    update_gradients | update_JxW_values |
-                      update_quadrature_points);
-    std::vector<std::vector<Tensor<1, 3>>> du(quadrature.size(),
-                                              std::vector<Tensor<1, 3>>(3)),
-      dw(quadrature.size(), std::vector<Tensor<1, 3>>(3));
-    double torque = 0.0, j_local = 0.0;
-    for (const auto &cell : dof.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          fv2.reinit(cell);
-          fv2.get_function_gradients(ug, du);
-          fv2.get_function_gradients(wg, dw);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            {
-              double div = 0.0;
-              for (unsigned int c = 0; c < 3; ++c)
-                div += du[q][c][c];
-              for (unsigned int a = 0; a < 3; ++a)
-                for (unsigned int b = 0; b < 3; ++b)
-                  {
-                    const double eps = 0.5 * (du[q][a][b] + du[q][b][a]);
-                    const double sigma =
-                      2.0 * g * eps + (a == b ? lambda * div : 0.0);
-                    torque += sigma * dw[q][a][b] * fv2.JxW(q);
-                  }
-              const Point<3> &x = fv2.quadrature_point(q);
-              j_local += (x[1] * x[1] + x[2] * x[2]) * fv2.JxW(q) / length;
-            }
-        }
-    return {Utilities::MPI::sum(torque, comm), double(dof.n_dofs()),
-            Utilities::MPI::sum(j_local, comm)};
+    const auto torque_and_j =
+      internal::top_face_torque(mapping, dof, ug, wg, g, lambda, length, comm);
+    return {torque_and_j[0], double(dof.n_dofs()), torque_and_j[1]};
   }
 } // namespace torshear::fem

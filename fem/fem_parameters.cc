@@ -114,7 +114,8 @@ namespace torshear::fem
                                  FemParameters().control),
                       Selection(selection_pattern(torsion_control_keywords)),
                       "Prescribed top twist or applied top torque [-].");
-    prm.declare_entry("amplitudes", "1e-4", List(Double(0.0, 1e9), 1, 100),
+    prm.declare_entry("amplitudes", default_text(d.amplitudes),
+                      List(Double(0.0, 1e9), 1, 100),
                       "Amplitudes, twist [rad] or torque [N m], applied in "
                       "order.");
     prm.declare_entry("cycles", default_text(d.cycles), Integer(0, 1000),
@@ -144,7 +145,8 @@ namespace torshear::fem
     prm.enter_subsection("output");
     prm.declare_entry("directory", default_text(d.output_directory),
                       dealii::Patterns::Anything(), "Output directory [-].");
-    prm.declare_entry("profile heights", "0.5", List(Double(0.0, 1.0), 1, 20),
+    prm.declare_entry("profile heights", default_text(d.profile_heights),
+                      List(Double(0.0, 1.0), 1, 20),
                       "z/H of the tau(r) and cumulative torque T(r) profiles "
                       "[-].");
     prm.declare_entry("write vtu", default_text(d.write_vtu), Bool(),

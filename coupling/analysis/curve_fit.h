@@ -1,6 +1,8 @@
 #ifndef TORSHEAR_COUPLING_ANALYSIS_CURVE_FIT_H
 #define TORSHEAR_COUPLING_ANALYSIS_CURVE_FIT_H
 
+#include "common/keywords.h"
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,10 +32,29 @@ namespace torshear::coupling
     std::vector<double> start, const std::vector<double> &lower,
     const std::vector<double> &upper, unsigned int max_iterations = 200);
 
+  /** @brief The degradation models a curve can be fitted with
+   *  (docs/theory/degradation_models.md). */
+  enum class DegradationModel
+  {
+    darendeli,      ///< modified hyperbola, curvature a and scaling b free
+    menq,           ///< the same, a and b from Menq's pressure laws
+    hardin_drnevich ///< hyperbola, D = D_max (1 - G/G0) + D_min
+  };
+
+  inline constexpr KeywordTable<DegradationModel, 3> degradation_model_keywords{
+    {{DegradationModel::darendeli, "darendeli"},
+     {DegradationModel::menq, "menq"},
+     {DegradationModel::hardin_drnevich, "hardin_drnevich"}}};
+
   /** @brief A fitted degradation model of one curve. */
   struct DegradationFit
   {
-    std::string model;              ///< darendeli | menq | hardin_drnevich
+    DegradationModel model = DegradationModel::darendeli;
+    /** The model's .prm keyword. */
+    const char *model_name() const
+    {
+      return keyword_of(degradation_model_keywords, model);
+    }
     std::vector<std::string> names; ///< parameter names (with units)
     FitResult modulus, damping;     ///< G/G0 fit, then D fit
     double fixed_curvature = 1.0;   ///< Menq's a from its pressure law [-]
@@ -46,7 +67,7 @@ namespace torshear::coupling
    * percent). Residuals: G/G0 in absolute terms, D in percentage points.
    * Menq: a fixed by its pressure law at `stress_ratio`, b from N = 10.
    */
-  DegradationFit fit_degradation(const std::string &model,
+  DegradationFit fit_degradation(DegradationModel model,
                                  const std::vector<double> &gamma_percent,
                                  const std::vector<double> &modulus_ratio,
                                  const std::vector<double> &damping_percent,

@@ -22,18 +22,22 @@ namespace torshear::coupling
     prm.declare_entry("lab data", default_text(d.lab_data), Anything(),
                       "Laboratory table (data/lab/README.md), relative to the "
                       ".prm file [-].");
-    prm.declare_entry("tests", "TS1-100-01, TS2-100-01", List(Anything(), 1),
+    prm.declare_entry("tests", default_text(d.tests), List(Anything(), 1),
                       "Test ids to plot and fit; every frequency of a test is "
                       "shown, the fit pools them [-].");
-    prm.declare_entry("models", "darendeli, menq, hardin_drnevich",
-                      MultipleSelection("darendeli|menq|hardin_drnevich"),
+    std::vector<std::string> model_names;
+    for (const auto m : d.models)
+      model_names.push_back(keyword_of(degradation_model_keywords, m));
+    prm.declare_entry("models", default_text(model_names),
+                      MultipleSelection(
+                        selection_pattern(degradation_model_keywords)),
                       "Degradation models fitted to each test [-].");
-    prm.declare_entry("noise tests", "TS1-100-01, TS1-100-02",
+    prm.declare_entry("noise tests", default_text(d.noise_tests),
                       List(Anything(), 1),
                       "Tests whose spread (between frequencies of one "
                       "specimen, between replicates at one frequency) is the "
                       "noise floor [-].");
-    prm.declare_entry("strain band edges", "1e-3, 1e-2",
+    prm.declare_entry("strain band edges", default_text(d.band_edges),
                       List(Double(1.0e-8, 10.0), 1, 8),
                       "Edges between strain bands [%], increasing; default "
                       "small < 1e-3 <= medium < 1e-2 <= large. Range "
@@ -60,7 +64,11 @@ namespace torshear::coupling
     prm.enter_subsection("curves");
     lab_data = prm.get("lab data");
     tests = dealii::Utilities::split_string_list(prm.get("tests"), ',');
-    models = dealii::Utilities::split_string_list(prm.get("models"), ',');
+    models.clear();
+    for (const auto &m :
+         dealii::Utilities::split_string_list(prm.get("models"), ','))
+      models.push_back(
+        from_keyword(degradation_model_keywords, m, "curves/models"));
     noise_tests =
       dealii::Utilities::split_string_list(prm.get("noise tests"), ',');
     band_edges.clear();
@@ -87,7 +95,7 @@ namespace torshear::coupling
       throw InputError("'curves/strain band edges' must be strictly "
                        "increasing [%].");
     if (models.empty())
-      throw InputError("'curves/models' names no model; allowed: {darendeli, "
-                       "menq, hardin_drnevich}.");
+      throw InputError("'curves/models' names no model; allowed: " +
+                       selection_pattern(degradation_model_keywords) + ".");
   }
 } // namespace torshear::coupling

@@ -261,8 +261,8 @@ namespace torshear::coupling
               const double gamma = std::pow(10.0, e / 10.0);
               double r, d;
               evaluate_fit(fit, gamma, r, d);
-              f << tf.test << ',' << fit.model << ',' << gamma << ',' << r
-                << ',' << d << '\n';
+              f << tf.test << ',' << fit.model_name() << ',' << gamma << ','
+                << r << ',' << d << '\n';
             }
     }
 
@@ -289,14 +289,14 @@ namespace torshear::coupling
             std::string cell;
             for (std::size_t k = 0; k < values.size(); ++k)
               {
-                f << tf.test << ',' << fit.model << ",\"" << fit.names[k]
+                f << tf.test << ',' << fit.model_name() << ",\"" << fit.names[k]
                   << "\"," << values[k] << ',' << errors[k] << ','
                   << fit.modulus.rms_residual << ',' << fit.damping.rms_residual
                   << '\n';
                 cell += (k ? "; " : "") + fit.names[k] + " = " +
                         fmt(values[k]) + " +- " + fmt(errors[k]);
               }
-            md << "| " << tf.test << " | " << fit.model << " | " << cell
+            md << "| " << tf.test << " | " << fit.model_name() << " | " << cell
                << " | " << fmt(fit.modulus.rms_residual) << " | "
                << fmt(fit.damping.rms_residual) << " |\n";
           }
@@ -318,7 +318,7 @@ namespace torshear::coupling
         for (const auto &fit : tf.fits)
           {
             DegradationCurve model;
-            model.label = fit.model;
+            model.label = fit.model_name();
             for (int e = -120; e <= 20; ++e) // 1e-6 % ... 10 %
               {
                 double gr, dr;
@@ -336,16 +336,16 @@ namespace torshear::coupling
                     continue;
                   const std::string freq =
                     internal::frequency_label(c.front().frequency_hz);
-                  r << tf.test << ',' << freq << ',' << fit.model << ','
+                  r << tf.test << ',' << freq << ',' << fit.model_name() << ','
                     << b.band << ',' << b.n_points << ',' << b.rms_modulus_ratio
                     << ',' << b.rms_damping << ',' << b.normalised_modulus
                     << ',' << b.normalised_damping << ','
                     << (b.significant ? "yes" : "no") << '\n';
-                  md << "| " << tf.test << " | " << freq << " | " << fit.model
-                     << " | " << b.band << " | " << b.n_points << " | "
-                     << fmt(b.rms_modulus_ratio) << " | " << fmt(b.rms_damping)
-                     << " | " << fmt(b.normalised_modulus) << " | "
-                     << fmt(b.normalised_damping) << " | "
+                  md << "| " << tf.test << " | " << freq << " | "
+                     << fit.model_name() << " | " << b.band << " | "
+                     << b.n_points << " | " << fmt(b.rms_modulus_ratio) << " | "
+                     << fmt(b.rms_damping) << " | " << fmt(b.normalised_modulus)
+                     << " | " << fmt(b.normalised_damping) << " | "
                      << (b.significant ? "yes" : "no") << " |\n";
                 }
           }

@@ -169,6 +169,77 @@ namespace torshear::gap
                            candidates, twin, noise, drawn, bands, heldout);
   }
 
+  namespace
+  {
+    /** The twin's noise-free truth @p t as a target, held-out points unused. */
+    TargetCurve noise_free_truth(const ModelCurve &t,
+                                 const std::string &planted,
+                                 const std::vector<bool> &heldout)
+    {
+      TargetCurve truth;
+      truth.label = "noise-free truth " + planted;
+      truth.gamma_percent = t.gamma_percent;
+      truth.modulus = t.modulus;
+      truth.damping_percent = t.damping_percent;
+      truth.use.resize(truth.gamma_percent.size());
+      for (std::size_t i = 0; i < truth.use.size(); ++i)
+        truth.use[i] = i >= heldout.size() || !heldout[i];
+      return truth;
+    }
+
+    /** The scores of the planted effect's fit and its rivals: the fit's own
+     *  test and each rival's chance of being beaten, rivals by delta. */
+    void score_fits(Identifiability &id, const EffectFit &self,
+                    const std::vector<EffectFit> &rivals, const FitNoise &noise,
+                    const GapNoise &drawn, const coupling::StrainBands &bands,
+                    const std::vector<TargetCurve> &truths)
+    {
+      // by level the ranking scores every fit on the points all of them
+      // cover (score_on_common_points), and the fit's gain on the points it
+      // and the baseline cover
+      std::vector<const Gap *> all{&self.after};
+      for (const auto &f : rivals)
+        all.push_back(&f.after);
+      const std::set<long long> ranked = common_keys(all);
+      const std::set<long long> gained = common_keys(
+        {&(noise.by_level ? self.start : self.before), &self.after});
+      const std::set<long long> *on_ranked = noise.by_level ? &ranked : nullptr,
+                                *on_gained = noise.by_level ? &gained : nullptr;
+      const auto score = [&](const EffectFit &f) {
+        return noise.by_level ? f.after.deviance_on(ranked) : f.after.chi2;
+      };
+      id.chi2_self = self.after.chi2;
+      id.exact = self.exact;
+      // the fit's own test: chi2 lowered by more than 3.84 against its
+      // floor; on noisy data the gain is G - 2 eps.(m_A - m_0) (the noise's
+      // own sum of squares cancels: one floor for both)
+      id.fit_gain = self.delta_chi2;
+      double mean, sd;
+      score_difference(self.after, noise.by_level ? self.start : self.before,
+                       noise.by_level, on_gained, drawn, bands, truths, mean,
+                       sd);
+      id.p_fit = id.fit_gain > 0.0 ? above(mean, sd, chi2_quantile_95(1)) : 0.0;
+      for (const auto &f : rivals)
+        {
+          RivalFit r;
+          r.effect = f.effect;
+          r.value = f.value;
+          r.chi2 = f.after.chi2;
+          r.delta = score(f) - score(self);
+          // a negative delta (the rival fits the truth better than the
+          // planted effect's emulation) keeps its sign in the mean
+          score_difference(self.after, f.after, noise.by_level, on_ranked,
+                           drawn, bands, truths, mean, sd);
+          r.p_beaten = above(mean, sd, 0.0);
+          id.rivals.push_back(r);
+        }
+      std::stable_sort(id.rivals.begin(), id.rivals.end(),
+                       [](const RivalFit &a, const RivalFit &b) {
+                         return a.delta < b.delta;
+                       });
+    }
+  } // namespace
+
   Identifiability
   identifiability(const std::vector<const ResponseLibrary *> &libraries,
                   const std::vector<std::string> &candidates,
@@ -184,18 +255,12 @@ namespace torshear::gap
     id.value = twin.value;
     std::vector<TargetCurve> truths;
     std::vector<FitCondition> data;
+    std::vector<const GapNoise *> emulated;
     Gap before;
     for (std::size_t k = 0; k < libraries.size(); ++k)
       {
         const ModelCurve &t = k == 0 ? twin.truth : twin.other_truths[k - 1];
-        TargetCurve truth;
-        truth.label = "noise-free truth " + twin.planted;
-        truth.gamma_percent = t.gamma_percent;
-        truth.modulus = t.modulus;
-        truth.damping_percent = t.damping_percent;
-        truth.use.resize(truth.gamma_percent.size());
-        for (std::size_t i = 0; i < truth.use.size(); ++i)
-          truth.use[i] = i >= heldout.size() || !heldout[i];
+        const TargetCurve truth = noise_free_truth(t, twin.planted, heldout);
         // detection: the baseline's gap is tested against the drawn noise
         // (it is a computed run of the truth's packing), and every residual
         // normalised by it carries unit normal noise, so the baseline's
@@ -205,18 +270,14 @@ namespace torshear::gap
         truths.push_back(truth);
         data.push_back(
           {libraries[k], {truth}, floors.empty() ? nullptr : floors[k]});
+        emulated.push_back(floors.empty() ? &noise.emulated :
+                                            &floors[k]->emulated);
       }
     id.n = before.n;
     id.chi2_baseline = before.chi2;
     id.threshold = chi2_quantile_95(before.n);
     id.p_detect = noncentral_chi2_sf(id.n, id.chi2_baseline, id.threshold);
-    {
-      std::vector<const GapNoise *> emulated;
-      for (std::size_t k = 0; k < libraries.size(); ++k)
-        emulated.push_back(floors.empty() ? &noise.emulated :
-                                            &floors[k]->emulated);
-      id.noise_ratio = noise_ratio(emulated, drawn, bands, truths);
-    }
+    id.noise_ratio = noise_ratio(emulated, drawn, bands, truths);
     if (twin.planted == "none")
       return id;
 
@@ -225,55 +286,7 @@ namespace torshear::gap
     for (const auto &c : candidates)
       if (c != twin.planted)
         rivals.push_back(fit_effect(data, {}, c, noise, bands));
-    // by level the ranking scores every fit on the points all of them
-    // cover (score_on_common_points), and the fit's gain on the points it
-    // and the baseline cover
-    std::set<long long> ranked, gained;
-    {
-      std::vector<const Gap *> all{&self.after};
-      for (const auto &f : rivals)
-        all.push_back(&f.after);
-      ranked = common_keys(all);
-      gained = common_keys(
-        {&(noise.by_level ? self.start : self.before), &self.after});
-    }
-    const std::set<long long> *on_ranked = noise.by_level ? &ranked : nullptr,
-                              *on_gained = noise.by_level ? &gained : nullptr;
-    const auto score = [&](const EffectFit &f) {
-      return noise.by_level ? f.after.deviance_on(ranked) : f.after.chi2;
-    };
-    id.chi2_self = self.after.chi2;
-    id.exact = self.exact;
-    // the fit's own test: chi2 lowered by more than 3.84 against its floor;
-    // on noisy data the gain is G - 2 eps.(m_A - m_0) (the noise's own sum
-    // of squares cancels: one floor for both)
-    id.fit_gain = self.delta_chi2;
-    {
-      double mean, sd;
-      score_difference(self.after, noise.by_level ? self.start : self.before,
-                       noise.by_level, on_gained, drawn, bands, truths, mean,
-                       sd);
-      id.p_fit = id.fit_gain > 0.0 ? above(mean, sd, chi2_quantile_95(1)) : 0.0;
-    }
-    for (const auto &f : rivals)
-      {
-        RivalFit r;
-        r.effect = f.effect;
-        r.value = f.value;
-        r.chi2 = f.after.chi2;
-        r.delta = score(f) - score(self);
-        // a negative delta (the rival fits the truth better than the
-        // planted effect's emulation) keeps its sign in the mean
-        double mean, sd;
-        score_difference(self.after, f.after, noise.by_level, on_ranked, drawn,
-                         bands, truths, mean, sd);
-        r.p_beaten = above(mean, sd, 0.0);
-        id.rivals.push_back(r);
-      }
-    std::stable_sort(id.rivals.begin(), id.rivals.end(),
-                     [](const RivalFit &a, const RivalFit &b) {
-                       return a.delta < b.delta;
-                     });
+    score_fits(id, self, rivals, noise, drawn, bands, truths);
     return id;
   }
 } // namespace torshear::gap

@@ -212,40 +212,22 @@ namespace torshear::gap
 
   namespace
   {
-    Gap internal_gap(const ModelCurve &model, const TargetCurve &target,
-                     const GapNoise &noise, const coupling::StrainBands &bands,
-                     const bool pointwise, const bool record = true)
+    /** A target point the model covers, with the model's values there. */
+    struct CoveredPoint
     {
-      Gap g;
-      g.n_targets = 1;
-      const auto count = [&g, record](const double r, const double sigma,
-                                      const long long quantity,
-                                      const std::size_t point) {
-        if (!record)
-          return;
-        g.residuals.push_back(r);
-        g.sigmas.push_back(sigma);
-        g.keys.push_back(quantity * key_stride_quantity +
-                         static_cast<long long>(point));
-        g.log_det += std::log(sigma * sigma);
-      };
-      const unsigned int nb = bands.n_bands();
-      g.terms.push_back({"Gmax", "Gmax", 0, 0.0, 0.0});
-      for (const std::string q : {pointwise ? "G" : "G/G0", "D"})
-        for (unsigned int b = 0; b < nb; ++b)
-          g.terms.push_back({q, bands.names[b], 0, 0.0, 0.0});
-      const auto c =
-        log_curve(model.gamma_percent, model.modulus, model.damping_percent);
-      if (c.gamma_percent.empty())
-        return g;
+      std::size_t i;
+      double log_g_model, d_model;
+    };
+
+    /** The target's points the model curve @p c covers, by increasing
+     *  strain; a point a hair outside the model's strains (rounding of the
+     *  measured amplitude) takes the end value. */
+    std::vector<CoveredPoint>
+    covered_points(const coupling::DegradationCurve &c,
+                   const TargetCurve &target)
+    {
       const double lo = c.gamma_percent.front(), hi = c.gamma_percent.back();
-      // the target's points the model covers, by increasing strain
-      struct Point
-      {
-        std::size_t i;
-        double log_g_model, d_model;
-      };
-      std::vector<Point> pts;
+      std::vector<CoveredPoint> pts;
       std::vector<std::size_t> order(target.gamma_percent.size());
       std::iota(order.begin(), order.end(), 0);
       std::sort(order.begin(), order.end(), [&](auto a, auto b) {
@@ -256,8 +238,6 @@ namespace torshear::gap
           const double x = target.gamma_percent[i];
           if (!(x > 0.0) || !(target.modulus[i] > 0.0))
             continue;
-          // a point a hair outside the model's strains (rounding of the
-          // measured amplitude) takes the end value
           double xx = x;
           if (x < lo && x > lo / 1.1)
             xx = lo;
@@ -268,21 +248,68 @@ namespace torshear::gap
           if (!std::isnan(log_g) && !std::isnan(d))
             pts.push_back({i, log_g, d});
         }
+      return pts;
+    }
+
+    /** The gap's terms, all empty: Gmax, then G (or G/G0) and D per band. */
+    Gap empty_gap(const coupling::StrainBands &bands, const bool pointwise)
+    {
+      Gap g;
+      g.n_targets = 1;
+      g.terms.push_back({"Gmax", "Gmax", 0, 0.0, 0.0});
+      for (const std::string q : {pointwise ? "G" : "G/G0", "D"})
+        for (unsigned int b = 0; b < bands.n_bands(); ++b)
+          g.terms.push_back({q, bands.names[b], 0, 0.0, 0.0});
+      return g;
+    }
+
+    /** Adds residual @p r of noise @p sigma and its chi2 to term @p t (and,
+     *  when recording, to the residual list under quantity and point). */
+    void add_residual(Gap &g, GapTerm &t, const double r, const double sigma,
+                      const double chi2, const long long quantity,
+                      const std::size_t point, const bool record)
+    {
+      t.mean_residual += r;
+      t.chi2 += chi2;
+      ++t.n;
+      if (!record)
+        return;
+      g.residuals.push_back(r);
+      g.sigmas.push_back(sigma);
+      g.keys.push_back(quantity * key_stride_quantity +
+                       static_cast<long long>(point));
+      g.log_det += std::log(sigma * sigma);
+    }
+
+    void add_residual(Gap &g, GapTerm &t, const double r, const double sigma,
+                      const long long quantity, const std::size_t point,
+                      const bool record)
+    {
+      add_residual(g, t, r, sigma, std::pow(r / sigma, 2), quantity, point,
+                   record);
+    }
+
+    Gap internal_gap(const ModelCurve &model, const TargetCurve &target,
+                     const GapNoise &noise, const coupling::StrainBands &bands,
+                     const bool pointwise, const bool record = true)
+    {
+      Gap g = empty_gap(bands, pointwise);
+      const unsigned int nb = bands.n_bands();
+      const auto c =
+        log_curve(model.gamma_percent, model.modulus, model.damping_percent);
+      if (c.gamma_percent.empty())
+        return g;
+      const auto pts = covered_points(c, target);
       if (pts.empty())
         return g;
       const auto used = [&](const std::size_t i) {
         return target.use.empty() || target.use[i];
       };
-      const Point &p0 = pts.front();
+      const CoveredPoint &p0 = pts.front();
       const double log_g0_target = std::log(target.modulus[p0.i]);
       if (used(p0.i) && !pointwise)
-        {
-          const double r = p0.log_g_model - log_g0_target;
-          g.terms[0].n = 1;
-          g.terms[0].mean_residual = r;
-          g.terms[0].chi2 = std::pow(r / noise.sd_log_g0, 2);
-          count(r, noise.sd_log_g0, 0, p0.i);
-        }
+        add_residual(g, g.terms[0], p0.log_g_model - log_g0_target,
+                     noise.sd_log_g0, 0, p0.i, record);
       for (std::size_t k = 0; k < pts.size(); ++k)
         {
           const auto &p = pts[k];
@@ -292,30 +319,19 @@ namespace torshear::gap
           if (pointwise)
             {
               const double r = p.log_g_model - std::log(target.modulus[p.i]);
-              auto &t = g.terms[1 + b];
-              t.mean_residual += r;
               const double var =
                 std::pow(noise.sd_log_g0, 2) + std::pow(noise.sd_shape[b], 2);
-              t.chi2 += r * r / var;
-              ++t.n;
-              count(r, std::sqrt(var), 1, p.i);
+              add_residual(g, g.terms[1 + b], r, std::sqrt(var), r * r / var, 1,
+                           p.i, record);
             }
           else if (k > 0)
-            {
-              const double r = (p.log_g_model - p0.log_g_model) -
-                               (std::log(target.modulus[p.i]) - log_g0_target);
-              auto &t = g.terms[1 + b];
-              t.mean_residual += r;
-              t.chi2 += std::pow(r / noise.sd_shape[b], 2);
-              ++t.n;
-              count(r, noise.sd_shape[b], 1, p.i);
-            }
-          const double rd = p.d_model - target.damping_percent[p.i];
-          auto &t = g.terms[1 + nb + b];
-          t.mean_residual += rd;
-          t.chi2 += std::pow(rd / noise.sd_damping[b], 2);
-          ++t.n;
-          count(rd, noise.sd_damping[b], 2, p.i);
+            add_residual(g, g.terms[1 + b],
+                         (p.log_g_model - p0.log_g_model) -
+                           (std::log(target.modulus[p.i]) - log_g0_target),
+                         noise.sd_shape[b], 1, p.i, record);
+          add_residual(g, g.terms[1 + nb + b],
+                       p.d_model - target.damping_percent[p.i],
+                       noise.sd_damping[b], 2, p.i, record);
         }
       for (auto &t : g.terms)
         {

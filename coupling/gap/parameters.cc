@@ -28,6 +28,26 @@ namespace torshear::gap
       return s;
     }
 
+    /** "ID@FREQUENCY_HZ, ID, ...": the entry text of a list of tests. */
+    std::string tests_text(const std::vector<LabTestChoice> &tests)
+    {
+      std::string s;
+      for (const auto &t : tests)
+        s += (s.empty() ? "" : ", ") + t.id +
+             (std::isnan(t.frequency_hz) ? "" :
+                                           "@" + default_text(t.frequency_hz));
+      return s;
+    }
+
+    /** "TEST: CASE, ...": the entry text of the held-out cases. */
+    std::string cases_text(const std::map<std::string, std::string> &cases)
+    {
+      std::string s;
+      for (const auto &[test, file] : cases)
+        s += (s.empty() ? "" : ", ") + test + ": " + file;
+      return s;
+    }
+
     std::vector<LabTestChoice> parse_tests(const std::string &entry,
                                            const std::string &text)
     {
@@ -80,20 +100,19 @@ namespace torshear::gap
         "[-].");
       prm.declare_entry("lab data", default_text(defaults.lab_data), Anything(),
                         "Laboratory table, relative to this file [-].");
-      prm.declare_entry("fit tests", "TS1-100-01@0.1", List(Anything(), 1),
+      prm.declare_entry("fit tests", tests_text(defaults.fit_tests),
+                        List(Anything(), 1),
                         "Lab tests the effects are fitted on: ID or "
                         "ID@FREQUENCY_HZ (ID alone: every frequency) [-].");
-      prm.declare_entry("held-out tests",
-                        "TS1-100-01@0.2, TS1-100-01@0.5, TS1-100-01@1, "
-                        "TS1-100-01@2, TS1-100-02, TS2-100-01",
+      prm.declare_entry("held-out tests", tests_text(defaults.heldout_tests),
                         List(Anything()),
                         "Lab tests never used in a fit: the gap on them before "
                         "and after the attributed effects [-].");
-      prm.declare_entry("noise tests", "TS1-100-01, TS1-100-02",
+      prm.declare_entry("noise tests", default_text(defaults.noise_tests),
                         List(Anything(), 1),
                         "Tests whose spread between frequencies and replicates "
                         "is the lab's noise floor [-].");
-      prm.declare_entry("held-out cases", "TS2-100-01: g2_ts_test.prm",
+      prm.declare_entry("held-out cases", cases_text(defaults.heldout_cases),
                         Anything(),
                         "TEST: CASE pairs (comma separated): the full-specimen "
                         "baseline of a held-out test of another material; a "
@@ -101,7 +120,9 @@ namespace torshear::gap
       prm.declare_entry("candidates", all_effects(), List(Anything(), 1),
                         "Candidate effects (docs/theory/gap_diagnosis.md): " +
                           all_effects() + " [-].");
-      prm.declare_entry("screening seeds", "1", List(Integer(0), 1, 16),
+      prm.declare_entry("screening seeds",
+                        default_text(defaults.screening_seeds),
+                        List(Integer(0), 1, 16),
                         "Packings of the screening specimen: the first entry "
                         "stands for the screening case's own (its value is not "
                         "used), each further one is an insertion seed whose "
@@ -134,12 +155,15 @@ namespace torshear::gap
                         "which plants an effect whose baseline sits inside "
                         "its range (strain radius, contact stiffness) weaker "
                         "or stronger than the others [-].");
-      prm.declare_entry("twin held-out amplitudes", "4e-4, 4e-3",
+      prm.declare_entry("twin held-out amplitudes",
+                        default_text(defaults.twin_heldout_amplitudes),
                         List(Double(1e-8, 10.0), 1),
                         "Amplitudes [%] of the twins not used in their fit: "
                         "where the recovered fraction of the planted gap is "
                         "measured [-].");
-      prm.declare_entry("twin confinements", "", List(Double(1.0, 1.0e5), 0, 4),
+      prm.declare_entry("twin confinements",
+                        default_text(defaults.twin_confinements_kpa),
+                        List(Double(1.0, 1.0e5), 0, 4),
                         "Other confining pressures [kPa] at which the twins' "
                         "data are also made: the screening specimen built and "
                         "confined at each, every candidate's responses and "
@@ -239,7 +263,7 @@ namespace torshear::gap
                         "How many of the attributed effects (greedy order) are "
                         "run on the full specimen to confirm the screening "
                         "answer [-].");
-      prm.declare_entry("strain band edges", "1e-3, 1e-2",
+      prm.declare_entry("strain band edges", default_text(defaults.band_edges),
                         List(Double(1.0e-8, 10.0), 1, 8),
                         "Edges between strain bands [%], increasing [-].");
       prm.declare_entry(

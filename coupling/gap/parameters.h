@@ -5,6 +5,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -84,10 +85,14 @@ namespace torshear::gap
     std::string screening_case = "g1_screening.prm"; ///< relative to the .prm
     std::string full_case = "g1_ts_test.prm";        ///< relative to the .prm
     std::string lab_data = "../data/lab/lab_tests.csv";
-    std::vector<LabTestChoice> fit_tests, heldout_tests;
+    std::vector<LabTestChoice> fit_tests{{"TS1-100-01", 0.1}};
+    std::vector<LabTestChoice> heldout_tests{
+      {"TS1-100-01", 0.2}, {"TS1-100-01", 0.5}, {"TS1-100-01", 1.0},
+      {"TS1-100-01", 2.0}, {"TS1-100-02", NAN}, {"TS2-100-01", NAN}};
     std::vector<std::string> noise_tests{"TS1-100-01", "TS1-100-02"};
-    std::map<std::string, std::string> heldout_cases; ///< test id -> case
-    std::vector<std::string> candidates;              ///< effect names
+    std::map<std::string, std::string> heldout_cases{
+      {"TS2-100-01", "g2_ts_test.prm"}}; ///< test id -> case
+    std::vector<std::string> candidates; ///< effect names
     std::map<std::string, EffectRange> ranges;
     std::vector<unsigned int> screening_seeds{1};
     bool twins = true;

@@ -17,35 +17,28 @@ namespace torshear::gap
     void write_opening(const GapResults &results, const std::string &,
                        std::ostringstream &md)
     {
-      md
-        << "# Sim-to-real gap diagnosis\n\n"
-        << "Made by " << build_provenance() << ".\n\n"
-        << "Models: the **full** specimen (" << results.n_soil_full
-        << " soil spheres) is the baseline of the lab comparison; the "
-           "**screening** model ("
-        << results.n_soil_screening
-        << " soil spheres, same material, law, confinement and loading rule) "
-           "measured every candidate's response. On the full model the "
-           "measurement effects are exact (its own recorded series through the "
-           "measurement chain) and the DEM-level effects are the screening "
-           "model's changes carried over amplitude by amplitude; the "
-           "attributed effects are then run on the full specimen "
-           "(\"confirmed\"). Every number below names its model. Method and "
-           "equations: docs/theory/gap_diagnosis.md.\n\n"
-        << "Cost: " << runs(results.runs_side_by_side)
-        << " side by side in child "
-           "processes ("
-        << format_value(results.seconds_side_by_side, 4)
-        << " s wall-clock), then " << runs(results.runs_screening)
-        << " of the screening model ("
-        << format_value(results.seconds_screening, 4) << " s) and "
-        << runs(results.runs_full) << " of the full specimen ("
-        << format_value(results.seconds_full, 4)
-        << " s) in this "
-           "process; "
-        << format_value(results.seconds_total, 4)
-        << " s in all in this invocation (runs "
-           "finished before are reused).\n\n";
+      md << "# Sim-to-real gap diagnosis\n\n"
+         << "Made by " << build_provenance() << ".\n\n"
+         << "Models: the **full** specimen (" << results.n_soil_full
+         << " soil spheres) is the baseline of the lab comparison; the "
+            "**screening** model ("
+         << results.n_soil_screening
+         << " soil spheres) measured every candidate's response "
+         << how_to_read("models") << ".\n\n"
+         << "Cost: " << runs(results.runs_side_by_side)
+         << " side by side in child "
+            "processes ("
+         << format_value(results.seconds_side_by_side, 4)
+         << " s wall-clock), then " << runs(results.runs_screening)
+         << " of the screening model ("
+         << format_value(results.seconds_screening, 4) << " s) and "
+         << runs(results.runs_full) << " of the full specimen ("
+         << format_value(results.seconds_full, 4)
+         << " s) in this "
+            "process; "
+         << format_value(results.seconds_total, 4)
+         << " s in all in this invocation (runs "
+            "finished before are reused).\n\n";
     }
 
     // The baselines side by side; screening against full.
@@ -87,9 +80,7 @@ namespace torshear::gap
                        " %" :
                      format_value(t2.mean_residual, 3) + " pp")
                << "; ";
-        md << "\nThe screening model measures changes, not levels: its "
-              "responses are applied to the full baseline as factors on G and "
-              "differences in D.\n\n";
+        md << "\n" << how_to_read("baselines") << "\n\n";
       }
     }
 

@@ -39,6 +39,11 @@ namespace torshear::gap::internal
     return g.n > 0 ? std::sqrt(g.chi2 / g.n) : NAN;
   }
 
+  std::string how_to_read(const std::string &anchor)
+  {
+    return "(how to read it: docs/theory/gap_diagnosis.md#" + anchor + ")";
+  }
+
   std::string yes(const bool b)
   {
     return b ? "yes" : "no";

@@ -87,35 +87,26 @@ namespace torshear::gap::internal
     md << "## Noise floor\n\nLab tests: ";
     for (const auto &t : results.parameters.noise_tests)
       md << t << " ";
-    md << "(spread between frequencies and replicates). DEM: cycle-to-cycle "
-          "spread of the baseline run (within-specimen repeatability)"
+    md << "(frequencies and replicates). DEM: the baseline's cycle-to-cycle "
+          "spread"
        << (results.seed_curves.size() > 1 ?
              " and " + std::to_string(results.seed_curves.size()) +
                " screening packings" :
              std::string(" (one packing: seed-to-seed spread not measured)"))
-       << ". Real data use the full model's floor"
-       << (results.fit_by_level ?
-             " ('real'; an emulated DEM-level fit divides by it with the "
-             "screening library's emulation error added, 'real emulated')" :
-             "")
-       << ". The twins' DEM part is "
+       << ". Twins' DEM part: "
        << (results.twin_floor_from_emulation ?
              "the screening library's leave-one-out emulation error over " +
                std::to_string(results.emulation.left_out.size()) +
-               " of its DEM runs (each emulated from the others, over twice "
-               "the library's spacing): what parts a twin's truth run from "
-               "its emulation; every twin run shares the one packing" :
+               " of its DEM runs" :
              std::string("the screening model's cycle-to-cycle spread and "
                          "packings"))
-       << ". The noise drawn on the twins' truths ('twin drawn') is "
+       << "; noise drawn on the twins' truths: "
        << (results.parameters.twin_drawn_noise == TwinDrawnNoise::lab_spread ?
-             "the lab's spread alone: a truth is a separate run and already "
-             "differs from its emulation by the model's error, which the "
-             "twins' fits divide by; the baseline's gap, a computed run of "
-             "the truth's packing, is tested against the drawn noise" :
+             "the lab's spread alone" :
              "the twins' whole floor")
-       << ". SDs of ln G0 and of ln(G/G0) (about relative SDs) and of "
-          "D in percentage points.\n\n| floor | quantity | band | lab | DEM | "
+       << " " << how_to_read("noise-floor")
+       << ".\n\n"
+          "| floor | quantity | band | lab | DEM | "
           "used |\n|---|---|---|---|---|---|\n";
     noise_floor_rows(results, md, csv);
     md << "\n";
@@ -132,8 +123,9 @@ namespace torshear::gap::internal
            "significant at 95 %\ntarget,quantity,band,n,mean_residual,chi2,"
            "normalised_rms,significant\n";
     md << "## 1. Where the gap lies (full baseline)\n\nResiduals model - "
-          "lab at the lab's strains, normalised by the noise floor of the "
-          "band; significant when chi2 exceeds its 95 % quantile.\n\n"
+          "lab, normalised by the band's noise floor "
+       << how_to_read("where-the-gap-lies")
+       << ".\n\n"
           "| test | quantity | band | n | mean (model - lab) | normalised "
           "RMS | significant |\n|---|---|---|---|---|---|---|\n";
     for (const auto &t : results.fit_targets)
@@ -148,8 +140,7 @@ namespace torshear::gap::internal
        << format_value(chi2_quantile_95(results.diagnosis.before.n), 4) << "): "
        << (results.diagnosis.before.significant() ? "**significant**" :
                                                     "not significant")
-       << ".\nLoop shape is not compared: the lab table holds G and D, not "
-          "loops.\n\n";
+       << ".\n\n";
     // along the height: the full run's strain profile against the
     // continuum reference (no lab data there: DEM against continuum)
     const std::string prof = results.full_twist_directory + "/profiles.csv";
@@ -159,8 +150,7 @@ namespace torshear::gap::internal
           coupling::read_columns(prof, {"amplitude", "r2", "band_over_H",
                                         "torque_ratio", "rms_gamma"});
         md << "Along the height (full baseline, " << prof
-           << "): the DEM strain profile against the continuum reference "
-              "of the same specimen (no lab profile exists).\n\n| amplitude "
+           << "): DEM against the continuum reference.\n\n| amplitude "
               "[%] | R^2 of the twist line | twist band / H | T(0.8R)/T(R) | "
               "RMS of gamma/gamma_nominal, DEM - continuum |\n"
               "|---|---|---|---|---|\n";
@@ -196,20 +186,13 @@ namespace torshear::gap::internal
     csv << '\n';
     md << "## 2. Which effect explains it (fit tests, full model)\n\n"
           "Each candidate fitted alone over its range; ranked by "
-       << (results.fit_by_level ?
-             "-2 ln L after the fit (chi2 + sum of ln sigma^2 on the points "
-             "every fit covers: a fit with a DEM-level effect, emulated from "
-             "the screening runs, divides by the floor with the library's "
-             "emulation error added, 'real emulated' in the noise floor "
-             "table; a measurement-level one by the floor)" :
-             "chi2 after the fit")
-       << "; 95 % range where chi2 <= min + 3.84; significant when "
-       << (results.fit_by_level ?
-             "its -2 ln L is more than 3.84 below the baseline's (the "
-             "likelihood ratio; the baseline, a computed run, against the "
-             "floor)" :
-             "it lowers chi2 by more than 3.84")
-       << " (each against its own floor).\n\n| rank | effect | fitted "
+       << (results.fit_by_level ? "-2 ln L after the fit" :
+                                  "chi2 after the fit")
+       << "; 95 % range where chi2 <= min + 3.84; significant by "
+       << (results.fit_by_level ? "the likelihood ratio" :
+                                  "a drop of chi2 over 3.84")
+       << " " << how_to_read("which-effect-explains-it")
+       << ".\n\n| rank | effect | fitted "
           "value | 95 % range | chi2 before | after | significant |";
     for (const auto &b : bands.names)
       md << " explained " << b << " |";
@@ -274,10 +257,10 @@ namespace torshear::gap::internal
            "test,model,n,chi2_before,chi2_after,chi2_confirmed,"
            "significant_before,significant_after\n";
     md
-      << "## 3. How far it shrinks\n\nNormalised RMS (1 = at the noise "
-         "floor) before and after the attributed effects; \"confirmed\": "
-         "the full specimen run with "
-      << settings_text(results.confirmed_settings)
+      << "## 3. How far it shrinks\n\nNormalised RMS before and after the "
+         "attributed effects; \"confirmed\": the full specimen run with "
+      << settings_text(results.confirmed_settings) << " "
+      << how_to_read("how-far-it-shrinks")
       << ".\n\n| test | role | model "
          "| n | before | after (emulated) | confirmed |\n|---|---|---|---|---|---|---|\n";
     for (const auto &t : results.fit_targets)

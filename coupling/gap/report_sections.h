@@ -25,6 +25,9 @@ namespace torshear::gap::internal
   /** @brief sqrt(chi2 / n): 1 at the noise floor. */
   double normalised_rms(const Gap &g);
   std::string yes(bool b);
+  /** "(how to read it: docs/theory/gap_diagnosis.md#ANCHOR)": the fixed
+   *  explanation of a report section, kept in the theory page. */
+  std::string how_to_read(const std::string &anchor);
   /** @brief The where-table of one gap: rows per quantity and band. */
   void where_rows(std::ostringstream &md, std::ofstream &csv,
                   const std::string &target, const Gap &g);

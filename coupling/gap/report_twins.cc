@@ -26,48 +26,33 @@ namespace torshear::gap::internal
                " of the way from its baseline to the farther end of its "
                "range" :
                " of its range from the low end")
-         << " (off the computed grid; DEM-level effects are a "
-            "real run at that value), noise drawn at "
+         << "; noise drawn at "
          << (results.parameters.twin_drawn_noise == TwinDrawnNoise::lab_spread ?
-               "the lab's spread (the baseline's gap is tested against it, "
-               "the fits divide by the twins' floor" :
-               "the twins' floor (the fits divide by it too")
+               "the lab's spread" :
+               "the twins' floor")
+         << ", "
          << (results.parameters.twin_fit_noise == FitFloor::by_level ?
-               "; a fit by measurement-level effects alone, exact on the "
-               "truth's own baseline run, divides by the drawn noise, "
-               "the fits are ranked by -2 ln L, and a fit is significant "
-               "by its likelihood ratio against the baseline, exact) " :
-               "; the fits are ranked by chi2) ")
-         << results.parameters.twin_noise_draws << " times per case (seed "
-         << results.parameters.twin_noise_seed
-         << " + 1000 draw + case); the diagnosis "
-            "fits on the amplitudes not held out (held out: ";
+               "fits ranked by -2 ln L" :
+               "fits ranked by chi2")
+         << ", " << results.parameters.twin_noise_draws
+         << " draws per case (seed " << results.parameters.twin_noise_seed
+         << "); held-out amplitudes: ";
       for (const double a : results.parameters.twin_heldout_amplitudes)
         md << a << " % ";
-      md << ") with every candidate, and the recovered fraction of the "
-            "planted gap is 1 - sqrt(chi2 after / chi2 before) on the "
-            "held-out amplitudes against the noise-free truth.";
       if (!results.twin_conditions.empty())
         {
-          md << " Fitting data at the screening case's own confinement "
+          md << "; fitting data at the screening case's own confinement "
                 "and at";
           for (const auto &L : results.twin_conditions)
             md << " " << L.model.substr(L.model.find(' ') + 1);
-          md << " ('twin confinements': the screening specimen built and "
-                "confined there, every candidate and every truth run there, "
-                "each confinement's truth with its own noise draw, one value "
-                "per effect fitted on all of them; compliance keeps the "
-                "spring of the first confinement; the lab spread is the "
-                "first confinement's at every one, and an emulated fit "
-                "divides by "
+          md << ", emulated fits dividing by "
              << (results.parameters.twin_confinement_floor ==
                        ConfinementFloor::own &&
                      results.twin_floor_from_emulation ?
-                   "each confinement's own emulation error (its 'twin "
-                   "<p>kPa' floor in the noise-floor table)" :
-                   "the first confinement's emulation error at every one")
-             << ").";
+                   "each confinement's own emulation error" :
+                   "the first confinement's emulation error");
         }
+      md << " " << how_to_read("twins") << ".";
     }
 
     // every twin's answer (twins.csv)
@@ -157,9 +142,7 @@ namespace torshear::gap::internal
          << format_value(100.0 * m.n_correct / std::max(1u, m.n_twins), 3)
          << " %, target >= 80 %); null twin: no significant gap in "
          << m.n_null - m.n_null_gap << " of " << m.n_null << " draws"
-         << (m.null_clean ? "" :
-                            " (a false alarm of the 95 % threshold "
-                            "is expected in 5 % of the draws)")
+         << (m.null_clean ? "" : " (5 % false alarms expected)")
          << "; recovered >= 70 % on held-out amplitudes in " << n_rec << " of "
          << n_det
          << " correctly named twins. `twins.csv` keeps every planted "
@@ -248,39 +231,20 @@ namespace torshear::gap::internal
     const bool by_level =
       results.parameters.twin_fit_noise == FitFloor::by_level;
     md << "### What the data can tell apart (noise-free)\n\nFor each "
-          "twin case, on the fitting amplitudes and in the diagnosis's own "
-          "units: the baseline against the noise-free truth (its chi2 is the "
-          "noncentrality; P(detect) is the chance that the noisy baseline's "
-          "chi2 exceeds the 95 % threshold) and every other candidate fitted "
-          "alone to that truth (delta: its "
-       << (by_level ? "score, -2 ln L (chi2 + sum of ln sigma^2, each fit "
-                      "divided by its own floor: the drawn noise for "
-                      "measurement-level fits, exact on the truth's "
-                      "baseline run, the twins' floor for DEM-level ones)," :
-                      "chi2")
-       << " above the planted effect's own fit; the planted fit wins a pair "
-          "with probability Phi(mean / SD) of the score difference under the "
-          "drawn noise, summed residual by residual; s is the RMS over the "
-          "fitting residuals of the drawn noise's SD over the twins' "
-          "floor: "
-       << (results.parameters.twin_drawn_noise == TwinDrawnNoise::lab_spread ?
-             "the noise is drawn at the lab's spread, below the floor, and "
-             "the baseline's gap, its chi2 and P(detect) are scored against "
-             "it (the baseline is a computed run of the truth's packing)" :
-             "the noise is drawn at the floor, s = 1")
-       << "). A rival "
-          "within a few units of delta is one these data cannot tell "
-          "from the planted effect: no ranking can, whatever the draws.\n\n"
+          "twin case: the baseline against the noise-free truth and every "
+          "other candidate fitted alone to it; delta: its "
+       << (by_level ? "-2 ln L" : "chi2")
+       << " above the planted effect's own fit; s: the drawn noise's SD "
+          "over the twins' floor "
+       << how_to_read("what-the-data-can-tell-apart")
+       << ".\n\n"
           "| planted | value | chi2 baseline (n, threshold) | P(detect) | "
           "its fit's gain (P > 3.84) | nearest rival (fitted) | delta | "
           "P(planted beats it) | predicted first | found first under noise "
           "|\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto &id : results.identifiability)
       identifiability_rows(results, id, md, csv);
-    md << "\n(Predicted first: draws x P(detect) x P(fit's gain > 3.84) x "
-          "P(planted beats the nearest rival), the three taken as "
-          "independent. For \"none\", P(detect) is the false-alarm rate. "
-          "`identifiability.csv` has every rival.)\n\n";
+    md << "\n`identifiability.csv` has every rival.\n\n";
   }
 
   // the quality gate: every run's worst amplitude, and what was dropped

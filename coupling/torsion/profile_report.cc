@@ -1,5 +1,6 @@
 #include "coupling/torsion/profile_report.h"
 
+#include "common/csv_writer.h"
 #include "common/report_format.h"
 #include "coupling/analysis/profile_metrics.h"
 
@@ -33,14 +34,16 @@ namespace torshear::coupling
                                 const unsigned int k, const double rr,
                                 const double height)
     {
-      std::ofstream f(directory + "/continuum_profile_" + std::to_string(k) +
-                      ".csv");
-      f.precision(8);
-      f << "# continuum reference at the top twist " << c.theta
-        << " rad: z [m] (DEM heights), twist [rad], gamma at r [-]\n"
-           "z,twist,gamma\n";
+      std::ostringstream comment;
+      comment.precision(8);
+      comment << "continuum reference at the top twist " << c.theta
+              << " rad: z [m] (DEM heights), twist [rad], gamma at r [-]";
+      CsvWriter f(directory + "/continuum_profile_" + std::to_string(k) +
+                    ".csv",
+                  comment.str(), {"z", "twist", "gamma"}, 8);
       for (std::size_t j = 0; j < c.z.size(); ++j)
-        f << c.z[j] << ',' << c.twist[j] << ',' << c.gamma[j] << '\n';
+        f.row(c.z[j], c.twist[j], c.gamma[j]);
+      f.close();
       const auto p =
         read_columns(directory + "/profile_" + std::to_string(k) + ".csv",
                      {"z", "gamma"});
@@ -68,15 +71,16 @@ namespace torshear::coupling
                         const std::vector<ContinuumProfile> &continuum)
   {
     const double rr = in.representative_radius * in.radius;
-    std::ostringstream md, csv;
-    csv.precision(8);
-    csv << "# per amplitude: R^2 of a line through the twist profile, twist "
-           "band height (above the level where the twist reaches 10 % of "
-           "the top strip's) [m] and over H [-], T(0.8 R)/T(R) at H/2 [-], "
-           "continuum lab-way G [Pa], RMS of gamma/gamma_nominal DEM - "
-           "continuum [-]\n"
-           "amplitude,r2,band_height,band_over_H,torque_ratio,G_continuum,"
-           "rms_gamma\n";
+    std::ostringstream md;
+    CsvWriter csv(directory + "/profiles.csv",
+                  "per amplitude: R^2 of a line through the twist profile, "
+                  "twist band height (above the level where the twist reaches "
+                  "10 % of the top strip's) [m] and over H [-], T(0.8 R)/T(R) "
+                  "at H/2 [-], continuum lab-way G [Pa], RMS of "
+                  "gamma/gamma_nominal DEM - continuum [-]",
+                  {"amplitude", "r2", "band_height", "band_over_H",
+                   "torque_ratio", "G_continuum", "rms_gamma"},
+                  8);
     md
       << "## Along the height\n\n"
       << "Twist and strain: amplitudes in phase with the top twist over "
@@ -111,9 +115,8 @@ namespace torshear::coupling
             rms =
               continuum_strain_rms(continuum[k], directory, k, rr, in.height);
           }
-        csv << r[k].amplitude_percent << ',' << m.linearity_r2 << ','
-            << m.band_height << ',' << m.band_height / in.height << ','
-            << m.torque_ratio << ',' << g_cont << ',' << rms << '\n';
+        csv.row(r[k].amplitude_percent, m.linearity_r2, m.band_height,
+                m.band_height / in.height, m.torque_ratio, g_cont, rms);
         md << "| " << format_number(r[k].amplitude_percent) << " | "
            << format_number(m.linearity_r2, 4) << " | "
            << format_number(1e3 * m.band_height, 3) << " | "
@@ -122,7 +125,7 @@ namespace torshear::coupling
            << format_number(1e-6 * g_cont) << " | " << format_number(rms, 3)
            << " |\n";
       }
-    std::ofstream(directory + "/profiles.csv") << csv.str();
+    csv.close();
     md << "\n";
     return md.str();
   }

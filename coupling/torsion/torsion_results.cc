@@ -7,6 +7,7 @@
 #include "coupling/analysis/response_quality.h"
 #include "coupling/torsion/profile_lockin.h"
 
+#include "common/csv_writer.h"
 #include "common/errors.h"
 #include "coupling/analysis/hysteresis_loops.h"
 #include "coupling/analysis/lab_data.h"
@@ -159,20 +160,20 @@ namespace torshear::coupling
     void write_results_csv(const std::string &out,
                            const std::vector<AmplitudeResult> &r)
     {
-      std::ofstream f(out + "/results.csv");
-      f.precision(8);
-      f << "# amplitude commanded [%],gamma measured [%],G mean of cycles "
-           "[Pa],D mean [%],G cycle 1 [Pa],D cycle 1 [%],base/top torque in phase "
-           "torque [-],period [s],transit time [s],inertial number [-],"
-           "cycles [-]\n"
-           "amplitude,gamma,G,D,G_first,D_first,base_to_top,period,transit,"
-           "inertial,cycles\n";
+      CsvWriter f(out + "/results.csv",
+                  "amplitude commanded [%],gamma measured [%],G mean of cycles "
+                  "[Pa],D mean [%],G cycle 1 [Pa],D cycle 1 [%],base/top "
+                  "torque in phase torque [-],period [s],transit time [s],"
+                  "inertial number [-],cycles [-]",
+                  {"amplitude", "gamma", "G", "D", "G_first", "D_first",
+                   "base_to_top", "period", "transit", "inertial", "cycles"},
+                  8);
       for (const auto &a : r)
-        f << a.amplitude_percent << ',' << a.gamma_percent << ',' << a.modulus
-          << ',' << a.damping_percent << ',' << a.modulus_first << ','
-          << a.damping_first_percent << ',' << a.base_to_top_torque << ','
-          << a.period << ',' << a.transit_time << ',' << a.inertial_number
-          << ',' << a.n_cycles << '\n';
+        f.row(a.amplitude_percent, a.gamma_percent, a.modulus,
+              a.damping_percent, a.modulus_first, a.damping_first_percent,
+              a.base_to_top_torque, a.period, a.transit_time, a.inertial_number,
+              a.n_cycles);
+      f.close();
     }
 
     // the lab curve of the chosen test and frequency, and its Gmax [MPa]
@@ -210,21 +211,24 @@ namespace torshear::coupling
                                  const DegradationCurve &lab)
     {
       {
-        std::ofstream f(out + "/comparison.csv");
-        f << "# residuals DEM - lab per strain band (log-strain "
-             "interpolation of the DEM curve at the lab strains)\n"
-             "band,points,rms_G_over_G0,rms_D_percent_points\n";
+        CsvWriter f(out + "/comparison.csv",
+                    "residuals DEM - lab per strain band (log-strain "
+                    "interpolation of the DEM curve at the lab strains)",
+                    {"band", "points", "rms_G_over_G0",
+                     "rms_D_percent_points"});
         for (const auto &b : res)
-          f << b.band << ',' << b.n_points << ',' << b.rms_modulus_ratio << ','
-            << b.rms_damping << '\n';
+          f.row(b.band, b.n_points, b.rms_modulus_ratio, b.rms_damping);
+        f.close();
       }
       {
-        std::ofstream f(out + "/lab_curve.csv");
-        f << "# " << t.lab_test << " at " << t.lab_frequency
-          << " Hz\ngamma,G_over_G0,D\n";
+        std::ostringstream comment;
+        comment << t.lab_test << " at " << t.lab_frequency << " Hz";
+        CsvWriter f(out + "/lab_curve.csv", comment.str(),
+                    {"gamma", "G_over_G0", "D"});
         for (std::size_t k = 0; k < lab.gamma_percent.size(); ++k)
-          f << lab.gamma_percent[k] << ',' << lab.modulus_ratio[k] << ','
-            << lab.damping_percent[k] << '\n';
+          f.row(lab.gamma_percent[k], lab.modulus_ratio[k],
+                lab.damping_percent[k]);
+        f.close();
       }
     }
   } // namespace

@@ -237,154 +237,166 @@ namespace torshear::dem
     SpecimenStage st;
     st.name = stage_names()[k];
     st.parameters = materials_for(k);
-    auto &p = st.parameters;
-    using Spec = DemParameters::MotionSpec;
-    using Kind = MotionGroup::Kind;
     if (k == 0)
       {
         st.title = "phase 1: deposition";
         st.timing = s_.deposition;
       }
     else if (k == 1)
-      {
-        st.title = "phase 2: cap seating under the axial load";
-        st.timing = s_.seating;
-        st.initial = previous;
-        double top = 0.0;
-        for (unsigned int i = 0; i < previous.size(); ++i)
-          top = std::max(top, previous.z[i] + previous.radius[i]);
-        const auto c = cap_centres(s_, top + 0.1 * s_.cap_sphere_diameter);
-        const std::uint64_t first = next_id(previous);
-        const double rho = p.materials[cap_type_].density;
-        for (std::size_t m = 0; m < c.size(); ++m)
-          st.initial.add(first + m, c[m][0], c[m][1], c[m][2],
-                         0.5 * s_.cap_sphere_diameter, rho,
-                         static_cast<std::uint16_t>(cap_type_));
-        Spec cap;
-        cap.motion.kind = Kind::rigid_body;
-        cap.motion.translation_free = true;
-        cap.motion.rotation_free = false;
-        cap.motion.applied_force = -axial_load();
-        cap.motion.force_ramp_time = s_.load_ramp_time;
-        cap.id_min = first;
-        cap.id_max = first + c.size() - 1;
-        p.motion_groups.push_back(cap);
-      }
+      add_seating_cap(st, previous);
     else if (k == 2)
-      {
-        st.title = "phase 2: glued band under the axial load";
-        st.timing = s_.gluing;
-        st.initial = previous;
-        const double h = cap_bottom(previous);
-        Spec body, base;
-        body.motion = loaded_cap();
-        base.motion.kind = Kind::fixed;
-        for (unsigned int i = 0; i < previous.size(); ++i)
-          if (previous.type[i] == cap_type_ ||
-              (previous.type[i] == soil_type_ &&
-               previous.z[i] > (1.0 - s_.band_fraction) * h))
-            body.member_ids.push_back(previous.id[i]);
-          else if (previous.type[i] == soil_type_ &&
-                   previous.z[i] < s_.base_band_fraction * h)
-            base.member_ids.push_back(previous.id[i]);
-        p.motion_groups.push_back(body);
-        if (!base.member_ids.empty())
-          p.motion_groups.push_back(base);
-      }
+      add_glued_bands(st, previous);
     else
-      {
-        st.title = "phase 3: membrane confinement, rigid wall removed";
-        st.timing = s_.confinement;
-        st.initial = previous;
-        Spec body, base, membrane;
-        body.motion = loaded_cap();
-        base.motion.kind = Kind::fixed;
-        for (unsigned int i = 0; i < previous.size(); ++i)
-          if (previous.group[i] == 1)
-            body.member_ids.push_back(previous.id[i]);
-          else if (previous.group[i] == 2)
-            base.member_ids.push_back(previous.id[i]);
-        if (body.member_ids.empty())
-          throw InputError("the state given to phase 3 has no cap (group 1); "
-                           "start from the end checkpoint of phase 2.");
-        auto layout = membrane_layout(s_, radius_);
-        {
-          // placed on the specimen surface: inwards until touching, at most
-          // to where the tether balances the inward force
-          Centres others;
-          std::vector<double> radii;
-          for (unsigned int i = 0; i < previous.size(); ++i)
-            {
-              others.push_back({{previous.x[i], previous.y[i], previous.z[i]}});
-              radii.push_back(previous.radius[i]);
-            }
-          // (and never deeper than the largest soil radius: a pore)
-          double r_soil = 0.0;
-          for (unsigned int i = 0; i < previous.size(); ++i)
-            if (previous.type[i] == soil_type_)
-              r_soil = std::max(r_soil, previous.radius[i]);
-          const double f = s_.confining_pressure * membrane_tributary_area();
-          const double limit = s_.tether_stiffness > 0.0 ?
-                                 std::min(f / s_.tether_stiffness, r_soil) :
-                                 r_soil;
-          wrap_membrane(layout.centres, 0.5 * s_.membrane_diameter, others,
-                        radii, limit);
-        }
-        const std::uint64_t first = next_id(previous);
-        for (std::size_t m = 0; m < layout.centres.size(); ++m)
-          st.initial.add(first + m, layout.centres[m][0], layout.centres[m][1],
-                         layout.centres[m][2], 0.5 * s_.membrane_diameter,
-                         s_.membrane_density,
-                         static_cast<std::uint16_t>(membrane_type_));
-        // the membrane is sealed to the cap (the O-ring of the lab): the
-        // spheres beside the cap move with it ('membrane seal' = cap), or
-        // also those beside the glued band (= band, from the reach of the
-        // largest soil sphere below the band limit, so that band spheres
-        // never drag tethered membrane spheres down, at the price of no
-        // confinement beside the band); the rest is tethered, also beside
-        // the fixed base band
-        const double h = cap_bottom(previous);
-        double reach = 0.0;
-        for (unsigned int i = 0; i < previous.size(); ++i)
-          if (previous.type[i] == soil_type_)
-            reach = std::max(reach, previous.radius[i]);
-        std::vector<std::uint64_t> tethered_ids;
-        for (std::size_t m = 0; m < layout.centres.size(); ++m)
-          {
-            const double z = layout.centres[m][2];
-            const double seal = s_.membrane_seal == MembraneSeal::band ?
-                                  (1.0 - s_.band_fraction) * h - reach :
-                                  h;
-            if (z > seal)
-              body.member_ids.push_back(first + m);
-            else
-              tethered_ids.push_back(first + m);
-          }
-        membrane.member_ids = tethered_ids;
-        if (s_.membrane_servo_time > 0.0)
-          {
-            membrane.motion.target_contact_force = s_.confining_pressure *
-                                                   membrane_tributary_area() *
-                                                   tethered_ids.size();
-            membrane.motion.servo_time = s_.membrane_servo_time;
-          }
-        membrane.motion.kind = Kind::tethered;
-        membrane.motion.tether_stiffness = s_.tether_stiffness;
-        membrane.motion.radial_force =
-          s_.confining_pressure * membrane_tributary_area();
-        const double d = s_.membrane_diameter;
-        const double m_sphere = s_.membrane_density * M_PI / 6.0 * d * d * d;
-        membrane.motion.tether_damping =
-          s_.membrane_damping_ratio * 2.0 *
-          std::sqrt(s_.tether_stiffness * m_sphere);
-        if (s_.tether_reference == TetherReference::cylinder)
-          membrane.motion.tether_reference_radius = radius_ + 0.5 * d;
-        p.motion_groups.push_back(body);
-        if (!base.member_ids.empty())
-          p.motion_groups.push_back(base);
-        p.motion_groups.push_back(membrane);
-      }
-    p.end_time = st.timing.max_time;
+      add_membrane(st, previous);
+    st.parameters.end_time = st.timing.max_time;
     return st;
+  }
+
+  void SpecimenBuilder::add_seating_cap(SpecimenStage &st,
+                                        const ParticleArrays &previous) const
+  {
+    st.title = "phase 2: cap seating under the axial load";
+    st.timing = s_.seating;
+    st.initial = previous;
+    double top = 0.0;
+    for (unsigned int i = 0; i < previous.size(); ++i)
+      top = std::max(top, previous.z[i] + previous.radius[i]);
+    const auto c = cap_centres(s_, top + 0.1 * s_.cap_sphere_diameter);
+    const std::uint64_t first = next_id(previous);
+    const double rho = st.parameters.materials[cap_type_].density;
+    for (std::size_t m = 0; m < c.size(); ++m)
+      st.initial.add(first + m, c[m][0], c[m][1], c[m][2],
+                     0.5 * s_.cap_sphere_diameter, rho,
+                     static_cast<std::uint16_t>(cap_type_));
+    DemParameters::MotionSpec cap;
+    cap.motion.kind = MotionGroup::Kind::rigid_body;
+    cap.motion.translation_free = true;
+    cap.motion.rotation_free = false;
+    cap.motion.applied_force = -axial_load();
+    cap.motion.force_ramp_time = s_.load_ramp_time;
+    cap.id_min = first;
+    cap.id_max = first + c.size() - 1;
+    st.parameters.motion_groups.push_back(cap);
+  }
+
+  void SpecimenBuilder::add_glued_bands(SpecimenStage &st,
+                                        const ParticleArrays &previous) const
+  {
+    st.title = "phase 2: glued band under the axial load";
+    st.timing = s_.gluing;
+    st.initial = previous;
+    const double h = cap_bottom(previous);
+    DemParameters::MotionSpec body, base;
+    body.motion = loaded_cap();
+    base.motion.kind = MotionGroup::Kind::fixed;
+    for (unsigned int i = 0; i < previous.size(); ++i)
+      if (previous.type[i] == cap_type_ ||
+          (previous.type[i] == soil_type_ &&
+           previous.z[i] > (1.0 - s_.band_fraction) * h))
+        body.member_ids.push_back(previous.id[i]);
+      else if (previous.type[i] == soil_type_ &&
+               previous.z[i] < s_.base_band_fraction * h)
+        base.member_ids.push_back(previous.id[i]);
+    st.parameters.motion_groups.push_back(body);
+    if (!base.member_ids.empty())
+      st.parameters.motion_groups.push_back(base);
+  }
+
+  double SpecimenBuilder::largest_soil_radius(const ParticleArrays &p) const
+  {
+    double r_soil = 0.0;
+    for (unsigned int i = 0; i < p.size(); ++i)
+      if (p.type[i] == soil_type_)
+        r_soil = std::max(r_soil, p.radius[i]);
+    return r_soil;
+  }
+
+  Centres
+  SpecimenBuilder::wrapped_membrane(const ParticleArrays &previous) const
+  {
+    // placed on the specimen surface: inwards until touching, at most to
+    // where the tether balances the inward force, and never deeper than the
+    // largest soil radius (a pore)
+    auto layout = membrane_layout(s_, radius_);
+    Centres others;
+    std::vector<double> radii;
+    for (unsigned int i = 0; i < previous.size(); ++i)
+      {
+        others.push_back({{previous.x[i], previous.y[i], previous.z[i]}});
+        radii.push_back(previous.radius[i]);
+      }
+    const double r_soil = largest_soil_radius(previous);
+    const double f = s_.confining_pressure * membrane_tributary_area();
+    const double limit = s_.tether_stiffness > 0.0 ?
+                           std::min(f / s_.tether_stiffness, r_soil) :
+                           r_soil;
+    wrap_membrane(layout.centres, 0.5 * s_.membrane_diameter, others, radii,
+                  limit);
+    return layout.centres;
+  }
+
+  MotionGroup
+  SpecimenBuilder::membrane_tether(const std::size_t n_tethered) const
+  {
+    MotionGroup tether;
+    if (s_.membrane_servo_time > 0.0)
+      {
+        tether.target_contact_force =
+          s_.confining_pressure * membrane_tributary_area() * n_tethered;
+        tether.servo_time = s_.membrane_servo_time;
+      }
+    tether.kind = MotionGroup::Kind::tethered;
+    tether.tether_stiffness = s_.tether_stiffness;
+    tether.radial_force = s_.confining_pressure * membrane_tributary_area();
+    const double d = s_.membrane_diameter;
+    const double m_sphere = s_.membrane_density * M_PI / 6.0 * d * d * d;
+    tether.tether_damping = s_.membrane_damping_ratio * 2.0 *
+                            std::sqrt(s_.tether_stiffness * m_sphere);
+    if (s_.tether_reference == TetherReference::cylinder)
+      tether.tether_reference_radius = radius_ + 0.5 * d;
+    return tether;
+  }
+
+  void SpecimenBuilder::add_membrane(SpecimenStage &st,
+                                     const ParticleArrays &previous) const
+  {
+    st.title = "phase 3: membrane confinement, rigid wall removed";
+    st.timing = s_.confinement;
+    st.initial = previous;
+    DemParameters::MotionSpec body, base, membrane;
+    body.motion = loaded_cap();
+    base.motion.kind = MotionGroup::Kind::fixed;
+    for (unsigned int i = 0; i < previous.size(); ++i)
+      if (previous.group[i] == 1)
+        body.member_ids.push_back(previous.id[i]);
+      else if (previous.group[i] == 2)
+        base.member_ids.push_back(previous.id[i]);
+    if (body.member_ids.empty())
+      throw InputError("the state given to phase 3 has no cap (group 1); "
+                       "start from the end checkpoint of phase 2.");
+    const Centres centres = wrapped_membrane(previous);
+    const std::uint64_t first = next_id(previous);
+    for (std::size_t m = 0; m < centres.size(); ++m)
+      st.initial.add(first + m, centres[m][0], centres[m][1], centres[m][2],
+                     0.5 * s_.membrane_diameter, s_.membrane_density,
+                     static_cast<std::uint16_t>(membrane_type_));
+    // the membrane is sealed to the cap (the O-ring of the lab): the
+    // spheres beside the cap move with it ('membrane seal' = cap), or also
+    // those beside the glued band (= band, from the reach of the largest
+    // soil sphere below the band limit, so that band spheres never drag
+    // tethered membrane spheres down, at the price of no confinement beside
+    // the band); the rest is tethered, also beside the fixed base band
+    const double h = cap_bottom(previous);
+    const double reach = largest_soil_radius(previous);
+    const double seal = s_.membrane_seal == MembraneSeal::band ?
+                          (1.0 - s_.band_fraction) * h - reach :
+                          h;
+    for (std::size_t m = 0; m < centres.size(); ++m)
+      (centres[m][2] > seal ? body : membrane).member_ids.push_back(first + m);
+    membrane.motion = membrane_tether(membrane.member_ids.size());
+    st.parameters.motion_groups.push_back(body);
+    if (!base.member_ids.empty())
+      st.parameters.motion_groups.push_back(base);
+    st.parameters.motion_groups.push_back(membrane);
   }
 } // namespace torshear::dem

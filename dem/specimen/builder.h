@@ -3,6 +3,7 @@
 
 #include "dem/dem_parameters.h"
 #include "dem/particle_arrays.h"
+#include "dem/specimen/geometry.h"
 #include "dem/specimen/parameters.h"
 
 #include <string>
@@ -76,6 +77,20 @@ namespace torshear::dem
     DemParameters materials_for(unsigned int stage) const;
     /** The cap's rigid body: vertical translation free under p pi R^2. */
     MotionGroup loaded_cap() const;
+    /** Phase 2a: the cap spheres above the deposit, loaded axially. */
+    void add_seating_cap(SpecimenStage &st,
+                         const ParticleArrays &previous) const;
+    /** Phase 2b: the top band glued to the cap, the bottom band fixed. */
+    void add_glued_bands(SpecimenStage &st,
+                         const ParticleArrays &previous) const;
+    /** Phase 3: the membrane spheres, sealed to the cap or tethered. */
+    void add_membrane(SpecimenStage &st, const ParticleArrays &previous) const;
+    /** The membrane layout moved inwards onto the specimen surface. */
+    Centres wrapped_membrane(const ParticleArrays &previous) const;
+    /** The tether (and optional servo) of @p n_tethered membrane spheres. */
+    MotionGroup membrane_tether(std::size_t n_tethered) const;
+    /** The largest soil sphere radius in @p p [m]. */
+    double largest_soil_radius(const ParticleArrays &p) const;
 
     DemParameters base_;
     SpecimenParameters s_;

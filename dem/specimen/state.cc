@@ -55,66 +55,64 @@ namespace torshear::dem
     return worst;
   }
 
-  SpecimenSummary summarize_specimen(const DemSolver &solver,
-                                     const SpecimenBuilder &builder,
-                                     const double slice,
-                                     const unsigned int n_strips)
+  namespace
   {
-    const auto &all = solver.particles();
-    const unsigned int soil = builder.soil_type();
-    ParticleArrays p; // the soil only: the stress of cap and membrane
-                      // spheres is not the soil's
-    double solid = 0.0, top = 0.0;
-    for (unsigned int i = 0; i < all.n_local; ++i)
-      if (all.type[i] == soil)
-        {
-          p.add(all.id[i], all.x[i], all.y[i], all.z[i], all.radius[i], 1.0,
-                all.type[i]);
-          solid += 4.0 / 3.0 * M_PI * std::pow(all.radius[i], 3);
-          top = std::max(top, all.z[i] + all.radius[i]);
-        }
-    SpecimenSummary s;
-    s.n_soil = p.size();
-    const double R = builder.radius(), area = M_PI * R * R;
-    const double cap = builder.cap_bottom(all);
-    s.height = cap < 1.0e299 ? cap : top;
-    s.void_ratio = area * s.height / solid - 1.0;
+    /** Soil spheres only (the stress of cap and membrane spheres is not the
+     *  soil's), with their solid volume and top. */
+    ParticleArrays soil_only(const ParticleArrays &all, const unsigned int soil,
+                             double &solid, double &top)
     {
-      // cylinder slab 0.2 H - 0.8 H, particles by their centres
+      ParticleArrays p;
+      solid = 0.0;
+      top = 0.0;
+      for (unsigned int i = 0; i < all.n_local; ++i)
+        if (all.type[i] == soil)
+          {
+            p.add(all.id[i], all.x[i], all.y[i], all.z[i], all.radius[i], 1.0,
+                  all.type[i]);
+            solid += 4.0 / 3.0 * M_PI * std::pow(all.radius[i], 3);
+            top = std::max(top, all.z[i] + all.radius[i]);
+          }
+      return p;
+    }
+
+    /** Void ratio of the cylinder slab 0.2 H - 0.8 H, particles by centre. */
+    double core_void_ratio(const ParticleArrays &p, const double area,
+                           const double height)
+    {
       double v = 0.0;
       for (unsigned int i = 0; i < p.size(); ++i)
-        if (p.z[i] >= 0.2 * s.height && p.z[i] < 0.8 * s.height)
+        if (p.z[i] >= 0.2 * height && p.z[i] < 0.8 * height)
           v += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
-      s.void_ratio_core = area * 0.6 * s.height / v - 1.0;
+      return area * 0.6 * height / v - 1.0;
     }
-    s.rms_speed = rms_speed(solver);
-    const auto contacts = solver.contact_forces();
-    std::vector<ContactRecord> soil_soil;
-    std::vector<unsigned char> is_soil;
+
+    /** A flag per particle id: 1 where @p pick(i) holds. */
+    template <typename Pick>
+    std::vector<unsigned char> flag_by_id(const ParticleArrays &all,
+                                          const std::size_t n_ids, Pick pick)
     {
-      std::uint64_t max_id = 0;
-      for (const auto id : all.id)
-        max_id = std::max(max_id, id);
-      is_soil.assign(max_id + 1, 0);
+      std::vector<unsigned char> flag(n_ids, 0);
       for (unsigned int i = 0; i < all.n_local; ++i)
-        is_soil[all.id[i]] = all.type[i] == soil;
+        flag[all.id[i]] = pick(i);
+      return flag;
     }
-    for (const auto &c : contacts)
-      if (is_soil[c.id_i] && is_soil[c.id_j])
-        soil_soil.push_back(c);
-    s.coordination = coordination_number(soil_soil, s.n_soil);
+
+    /** Vertical contact force on the rigid body (motion group 1 from phase
+     *  2 on), split into membrane and soil partners. */
+    void add_cap_forces(const DemSolver &solver, const SpecimenBuilder &builder,
+                        const std::vector<ContactRecord> &contacts,
+                        const std::size_t n_ids, SpecimenSummary &s)
     {
-      // the rigid body is motion group 1 from phase 2 on
-      std::vector<unsigned char> in_body(is_soil.size(), 0),
-        is_membrane(is_soil.size(), 0);
-      for (unsigned int i = 0; i < all.n_local; ++i)
-        {
-          const auto &groups = solver.motion_groups();
-          in_body[all.id[i]] =
-            all.group[i] > 0 &&
-            groups[all.group[i] - 1].kind == MotionGroup::Kind::rigid_body;
-          is_membrane[all.id[i]] = all.type[i] == builder.membrane_type();
-        }
+      const auto &all = solver.particles();
+      const auto &groups = solver.motion_groups();
+      const auto in_body = flag_by_id(all, n_ids, [&](unsigned int i) {
+        return all.group[i] > 0 &&
+               groups[all.group[i] - 1].kind == MotionGroup::Kind::rigid_body;
+      });
+      const auto is_membrane = flag_by_id(all, n_ids, [&](unsigned int i) {
+        return all.type[i] == builder.membrane_type();
+      });
       for (const auto &c : contacts)
         {
           const bool bi = in_body[c.id_i], bj = in_body[c.id_j];
@@ -125,9 +123,15 @@ namespace torshear::dem
           (is_membrane[other] ? s.cap_force_membrane : s.cap_force_soil) += fz;
         }
     }
+
+    /** The confinement as the soil feels it: outward radial contact force
+     *  on the tethered membrane spheres, split by partner. */
+    void add_membrane_forces(const DemSolver &solver,
+                             const SpecimenBuilder &builder,
+                             const std::vector<ContactRecord> &contacts,
+                             const std::vector<unsigned char> &is_soil,
+                             SpecimenSummary &s)
     {
-      // the confinement as the soil feels it: outward radial contact force
-      // on the tethered membrane spheres, split by partner
       std::vector<unsigned char> tethered(is_soil.size(), 0);
       std::size_t n_tethered = 0;
       for (const auto &g : solver.motion_groups())
@@ -158,28 +162,68 @@ namespace torshear::dem
         s.lateral_pressure = s.membrane_force_soil /
                              (builder.membrane_tributary_area() * n_tethered);
     }
-    // Love-Weber sums every contact of a particle, walls (the base plane)
-    // included
-    auto with_walls = contacts;
-    for (const auto &c : solver.wall_contact_forces())
-      with_walls.push_back(c);
-    const auto boxes = slice_strips(R, slice, 0.0, s.height, n_strips);
-    double sum = 0.0;
-    for (const auto &b : boxes)
-      {
-        const auto sigma = local_stress(p, with_walls, b);
-        s.strips.z_mid.push_back(0.5 * (b.lo[2] + b.hi[2]));
-        s.strips.mean_stress.push_back(mean_stress(sigma));
-        s.strips.sigma_xx.push_back(-sigma[0]);
-        s.strips.sigma_zz.push_back(-sigma[8]);
-        s.strips.void_ratio.push_back(void_ratio(p, b));
-        unsigned int n = 0;
-        for (unsigned int i = 0; i < p.size(); ++i)
-          n += b.contains(p.x[i], p.y[i], p.z[i]);
-        s.strips.n_particles.push_back(n);
-        sum += s.strips.mean_stress.back();
-      }
-    s.strip_mean_stress = boxes.empty() ? 0.0 : sum / boxes.size();
+
+    /** Love-Weber stress and void ratio per horizontal strip; the sums take
+     *  every contact of a particle, walls (the base plane) included. */
+    void add_strips(const DemSolver &solver, const ParticleArrays &p,
+                    std::vector<ContactRecord> with_walls, const double radius,
+                    const double slice, const unsigned int n_strips,
+                    SpecimenSummary &s)
+    {
+      for (const auto &c : solver.wall_contact_forces())
+        with_walls.push_back(c);
+      const auto boxes = slice_strips(radius, slice, 0.0, s.height, n_strips);
+      double sum = 0.0;
+      for (const auto &b : boxes)
+        {
+          const auto sigma = local_stress(p, with_walls, b);
+          s.strips.z_mid.push_back(0.5 * (b.lo[2] + b.hi[2]));
+          s.strips.mean_stress.push_back(mean_stress(sigma));
+          s.strips.sigma_xx.push_back(-sigma[0]);
+          s.strips.sigma_zz.push_back(-sigma[8]);
+          s.strips.void_ratio.push_back(void_ratio(p, b));
+          unsigned int n = 0;
+          for (unsigned int i = 0; i < p.size(); ++i)
+            n += b.contains(p.x[i], p.y[i], p.z[i]);
+          s.strips.n_particles.push_back(n);
+          sum += s.strips.mean_stress.back();
+        }
+      s.strip_mean_stress = boxes.empty() ? 0.0 : sum / boxes.size();
+    }
+  } // namespace
+
+  SpecimenSummary summarize_specimen(const DemSolver &solver,
+                                     const SpecimenBuilder &builder,
+                                     const double slice,
+                                     const unsigned int n_strips)
+  {
+    const auto &all = solver.particles();
+    const unsigned int soil = builder.soil_type();
+    double solid = 0.0, top = 0.0;
+    const ParticleArrays p = soil_only(all, soil, solid, top);
+    SpecimenSummary s;
+    s.n_soil = p.size();
+    const double R = builder.radius(), area = M_PI * R * R;
+    const double cap = builder.cap_bottom(all);
+    s.height = cap < 1.0e299 ? cap : top;
+    s.void_ratio = area * s.height / solid - 1.0;
+    s.void_ratio_core = core_void_ratio(p, area, s.height);
+    s.rms_speed = rms_speed(solver);
+    const auto contacts = solver.contact_forces();
+    std::uint64_t max_id = 0;
+    for (const auto id : all.id)
+      max_id = std::max(max_id, id);
+    const auto is_soil = flag_by_id(all, max_id + 1, [&](unsigned int i) {
+      return all.type[i] == soil;
+    });
+    std::vector<ContactRecord> soil_soil;
+    for (const auto &c : contacts)
+      if (is_soil[c.id_i] && is_soil[c.id_j])
+        soil_soil.push_back(c);
+    s.coordination = coordination_number(soil_soil, s.n_soil);
+    add_cap_forces(solver, builder, contacts, is_soil.size(), s);
+    add_membrane_forces(solver, builder, contacts, is_soil, s);
+    add_strips(solver, p, contacts, R, slice, n_strips, s);
     return s;
   }
 

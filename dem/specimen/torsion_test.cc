@@ -54,6 +54,61 @@ namespace torshear::dem
     return m;
   }
 
+  namespace
+  {
+    /** The comment of strip_twist*.csv (without "# " and the cut). */
+    std::string strips_comment(const TorsionTestParameters &t,
+                               const double height)
+    {
+      std::ostringstream o;
+      o << "twist (least-squares rigid rotation) of the soil spheres (r > "
+           "0.2 R) of each of "
+        << t.profile_strips << " horizontal strips over H = " << height
+        << " m, from the start of the test [rad]; strip j spans "
+           "[j, j + 1] H / n ("
+        << (t.strip_membership == StripMembership::start ?
+              "the grains whose centre was in it at the start" :
+              "the grains in it now")
+        << ")";
+      return o.str();
+    }
+
+    /** "time,twist_0,...\n" */
+    std::string strips_columns(const unsigned int n_strips)
+    {
+      std::ostringstream o;
+      o << "time";
+      for (unsigned int j = 0; j < n_strips; ++j)
+        o << ",twist_" << j;
+      o << "\n";
+      return o.str();
+    }
+
+    /** The comment and columns of plane_torque.csv. */
+    std::string torque_header(const std::size_t n_radii)
+    {
+      std::ostringstream o;
+      o << "# cumulative torque T(r) through z = H/2 (soil-soil "
+           "contacts, contact point inside r) [N m]; r_k = k R / 20\n"
+           "time";
+      for (unsigned int j = 0; j < n_radii; ++j)
+        o << ",T_" << j + 1;
+      o << "\n";
+      return o.str();
+    }
+
+    const char *const series_header =
+      "# time [s],segment [-],theta top [rad],gamma at r [-],torque on the "
+      "soil from the cap's rigid body [N m],torque on the soil from the base "
+      "band [N m],tau = r T / J_p [Pa],vertical load on the cap [N],cap "
+      "height change [m],then the means over the interval before the row: "
+      "time [s],theta [rad],gamma [-],torque from the cap band [N m],from the "
+      "base band [N m],tau [Pa],samples [-]\n"
+      "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z,"
+      "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
+      "tau_mean,samples\n";
+  } // namespace
+
   TwistRecorder::TwistRecorder(
     const std::string &directory, const std::vector<TwistSegment> &segments,
     const TorsionTestParameters &t, const double height, const double radius,
@@ -73,61 +128,7 @@ namespace torshear::dem
     // amplitude at the drive frequency: coupling/torsion/profile_lockin.h)
     for (unsigned int j = 1; j <= 20; ++j)
       torque_radii_.push_back(radius * j / 20.0);
-    std::ostringstream strips_header, strips_columns, torque_header;
-    strips_header
-      << "twist (least-squares rigid rotation) of the soil spheres (r > 0.2 R) of each of "
-      << t.profile_strips << " horizontal strips over H = " << height
-      << " m, from the start of the test [rad]; strip j spans "
-         "[j, j + 1] H / n ("
-      << (t.strip_membership == StripMembership::start ?
-            "the grains whose centre was in it at the start" :
-            "the grains in it now")
-      << ")";
-    strips_columns << "time";
-    for (unsigned int j = 0; j < t.profile_strips; ++j)
-      strips_columns << ",twist_" << j;
-    strips_columns << "\n";
-    torque_header << "# cumulative torque T(r) through z = H/2 (soil-soil "
-                     "contacts, contact point inside r) [N m]; r_k = k R / 20\n"
-                     "time";
-    for (unsigned int j = 0; j < torque_radii_.size(); ++j)
-      torque_header << ",T_" << j + 1;
-    torque_header << "\n";
-    open_series(
-      series_, directory + "/series.csv",
-      "# time [s],segment [-],theta top [rad],gamma at r [-],torque on the "
-      "soil from the cap's rigid body [N m],torque on the soil from the base band "
-      "[N m],tau = r T / J_p [Pa],vertical load on the cap [N],cap height "
-      "change [m],then the means over the interval before the row: time "
-      "[s],theta [rad],gamma [-],torque from the cap band [N m],from the "
-      "base band [N m],tau [Pa],samples [-]\n"
-      "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z,"
-      "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
-      "tau_mean,samples\n",
-      resume_time > 0.0, resume_time);
-    std::ostringstream cut;
-    if (t.strip_outlier_cut > 0.0)
-      cut << "; grains further than " << t.strip_outlier_cut
-          << " x 1.4826 MAD from the strip's median angle left out "
-             "(every grain: strip_twist_all.csv)";
-    open_series(strips_, directory + "/strip_twist.csv",
-                "# " + strips_header.str() + cut.str() + "\n" +
-                  strips_columns.str(),
-                resume_time > 0.0, resume_time);
-    if (t.strip_outlier_cut > 0.0)
-      {
-        open_series(strips_all_, directory + "/strip_twist_all.csv",
-                    "# " + strips_header.str() +
-                      "; every grain, none left out as an outlier\n" +
-                      strips_columns.str(),
-                    resume_time > 0.0, resume_time);
-        strips_all_.precision(10);
-      }
-    open_series(plane_torque_, directory + "/plane_torque.csv",
-                torque_header.str(), resume_time > 0.0, resume_time);
-    series_.precision(12);
-    strips_.precision(10);
-    plane_torque_.precision(10);
+    open_files(resume_time);
     next_record_ =
       resume_time > 0.0 ?
         start_time +
@@ -139,6 +140,35 @@ namespace torshear::dem
       next_record_ - t.record_interval * (1.0 - 1.0 / t.torque_samples);
     // (after a resume the first row's mean covers only the rest of its
     // interval: the samples column says how many it has)
+  }
+
+  void TwistRecorder::open_files(const double resume_time)
+  {
+    const bool resume = resume_time > 0.0;
+    open_series(series_, directory_ + "/series.csv", series_header, resume,
+                resume_time);
+    const std::string comment = "# " + strips_comment(t_, height_);
+    const std::string columns = strips_columns(t_.profile_strips);
+    std::ostringstream cut;
+    if (t_.strip_outlier_cut > 0.0)
+      cut << "; grains further than " << t_.strip_outlier_cut
+          << " x 1.4826 MAD from the strip's median angle left out "
+             "(every grain: strip_twist_all.csv)";
+    open_series(strips_, directory_ + "/strip_twist.csv",
+                comment + cut.str() + "\n" + columns, resume, resume_time);
+    if (t_.strip_outlier_cut > 0.0)
+      {
+        open_series(strips_all_, directory_ + "/strip_twist_all.csv",
+                    comment + "; every grain, none left out as an outlier\n" +
+                      columns,
+                    resume, resume_time);
+        strips_all_.precision(10);
+      }
+    open_series(plane_torque_, directory_ + "/plane_torque.csv",
+                torque_header(torque_radii_.size()), resume, resume_time);
+    series_.precision(12);
+    strips_.precision(10);
+    plane_torque_.precision(10);
   }
 
   void TwistRecorder::observe(const DemSolver &solver)

@@ -70,6 +70,8 @@ namespace torshear::dem
     void observe(const DemSolver &solver);
 
   private:
+    /** Opens (or, resuming, truncates after resume_time) the series. */
+    void open_files(double resume_time);
     void sample(const DemSolver &solver);
     void accumulate(const DemSolver &solver);
     /** Strip twists and the cumulative torque of the row. */

@@ -31,7 +31,7 @@ grep -q "5 DEM runs, 2 side by side of one thread each" gap_conf.log || { echo "
 test "$(grep -c '\[pool\].*: done in' gap_conf.log)" -eq 5 || { echo "a side-by-side run failed"; exit 1; }
 test -s $d/screening_50kPa_runs/baseline/twist.h5 || { echo "no 50 kPa baseline"; exit 1; }
 test "$(grep -c '^screening 50kPa rolling_resistance=' $d/quality.csv)" -eq 6 || { echo "quality.csv lacks the 50 kPa runs"; exit 1; }
-grep -q "Fitting data at the screening case's own confinement and at 50kPa" $d/report.md || { echo "the report does not name the confinements"; exit 1; }
+grep -q "fitting data at the screening case's own confinement and at 50kPa" $d/report.md || { echo "the report does not name the confinements"; exit 1; }
 cat $d/identifiability.csv
 awk -F, '!/^#/ && NR > 2 && $1 ~ /rolling resistance|"none"/ { if ($3 != 8) { print $1, "counts", $3, "residuals, not 8"; bad = 1 } }
   END { exit bad }' $d/identifiability.csv || exit 1

@@ -70,7 +70,7 @@ TEST(CurveFit, RecoversSyntheticDarendeliParameters)
       r.push_back(truth.modulus_ratio(gamma) + e1);
       d.push_back(truth.damping_percent(gamma) + e2);
     }
-  const auto fit = fit_degradation("darendeli", g, r, d, 1.0);
+  const auto fit = fit_degradation(DegradationModel::darendeli, g, r, d, 1.0);
   const auto p = fit.all_parameters();
   const double expected[4] = {0.06, 0.85, 0.7, 0.9};
   std::vector<double> se = fit.modulus.standard_errors;

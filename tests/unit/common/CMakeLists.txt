@@ -1,5 +1,6 @@
 torshear_add_gtest(common_unit_tests unit
   csv_table_test.cc
+  csv_writer_test.cc
   keywords_test.cc
   inputs_record_test.cc
   process_pool_test.cc
