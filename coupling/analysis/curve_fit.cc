@@ -63,12 +63,28 @@ namespace torshear::coupling
           for (std::size_t m = 0; m < n; ++m)
             g[i] += jac(m, i) * s.r[m];
         }
+      // a parameter on a bound that the descent direction -g pushes out
+      // of the range is held there (its row and column dropped), so the
+      // step moves the others instead of being clamped back every time
+      std::vector<bool> held(k, false);
+      for (std::size_t i = 0; i < k; ++i)
+        held[i] = (s.p[i] <= lower[i] && g[i] > 0.0) ||
+                  (s.p[i] >= upper[i] && g[i] < 0.0);
       for (int attempt = 0; attempt < 20; ++attempt)
         {
           Eigen::MatrixXd a = jtj;
           for (std::size_t i = 0; i < k; ++i)
             a(i, i) += s.lambda * std::max(jtj(i, i), 1.0e-30);
-          const Eigen::VectorXd dp = a.ldlt().solve(-g);
+          Eigen::VectorXd rhs = -g;
+          for (std::size_t i = 0; i < k; ++i)
+            if (held[i])
+              {
+                a.row(i).setZero();
+                a.col(i).setZero();
+                a(i, i) = 1.0;
+                rhs[i] = 0.0;
+              }
+          const Eigen::VectorXd dp = a.ldlt().solve(rhs);
           std::vector<double> trial = s.p;
           for (std::size_t i = 0; i < k; ++i)
             trial[i] = std::min(std::max(trial[i] + dp[i], lower[i]), upper[i]);
@@ -112,25 +128,52 @@ namespace torshear::coupling
     for (out.iterations = 0; out.iterations < max_iterations; ++out.iterations)
       {
         internal::forward_jacobian(residuals, s.p, s.r, jac);
-        const bool improved =
-          internal::lm_step(residuals, jac, lower, upper, s, out.converged);
-        if (!improved || out.converged)
+        bool small_change = false;
+        if (!internal::lm_step(residuals, jac, lower, upper, s, small_change))
           {
-            out.converged = true;
+            out.stop = FitStop::no_descent;
+            break;
+          }
+        if (small_change)
+          {
+            out.stop = FitStop::converged;
             break;
           }
       }
     internal::forward_jacobian(residuals, s.p, s.r, jac);
-    const Eigen::MatrixXd jtj = jac.transpose() * jac;
-    const double s2 = n > k ? s.cost / static_cast<double>(n - k) : 0.0;
+    out.parameters = s.p;
+    std::vector<std::size_t> free;
+    for (std::size_t i = 0; i < k; ++i)
+      {
+        const double tol = 1e-9 * std::max(upper[i] - lower[i], 1e-300);
+        out.at_bound.push_back(s.p[i] - lower[i] <= tol ||
+                               upper[i] - s.p[i] <= tol);
+        if (!out.at_bound.back())
+          free.push_back(i);
+      }
+    // the covariance of the free parameters (a bound parameter held)
+    Eigen::MatrixXd jac_free(n, free.size());
+    for (std::size_t c = 0; c < free.size(); ++c)
+      jac_free.col(c) = jac.col(free[c]);
+    const Eigen::MatrixXd jtj = jac_free.transpose() * jac_free;
+    const std::size_t dof = n - free.size();
+    const double s2 = dof > 0 ? s.cost / static_cast<double>(dof) : 0.0;
     const Eigen::MatrixXd cov =
       s2 * jtj.completeOrthogonalDecomposition().pseudoInverse();
-    out.parameters = s.p;
-    for (std::size_t i = 0; i < k; ++i)
-      out.standard_errors.push_back(std::sqrt(std::max(cov(i, i), 0.0)));
+    out.standard_errors.assign(k, std::nan(""));
+    for (std::size_t c = 0; c < free.size(); ++c)
+      out.standard_errors[free[c]] = std::sqrt(std::max(cov(c, c), 0.0));
     out.rms_residual = std::sqrt(s.cost / static_cast<double>(n));
     out.n_points = static_cast<unsigned int>(n);
     return out;
+  }
+
+  bool FitResult::any_at_bound() const
+  {
+    for (const bool b : at_bound)
+      if (b)
+        return true;
+    return false;
   }
 
   std::vector<double> DegradationFit::all_parameters() const

@@ -10,14 +10,35 @@
 namespace torshear::coupling
 {
   /** @brief Result of a nonlinear least-squares fit. */
+  /** @brief Why a least-squares fit stopped. */
+  enum class FitStop
+  {
+    converged,      ///< the cost fell by less than 1e-12 relative in a step
+    no_descent,     ///< 20 damping increases found no lower cost: a minimum
+                    ///< to the accuracy of the Jacobian, or a bound
+    iteration_limit ///< max_iterations steps, still descending: not converged
+  };
+
+  inline constexpr KeywordTable<FitStop, 3> fit_stop_keywords{
+    {{FitStop::converged, "converged"},
+     {FitStop::no_descent, "no_descent"},
+     {FitStop::iteration_limit, "iteration_limit"}}};
+
   struct FitResult
   {
     std::vector<double> parameters;
-    std::vector<double> standard_errors; ///< sqrt(diag(s^2 (J^T J)^-1))
-    double rms_residual = 0.0;           ///< sqrt(RSS / n)
+    /// sqrt(diag(s^2 (J_f^T J_f)^-1)) over the free parameters J_f; NaN for
+    /// a parameter at its bound (the linearised covariance does not hold
+    /// there: the bound, not the data, fixes it)
+    std::vector<double> standard_errors;
+    std::vector<bool> at_bound; ///< within 1e-9 of the range of a bound
+    double rms_residual = 0.0;  ///< sqrt(RSS / n)
     unsigned int n_points = 0;
     unsigned int iterations = 0;
-    bool converged = false;
+    FitStop stop = FitStop::iteration_limit;
+    /** converged or no_descent: a minimum; iteration_limit is not. */
+    bool at_minimum() const { return stop != FitStop::iteration_limit; }
+    bool any_at_bound() const;
   };
 
   /**

@@ -271,14 +271,20 @@ namespace torshear::coupling
     {
       auto f = w.open("fits.csv");
       auto md = w.open("fits.md");
-      f << "test,model,parameter,value,standard_error,rms_G_over_G0,"
-           "rms_damping_percent\n";
+      f << "test,model,parameter,value,standard_error,at_bound,stop,"
+           "rms_G_over_G0,rms_damping_percent\n";
       md << "# Fitted degradation models\n\nLeast squares on G/G0 "
             "(absolute) then D (percentage points), all frequencies of a "
-            "test pooled; standard errors from the linearised covariance. "
-            "Menq: a from its pressure law, b at N = 10.\n\n"
+            "test pooled; standard errors from the linearised covariance of "
+            "the parameters not at a bound (a parameter at its bound is "
+            "fixed by the bound, not by the data, and has none). Menq: a "
+            "from its pressure law, b at N = 10. Stop: converged (the cost "
+            "no longer falls), no_descent (no step lowers it: a minimum to "
+            "the Jacobian's accuracy, or a bound), iteration_limit (still "
+            "falling: not a result).\n\n"
          << "| test | model | parameters (value +- standard error) | RMS "
-            "G/G0 [-] | RMS D [%] |\n|---|---|---|---|---|\n";
+            "G/G0 [-] | RMS D [%] | stop (G/G0, D) |\n"
+            "|---|---|---|---|---|---|\n";
       for (const auto &tf : all)
         for (const auto &fit : tf.fits)
           {
@@ -286,19 +292,29 @@ namespace torshear::coupling
             std::vector<double> errors = fit.modulus.standard_errors;
             errors.insert(errors.end(), fit.damping.standard_errors.begin(),
                           fit.damping.standard_errors.end());
+            std::vector<bool> bound = fit.modulus.at_bound;
+            bound.insert(bound.end(), fit.damping.at_bound.begin(),
+                         fit.damping.at_bound.end());
+            const std::size_t n_modulus = fit.modulus.parameters.size();
             std::string cell;
             for (std::size_t k = 0; k < values.size(); ++k)
               {
+                const FitResult &part =
+                  k < n_modulus ? fit.modulus : fit.damping;
                 f << tf.test << ',' << fit.model_name() << ",\"" << fit.names[k]
-                  << "\"," << values[k] << ',' << errors[k] << ','
+                  << "\"," << values[k] << ',' << errors[k] << ',' << bound[k]
+                  << ',' << keyword_of(fit_stop_keywords, part.stop) << ','
                   << fit.modulus.rms_residual << ',' << fit.damping.rms_residual
                   << '\n';
-                cell += (k ? "; " : "") + fit.names[k] + " = " +
-                        fmt(values[k]) + " +- " + fmt(errors[k]);
+                cell +=
+                  (k ? "; " : "") + fit.names[k] + " = " + fmt(values[k]) +
+                  (bound[k] ? " (at its bound)" : " +- " + fmt(errors[k]));
               }
             md << "| " << tf.test << " | " << fit.model_name() << " | " << cell
                << " | " << fmt(fit.modulus.rms_residual) << " | "
-               << fmt(fit.damping.rms_residual) << " |\n";
+               << fmt(fit.damping.rms_residual) << " | "
+               << keyword_of(fit_stop_keywords, fit.modulus.stop) << ", "
+               << keyword_of(fit_stop_keywords, fit.damping.stop) << " |\n";
           }
       return md;
     }

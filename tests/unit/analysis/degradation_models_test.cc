@@ -84,3 +84,50 @@ TEST(CurveFit, RecoversSyntheticDarendeliParameters)
     }
   EXPECT_LT(fit.modulus.rms_residual, 0.012);
 }
+
+// A parameter whose optimum lies beyond its bound ends on the bound, is
+// flagged, and has no standard error; the free one keeps its own (the
+// straight line y = 2 x - 1 fitted with the intercept kept >= 0).
+TEST(CurveFit, ParameterAtItsBoundIsFlaggedAndHasNoStandardError)
+{
+  std::vector<double> x, y;
+  for (int k = 0; k < 10; ++k)
+    {
+      x.push_back(k);
+      y.push_back(2.0 * k - 1.0 + 0.01 * std::sin(3.0 * k));
+    }
+  const auto fit = fit_least_squares(
+    [&](const std::vector<double> &q) {
+      std::vector<double> r;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        r.push_back(q[0] * x[i] + q[1] - y[i]);
+      return r;
+    },
+    {1.0, 1.0}, {0.0, 0.0}, {10.0, 10.0});
+  ASSERT_EQ(fit.at_bound.size(), 2u);
+  EXPECT_FALSE(fit.at_bound[0]);
+  EXPECT_TRUE(fit.at_bound[1]);
+  EXPECT_TRUE(fit.any_at_bound());
+  EXPECT_EQ(fit.parameters[1], 0.0);
+  EXPECT_TRUE(std::isnan(fit.standard_errors[1]));
+  EXPECT_GT(fit.standard_errors[0], 0.0);
+  EXPECT_TRUE(fit.at_minimum());
+}
+
+// A fit stopped by the iteration limit while still descending says so.
+TEST(CurveFit, IterationLimitIsNotAMinimum)
+{
+  const auto residuals = [](const std::vector<double> &q) {
+    // Rosenbrock as residuals: slow along its valley
+    return std::vector<double>{10.0 * (q[1] - q[0] * q[0]), 1.0 - q[0]};
+  };
+  const auto cut =
+    fit_least_squares(residuals, {-1.2, 1.0}, {-5.0, -5.0}, {5.0, 5.0}, 2);
+  EXPECT_EQ(cut.stop, FitStop::iteration_limit);
+  EXPECT_FALSE(cut.at_minimum());
+  const auto full =
+    fit_least_squares(residuals, {-1.2, 1.0}, {-5.0, -5.0}, {5.0, 5.0}, 500);
+  EXPECT_TRUE(full.at_minimum());
+  EXPECT_NEAR(full.parameters[0], 1.0, 1e-6);
+  EXPECT_NEAR(full.parameters[1], 1.0, 1e-6);
+}
