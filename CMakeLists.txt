@@ -17,17 +17,25 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(GTest REQUIRED)
+option(BUILD_TESTING "Build the tests (GoogleTest and the ctest cases)" ON)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+endif()
 
 option(TORSHEAR_WARNINGS "Compile with -Wall -Wextra" ON)
 option(TORSHEAR_NATIVE "Tune for the build machine (-march=native)" ON)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-march=native" TORSHEAR_HAS_MARCH_NATIVE)
 
+include(GNUInstallDirs)
+set(TORSHEAR_INSTALL_SCRIPTDIR ${CMAKE_INSTALL_DATADIR}/torshear/scripts)
+
 # Common settings of every torshear target.
 function(torshear_setup_target target)
   deal_ii_setup_target(${target})
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/torshear>)
   target_link_libraries(${target} OpenMP::OpenMP_CXX Eigen3::Eigen)
   if(TORSHEAR_WARNINGS)
     target_compile_options(${target} PRIVATE -Wall -Wextra)
@@ -42,11 +50,19 @@ function(torshear_setup_target target)
   endif()
 endfunction()
 
+# A library of the installed package (cmake --install, torshearConfig.cmake).
+function(torshear_install_library target)
+  set_property(GLOBAL APPEND PROPERTY TORSHEAR_LIBRARIES ${target})
+endfunction()
+
 add_subdirectory(common)
 add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(coupling)
 add_subdirectory(apps)
+include(cmake/install.cmake)
 
-enable_testing()
-add_subdirectory(tests)
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

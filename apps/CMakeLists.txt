@@ -11,9 +11,11 @@ add_executable(torshear
   specimen_command.cc
   run_command.cc
   gap_command.cc
+  script_directory.cc
 )
 torshear_setup_target(torshear)
 target_link_libraries(torshear torshear_gap torshear_torsion torshear_analysis
   torshear_specimen torshear_fem torshear_dem torshear_common)
-target_compile_definitions(torshear PRIVATE
-  TORSHEAR_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")
+set_source_files_properties(script_directory.cc PROPERTIES
+  COMPILE_DEFINITIONS TORSHEAR_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")
+install(TARGETS torshear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,6 +2,7 @@
 // specimen; loops, G and D the lab way beside the true local values,
 // profiles, VTU/PVD and CSV (docs/continuum.md).
 #include "apps/commands.h"
+#include "apps/script_directory.h"
 #include "common/errors.h"
 #include "coupling/torsion/continuum_report.h"
 #include "dem/dem_parameters.h"
@@ -25,7 +26,7 @@ namespace torshear::apps
     p.validate();
     const bool root =
       dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    coupling::run_continuum(p, prm, std::string(TORSHEAR_SCRIPT_DIR),
+    coupling::run_continuum(p, prm, apps::script_directory(),
                             root ? &std::cout : nullptr);
     return 0;
   }

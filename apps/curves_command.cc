@@ -1,6 +1,7 @@
 // torshear curves CASE.prm: lab curves, model fits, noise floor, residuals
 // per strain band, as tables and plots (docs/curves.md).
 #include "apps/commands.h"
+#include "apps/script_directory.h"
 #include "common/errors.h"
 #include "coupling/analysis/curves_parameters.h"
 #include "coupling/analysis/curves_report.h"
@@ -21,7 +22,7 @@ namespace torshear::apps
     p.parse(prm);
     p.input_directory = directory_of(args[0]);
     const auto files =
-      coupling::write_curves_report(p, std::string(TORSHEAR_SCRIPT_DIR) +
+      coupling::write_curves_report(p, apps::script_directory() +
                                          "/plot_curves.py");
     for (const auto &f : files)
       std::cout << "wrote " << f << '\n';

@@ -3,6 +3,7 @@
 // gap lies, which candidate effect explains it, how far it shrinks on
 // held-out tests, and twin experiments proving the answer on planted effects.
 #include "apps/commands.h"
+#include "apps/script_directory.h"
 #include "common/errors.h"
 #include "coupling/gap/report.h"
 #include "coupling/gap/run.h"
@@ -50,7 +51,7 @@ namespace torshear::apps
             coupling::run_torsion_test(full.base, full.specimen, full.test,
                                        full.parameters_text,
                                        coupling::TorsionRunMode::analyse,
-                                       TORSHEAR_SCRIPT_DIR, std::cout);
+                                       apps::script_directory(), std::cout);
           std::cout << "[gap] the full baseline's report: " << report
                     << std::endl;
         }
@@ -117,7 +118,7 @@ namespace torshear::apps
                                  "/profiles.csv"))
       main_job_analysis(full);
     std::cout << "report: "
-              << gap::write_gap_report(results, TORSHEAR_SCRIPT_DIR)
+              << gap::write_gap_report(results, apps::script_directory())
               << std::endl;
     return 0;
   }

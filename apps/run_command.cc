@@ -5,6 +5,7 @@
 // band, G and D per amplitude against the lab, the continuum reference,
 // profiles along the height, a report with figures.
 #include "apps/commands.h"
+#include "apps/script_directory.h"
 #include "common/errors.h"
 #include "coupling/torsion/torsion_run.h"
 #include "dem/specimen/driver.h"
@@ -82,7 +83,7 @@ namespace torshear::apps
       }
     const std::string report =
       coupling::run_torsion_test(base, sp, tp, text.str(), mode,
-                                 TORSHEAR_SCRIPT_DIR, std::cout);
+                                 apps::script_directory(), std::cout);
     std::cout << "report: " << report << std::endl;
     return 0;
   }

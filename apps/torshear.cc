@@ -1,5 +1,6 @@
 // torshear: one front door with subcommands.
 #include "apps/commands.h"
+#include "apps/script_directory.h"
 #include "common/errors.h"
 #include "common/version.h"
 #include "dem/stop_request.h"
@@ -99,7 +100,8 @@ int main(int argc, char **argv)
         {
           std::cout << "torshear " << torshear::version() << "\ncommit "
                     << torshear::git_commit() << "\nbuild "
-                    << torshear::build_flags() << "\n";
+                    << torshear::build_flags() << "\nscripts "
+                    << torshear::apps::script_directory() << "\n";
           return 0;
         }
       if (command == "-h" || command == "--help" || command == "help")

@@ -35,3 +35,4 @@ string(APPEND _flags " -fno-math-errno ${CMAKE_CXX_FLAGS}")
 string(STRIP "${_flags}" _flags)
 set_source_files_properties(version.cc PROPERTIES COMPILE_DEFINITIONS
   "TORSHEAR_VERSION=\"${PROJECT_VERSION}\";TORSHEAR_GIT_COMMIT=\"${TORSHEAR_GIT_COMMIT}\";TORSHEAR_BUILD_FLAGS=\"${_flags}\"")
+torshear_install_library(torshear_common)

@@ -30,3 +30,4 @@ torshear_setup_target(torshear_dem)
 target_link_libraries(torshear_dem torshear_common)
 
 add_subdirectory(specimen)
+torshear_install_library(torshear_dem)

@@ -57,6 +57,14 @@ add_test(NAME cli_curves_lab_example
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_curves_lab_example PROPERTIES LABELS verification)
 
+# cmake --install into a staging prefix and a downstream project built
+# against it with find_package(torshear).
+add_test(NAME install_and_downstream_find_package
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/install_downstream_test.sh
+    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_and_downstream_find_package PROPERTIES
+  LABELS unit TIMEOUT 300)
+
 # torshear continuum end to end on 2 ranks.
 add_test(NAME cli_continuum_small_np2
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/continuum_np2_test.sh

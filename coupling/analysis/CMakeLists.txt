@@ -15,3 +15,4 @@ add_library(torshear_analysis
 )
 torshear_setup_target(torshear_analysis)
 target_link_libraries(torshear_analysis torshear_common)
+torshear_install_library(torshear_analysis)

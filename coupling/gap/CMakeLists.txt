@@ -24,3 +24,4 @@ add_library(torshear_gap
 torshear_setup_target(torshear_gap)
 target_link_libraries(torshear_gap torshear_torsion torshear_analysis
   torshear_common)
+torshear_install_library(torshear_gap)

@@ -13,3 +13,4 @@ add_library(torshear_torsion
 torshear_setup_target(torshear_torsion)
 target_link_libraries(torshear_torsion torshear_specimen torshear_fem
   torshear_analysis torshear_common)
+torshear_install_library(torshear_torsion)

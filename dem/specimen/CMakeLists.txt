@@ -17,3 +17,4 @@ add_library(torshear_specimen
 )
 torshear_setup_target(torshear_specimen)
 target_link_libraries(torshear_specimen torshear_dem torshear_common)
+torshear_install_library(torshear_specimen)
