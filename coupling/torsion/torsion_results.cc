@@ -233,13 +233,11 @@ namespace torshear::coupling
     }
   } // namespace
 
-  void write_twist_report(const std::string &out,
-                          const std::vector<AmplitudeResult> &r,
-                          const dem::TorsionTestParameters &t,
-                          const std::string &lab_csv,
-                          const std::string &specimen_summary,
-                          const std::string &script_dir,
-                          const std::string &extra_sections)
+  void write_twist_report(
+    const std::string &out, const std::vector<AmplitudeResult> &r,
+    const dem::TorsionTestParameters &t, const std::string &lab_csv,
+    const std::string &specimen_summary, const std::string &script_dir,
+    const std::string &extra_sections, const unsigned int threads)
   {
     fs::create_directories(out);
     write_results_csv(out, r);
@@ -253,7 +251,8 @@ namespace torshear::coupling
     write_comparison_tables(out, t, res, lab);
     std::ostringstream md;
     md << "# Cyclic torsional shear test: DEM report\n\n"
-       << "Made by " << build_provenance() << ".\n\n"
+       << "Made by " << provenance(threads)
+       << " (the numbers do not depend on the threads).\n\n"
        << specimen_summary << "\n\n"
        << "Loading: " << keyword_of(dem::loading_rule_keywords, t.loading)
        << ", " << t.cycles << " cycles per amplitude"

@@ -75,13 +75,11 @@ namespace torshear::coupling
    * (the lab curve from `lab_csv`, test id and frequency), then the
    * figures with scripts/plot_run.py (if python3 with matplotlib exists).
    */
-  void write_twist_report(const std::string &out,
-                          const std::vector<AmplitudeResult> &r,
-                          const dem::TorsionTestParameters &t,
-                          const std::string &lab_csv,
-                          const std::string &specimen_summary,
-                          const std::string &script_dir,
-                          const std::string &extra_sections = "");
+  void write_twist_report(
+    const std::string &out, const std::vector<AmplitudeResult> &r,
+    const dem::TorsionTestParameters &t, const std::string &lab_csv,
+    const std::string &specimen_summary, const std::string &script_dir,
+    const std::string &extra_sections = "", unsigned int threads = 0);
 } // namespace torshear::coupling
 
 #endif

@@ -430,7 +430,7 @@ namespace torshear::coupling
     const std::string profiles =
       write_profile_section(c.twist_directory, results, ci, continuum);
     write_twist_report(c.twist_directory, results, tp, lab_csv, summary.str(),
-                       script_directory, profiles);
+                       script_directory, profiles, base.n_threads);
     return c.twist_directory + "/report.md";
   }
 } // namespace torshear::coupling

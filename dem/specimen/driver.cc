@@ -68,12 +68,14 @@ namespace torshear::dem
     }
 
     /** specimen_report.md from the stage.csv and strips.csv of each stage. */
-    void write_report(const std::string &out, const SpecimenBuilder &b)
+    void write_report(const std::string &out, const SpecimenBuilder &b,
+                      const unsigned int threads)
     {
       std::ostringstream r;
       r.precision(4);
       r << "# Specimen report\n\n"
-        << "Made by " << build_provenance() << ".\n\n"
+        << "Made by " << provenance(threads)
+        << " (the numbers do not depend on the threads).\n\n"
         << "Confining pressure " << b.specimen().confining_pressure
         << " Pa, mould radius R = " << b.radius()
         << " m. H is the height of the cap's lower face (phase 1: the top "
@@ -250,7 +252,7 @@ namespace torshear::dem
             require_same_inputs(end_file(start - 1), record(start - 1),
                                 resume_remedy);
             log << "specimen complete: " << end_file(start - 1) << "\n";
-            write_report(out, builder);
+            write_report(out, builder, base.n_threads);
             return results;
           }
         restart_running =
@@ -280,7 +282,7 @@ namespace torshear::dem
         const bool restart = k == start && restart_running;
         results.push_back(run_stage(builder, sp, k, restart, end_file(k),
                                     record(k), previous, log));
-        write_report(out, builder);
+        write_report(out, builder, base.n_threads);
       }
     return results;
   }
