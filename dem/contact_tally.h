@@ -14,18 +14,6 @@ namespace torshear::dem
     double worst_overlap_ratio = 0.0; ///< max delta / min(r_i, r_j) [-]
     std::uint32_t worst_i = 0, worst_j = 0;
 
-    /** Keeps pair (i, j) when delta / min_radius beats the worst so far. */
-    void note_overlap(const double overlap, const double min_radius,
-                      const std::uint32_t i, const std::uint32_t j)
-    {
-      if (overlap > worst_overlap_ratio * min_radius)
-        {
-          worst_overlap_ratio = overlap / min_radius;
-          worst_i = i;
-          worst_j = j;
-        }
-    }
-
     void add(const ContactTally &o)
     {
       elastic_energy += o.elastic_energy;

@@ -11,19 +11,6 @@ namespace torshear::dem
   struct ForceSlice
   {
     double *fx, *fy, *fz, *tx, *ty, *tz;
-
-    /** Adds force (fx, fy, fz) [N] and torque (tx, ty, tz) [N m] to i. */
-    void add(const unsigned int i, const double fx_i, const double fy_i,
-             const double fz_i, const double tx_i, const double ty_i,
-             const double tz_i) const
-    {
-      fx[i] += fx_i;
-      fy[i] += fy_i;
-      fz[i] += fz_i;
-      tx[i] += tx_i;
-      ty[i] += ty_i;
-      tz[i] += tz_i;
-    }
   };
 
   /**

@@ -4,7 +4,6 @@
 #include "dem/contact_record.h"
 #include "dem/contact_tally.h"
 #include "dem/force_accumulator.h"
-#include "dem/history_slots.h"
 #include "dem/index_partition.h"
 #include "dem/neighbor_list.h"
 #include "dem/pair_kinematics.h"
@@ -40,7 +39,11 @@ namespace torshear::dem
     const std::uint16_t *type = p.type.data();
     const std::uint32_t *first = nl.first.data();
     const std::uint32_t *partner = nl.partner.data();
-    const HistorySlots history(nl);
+    double *sx = nl.spring_x.data(), *sy = nl.spring_y.data(),
+           *sz = nl.spring_z.data();
+    double *rx = nl.roll_x.data(), *ry = nl.roll_y.data(),
+           *rz = nl.roll_z.data();
+    std::uint8_t *touching = nl.touching.data();
 
     // the loop with the frictionless test only where the table needs it
     const auto loop = [&](auto may_skip) {
@@ -63,18 +66,29 @@ namespace torshear::dem
                   const double rsum = ri + rad[j];
                   if (d2 >= rsum * rsum)
                     {
-                      history.release(k);
+                      if (touching[k])
+                        {
+                          sx[k] = sy[k] = sz[k] = 0.0;
+                          rx[k] = ry[k] = rz[k] = 0.0;
+                          touching[k] = 0;
+                        }
                       continue;
                     }
-                  history.touching[k] = 1;
+                  touching[k] = 1;
                   const Kinematics kin =
                     pair_kinematics(p, i, j, dx, dy, dz, d2, rsum);
 
-                  auto h = history.load<typename Law::History>(k);
+                  typename Law::History h{{sx[k], sy[k], sz[k]},
+                                          {rx[k], ry[k], rz[k]}};
                   const PairForce f =
                     Law::template evaluate<decltype(may_skip)::value>(
                       row[type[j]], kin, h, dt);
-                  history.store(k, h);
+                  sx[k] = h.t.sx;
+                  sy[k] = h.t.sy;
+                  sz[k] = h.t.sz;
+                  rx[k] = h.r.mx;
+                  ry[k] = h.r.my;
+                  rz[k] = h.r.mz;
 
                   fxi += f.fx;
                   fyi += f.fy;
@@ -82,15 +96,30 @@ namespace torshear::dem
                   txi += f.tix;
                   tyi += f.tiy;
                   tzi += f.tiz;
-                  s.add(j, -f.fx, -f.fy, -f.fz, f.tjx, f.tjy, f.tjz);
+                  s.fx[j] -= f.fx;
+                  s.fy[j] -= f.fy;
+                  s.fz[j] -= f.fz;
+                  s.tx[j] += f.tjx;
+                  s.ty[j] += f.tjy;
+                  s.tz[j] += f.tjz;
 
                   local.elastic_energy += f.elastic_energy;
                   local.dissipated_energy += f.dissipated_energy;
                   ++local.n_contacts;
-                  local.note_overlap(kin.overlap, ri < rad[j] ? ri : rad[j], i,
-                                     j);
+                  const double min_radius = ri < rad[j] ? ri : rad[j];
+                  if (kin.overlap > local.worst_overlap_ratio * min_radius)
+                    {
+                      local.worst_overlap_ratio = kin.overlap / min_radius;
+                      local.worst_i = i;
+                      local.worst_j = j;
+                    }
                 }
-              s.add(i, fxi, fyi, fzi, txi, tyi, tzi);
+              s.fx[i] += fxi;
+              s.fy[i] += fyi;
+              s.fz[i] += fzi;
+              s.tx[i] += txi;
+              s.ty[i] += tyi;
+              s.tz[i] += tzi;
             }
           tallies[part] = local;
         });

@@ -3,8 +3,6 @@
 
 #include "dem/contact_record.h"
 #include "dem/contact_tally.h"
-#include "dem/force_accumulator.h"
-#include "dem/history_slots.h"
 #include "dem/index_partition.h"
 #include "dem/particle_arrays.h"
 #include "dem/walls/wall_history.h"
@@ -53,43 +51,6 @@ namespace torshear::dem
     kin.wrz = p.wz[i];
   }
 
-  namespace internal
-  {
-    /** Sums of one partition of a wall's contacts (then of all, in order). */
-    struct WallTotals
-    {
-      double elastic = 0.0, dissipated = 0.0; ///< [J]
-      double wall_force[3] = {0.0, 0.0, 0.0}; ///< on the wall [N]
-      double worst = 0.0;                     ///< max delta / r_i [-]
-      unsigned long long n_contacts = 0;
-
-      void add(const WallTotals &o)
-      {
-        elastic += o.elastic;
-        dissipated += o.dissipated;
-        for (unsigned int c = 0; c < 3; ++c)
-          wall_force[c] += o.wall_force[c];
-        worst = std::max(worst, o.worst);
-        n_contacts += o.n_contacts;
-      }
-    };
-  } // namespace internal
-
-  /** The first particle whose overlap ratio with @p wall reaches @p worst. */
-  template <class Wall>
-  unsigned int first_overlapping(const Wall &wall, const ParticleArrays &p,
-                                 const double worst)
-  {
-    for (unsigned int i = 0; i < p.n_local; ++i)
-      {
-        double ux, uy, uz;
-        const double dist = wall.distance(p.x[i], p.y[i], p.z[i], ux, uy, uz);
-        if ((p.radius[i] - dist) / p.radius[i] >= worst)
-          return i;
-      }
-    return 0;
-  }
-
   /**
    * @brief Contacts of every particle with one wall through the same law as
    * particle-particle contacts: the wall is a partner of infinite radius
@@ -109,14 +70,17 @@ namespace torshear::dem
                          const unsigned int n_parts, ContactTally &tally,
                          double wall_force[3], const double overlap_limit = 1.0)
   {
-    std::vector<internal::WallTotals> totals(n_parts);
-    const HistorySlots history(h);
-    const ForceSlice forces{p.fx.data(), p.fy.data(), p.fz.data(),
-                            p.tx.data(), p.ty.data(), p.tz.data()};
+    const unsigned int n = p.n_local;
+    // per partition: elastic, dissipated, wall force x, y, z, worst ratio
+    constexpr unsigned int n_sums = 6;
+    std::vector<double> sums(n_sums * n_parts, 0.0);
+    std::vector<unsigned long long> counts(n_parts, 0);
     for_each_partition(
-      p.n_local, n_parts, n_threads,
+      n, n_parts, n_threads,
       [&](const unsigned int part, const IndexRange range) {
-        internal::WallTotals local;
+        double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0, wfz = 0.0,
+               worst = 0.0;
+        unsigned long long n_contacts = 0;
         for (unsigned int i = range.begin; i < range.end; ++i)
           {
             const double ri = p.radius[i];
@@ -127,42 +91,88 @@ namespace torshear::dem
                                        ri;
             if (dist >= ri)
               {
-                history.release(i);
+                if (h.touching[i])
+                  {
+                    h.spring_x[i] = h.spring_y[i] = h.spring_z[i] = 0.0;
+                    h.roll_x[i] = h.roll_y[i] = h.roll_z[i] = 0.0;
+                    h.touching[i] = 0;
+                  }
                 continue;
               }
-            history.touching[i] = 1;
+            h.touching[i] = 1;
             double contact_point[3];
             wall_kinematics(wall, p, i, dist, kin, contact_point);
-            auto hist = history.load<typename Law::History>(i);
+            typename Law::History hist{{h.spring_x[i], h.spring_y[i],
+                                        h.spring_z[i]},
+                                       {h.roll_x[i], h.roll_y[i], h.roll_z[i]}};
             const PairForce f = Law::evaluate(params[p.type[i]], kin, hist, dt);
-            history.store(i, hist);
-            forces.add(i, f.fx, f.fy, f.fz, f.tix, f.tiy, f.tiz);
-            local.wall_force[0] -= f.fx;
-            local.wall_force[1] -= f.fy;
-            local.wall_force[2] -= f.fz;
-            local.elastic += f.elastic_energy;
-            local.dissipated += f.dissipated_energy;
-            ++local.n_contacts;
-            local.worst = std::max(local.worst, kin.overlap / ri);
+            h.spring_x[i] = hist.t.sx;
+            h.spring_y[i] = hist.t.sy;
+            h.spring_z[i] = hist.t.sz;
+            h.roll_x[i] = hist.r.mx;
+            h.roll_y[i] = hist.r.my;
+            h.roll_z[i] = hist.r.mz;
+            p.fx[i] += f.fx;
+            p.fy[i] += f.fy;
+            p.fz[i] += f.fz;
+            p.tx[i] += f.tix;
+            p.ty[i] += f.tiy;
+            p.tz[i] += f.tiz;
+            wfx -= f.fx;
+            wfy -= f.fy;
+            wfz -= f.fz;
+            elastic += f.elastic_energy;
+            dissipated += f.dissipated_energy;
+            ++n_contacts;
+            worst = std::max(worst, kin.overlap / ri);
           }
-        totals[part] = local;
+        double *out = &sums[n_sums * part];
+        out[0] = elastic;
+        out[1] = dissipated;
+        out[2] = wfx;
+        out[3] = wfy;
+        out[4] = wfz;
+        out[5] = worst;
+        counts[part] = n_contacts;
       });
-    internal::WallTotals sum;
+    double elastic = 0.0, dissipated = 0.0, wfx = 0.0, wfy = 0.0, wfz = 0.0;
+    double worst = 0.0;
+    unsigned long long n_contacts = 0;
     for (unsigned int part = 0; part < n_parts; ++part)
-      sum.add(totals[part]);
+      {
+        const double *in = &sums[n_sums * part];
+        elastic += in[0];
+        dissipated += in[1];
+        wfx += in[2];
+        wfy += in[3];
+        wfz += in[4];
+        worst = std::max(worst, in[5]);
+        n_contacts += counts[part];
+      }
     // the offending particle is only needed when the watchdog trips (rare)
-    const unsigned int worst_i =
-      sum.worst > overlap_limit ? first_overlapping(wall, p, sum.worst) : 0;
+    unsigned int worst_i = 0;
+    if (worst > overlap_limit)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          double ux, uy, uz;
+          const double dist = wall.distance(p.x[i], p.y[i], p.z[i], ux, uy, uz);
+          if ((p.radius[i] - dist) / p.radius[i] >= worst)
+            {
+              worst_i = i;
+              break;
+            }
+        }
     ContactTally t;
-    t.elastic_energy = sum.elastic;
-    t.dissipated_energy = sum.dissipated;
-    t.n_contacts = sum.n_contacts;
-    t.worst_overlap_ratio = sum.worst;
+    t.elastic_energy = elastic;
+    t.dissipated_energy = dissipated;
+    t.n_contacts = n_contacts;
+    t.worst_overlap_ratio = worst;
     t.worst_i = worst_i;
     t.worst_j = worst_i;
     tally.add(t);
-    for (unsigned int c = 0; c < 3; ++c)
-      wall_force[c] += sum.wall_force[c];
+    wall_force[0] += wfx;
+    wall_force[1] += wfy;
+    wall_force[2] += wfz;
   }
 
   /** @brief Partner id of wall contacts in ContactRecord (no particle). */
