@@ -17,6 +17,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 2.1 REQUIRED CONFIG) # the command line (apps/)
 option(BUILD_TESTING "Build the tests (GoogleTest and the ctest cases)" ON)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

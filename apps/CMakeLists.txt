@@ -1,5 +1,6 @@
 add_executable(torshear
   torshear.cc
+  command.cc
   dem_command.cc
   prm_check_command.cc
   prm_template_command.cc
@@ -15,7 +16,7 @@ add_executable(torshear
 )
 torshear_setup_target(torshear)
 target_link_libraries(torshear torshear_gap torshear_torsion torshear_analysis
-  torshear_specimen torshear_fem torshear_dem torshear_common)
+  torshear_specimen torshear_fem torshear_dem torshear_common CLI11::CLI11)
 set_source_files_properties(script_directory.cc PROPERTIES
   COMPILE_DEFINITIONS TORSHEAR_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")
 install(TARGETS torshear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,22 +1,28 @@
 #ifndef TORSHEAR_APPS_COMMANDS_H
 #define TORSHEAR_APPS_COMMANDS_H
 
+#include "apps/command.h"
+
 #include <string>
 #include <vector>
 
 namespace torshear::apps
 {
-  /** Each returns the process exit status (0 ok, 2 bad input). */
-  int dem_command(const std::vector<std::string> &args);
-  int prm_template_command(const std::vector<std::string> &args);
-  int prm_check_command(const std::vector<std::string> &args);
-  int loops_command(const std::vector<std::string> &args);
-  int curves_command(const std::vector<std::string> &args);
-  int continuum_command(const std::vector<std::string> &args);
-  int measure_command(const std::vector<std::string> &args);
-  int specimen_command(const std::vector<std::string> &args);
-  int run_command(const std::vector<std::string> &args);
-  int gap_command(const std::vector<std::string> &args);
+  /**
+   * Each adds its subcommand to the front door (apps/torshear.cc): the
+   * parser with usage, arguments and an example, and the action, which
+   * returns the process exit status (0 ok, 2 bad input, 3 physics).
+   */
+  Command add_dem_command(CLI::App &front);
+  Command add_prm_template_command(CLI::App &front);
+  Command add_prm_check_command(CLI::App &front);
+  Command add_loops_command(CLI::App &front);
+  Command add_curves_command(CLI::App &front);
+  Command add_continuum_command(CLI::App &front);
+  Command add_measure_command(CLI::App &front);
+  Command add_specimen_command(CLI::App &front);
+  Command add_run_command(CLI::App &front);
+  Command add_gap_command(CLI::App &front);
 
   /** @brief Directory part of a path ("." if none). */
   std::string directory_of(const std::string &path);

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 
 namespace torshear::apps
@@ -62,64 +64,91 @@ namespace torshear::apps
                     << e.what() << std::endl;
         }
     }
+
+    struct GapArguments
+    {
+      std::string file;
+      std::vector<std::string> one_run; ///< MODEL EFFECT VALUE, or empty
+    };
+
+    // one DEM run of the diagnosis into its cache
+    int run_one(const GapArguments &a, const gap::GapParameters &p,
+                const coupling::TorsionCase &screening,
+                const coupling::TorsionCase &full)
+    {
+      const std::string &model = a.one_run[0], &effect = a.one_run[1];
+      double value = 0.0;
+      try
+        {
+          value = std::stod(a.one_run[2]);
+        }
+      catch (const std::exception &)
+        {
+          throw InputError("--one-run: value '" + a.one_run[2] +
+                           "' is not a number.");
+        }
+      gap::run_one_gap_run(p, screening, full, model, effect, value, std::cout);
+      if (model == "full" && effect == "none")
+        main_job_analysis(full);
+      return 0;
+    }
+
+    int run(const GapArguments &a)
+    {
+      dealii::ParameterHandler prm;
+      gap::GapParameters::declare(prm);
+      dem::read_parameter_file(a.file, prm);
+      gap::GapParameters p;
+      p.parse(prm);
+      p.input_directory = directory_of(a.file);
+      // every case is read and checked before anything is written
+      const auto screening = load_case(p.input_directory, p.screening_case);
+      const auto full = load_case(p.input_directory, p.full_case);
+      std::map<std::string, coupling::TorsionCase> others;
+      for (const auto &[test, file] : p.heldout_cases)
+        others[test] = load_case(p.input_directory, file);
+      if (!a.one_run.empty())
+        return run_one(a, p, screening, full);
+      const std::string self =
+        std::filesystem::read_symlink("/proc/self/exe").string();
+      const gap::GapChildCommand child =
+        [self, prm_file = a.file](const std::string &model,
+                                  const std::string &effect,
+                                  const double value) {
+          char v[32];
+          std::snprintf(v, sizeof v, "%.17g", value);
+          return std::vector<std::string>{self,  "gap",  prm_file, "--one-run",
+                                          model, effect, v};
+        };
+      const auto results =
+        gap::run_gap_diagnosis(p, screening, full, others, std::cout, child);
+      if (!std::filesystem::exists(results.full_twist_directory +
+                                   "/profiles.csv"))
+        main_job_analysis(full);
+      std::cout << "report: "
+                << gap::write_gap_report(results, apps::script_directory())
+                << std::endl;
+      return 0;
+    }
   } // namespace
 
-  int gap_command(const std::vector<std::string> &args)
+  Command add_gap_command(CLI::App &front)
   {
-    // torshear gap CASE.prm --one-run MODEL EFFECT VALUE: one DEM run of
-    // the diagnosis into its cache (what 'parallel runs' starts as children)
-    const bool one_run = args.size() == 5 && args[1] == "--one-run";
-    if (args.size() != 1 && !one_run)
-      throw InputError("usage: torshear gap CASE.prm");
-    dealii::ParameterHandler prm;
-    gap::GapParameters::declare(prm);
-    dem::read_parameter_file(args[0], prm);
-    gap::GapParameters p;
-    p.parse(prm);
-    p.input_directory = directory_of(args[0]);
-    // every case is read and checked before anything is written
-    const auto screening = load_case(p.input_directory, p.screening_case);
-    const auto full = load_case(p.input_directory, p.full_case);
-    std::map<std::string, coupling::TorsionCase> others;
-    for (const auto &[test, file] : p.heldout_cases)
-      others[test] = load_case(p.input_directory, file);
-    if (one_run)
-      {
-        double value = 0.0;
-        try
-          {
-            value = std::stod(args[4]);
-          }
-        catch (const std::exception &)
-          {
-            throw InputError("--one-run: value '" + args[4] +
-                             "' is not a number.");
-          }
-        gap::run_one_gap_run(p, screening, full, args[2], args[3], value,
-                             std::cout);
-        if (args[2] == "full" && args[3] == "none")
-          main_job_analysis(full);
-        return 0;
-      }
-    const std::string self =
-      std::filesystem::read_symlink("/proc/self/exe").string();
-    const std::string prm_file = args[0];
-    const gap::GapChildCommand child =
-      [self, prm_file](const std::string &model, const std::string &effect,
-                       const double value) {
-        char v[32];
-        std::snprintf(v, sizeof v, "%.17g", value);
-        return std::vector<std::string>{self,  "gap",  prm_file, "--one-run",
-                                        model, effect, v};
-      };
-    const auto results =
-      gap::run_gap_diagnosis(p, screening, full, others, std::cout, child);
-    if (!std::filesystem::exists(results.full_twist_directory +
-                                 "/profiles.csv"))
-      main_job_analysis(full);
-    std::cout << "report: "
-              << gap::write_gap_report(results, apps::script_directory())
-              << std::endl;
-    return 0;
+    auto a = std::make_shared<GapArguments>();
+    CLI::App *c = add_subcommand(
+      front, "gap",
+      "Sim-to-real gap diagnosis (docs/theory/gap_diagnosis.md): where the "
+      "DEM-vs-lab gap lies, which candidate effect explains it, how far it "
+      "shrinks on held-out tests, and twin experiments on planted effects.",
+      "torshear gap examples/g1_gap.prm");
+    add_case_file(*c, a->file,
+                  "the diagnosis (the gap diagnosis section "
+                  "and the cases it names)");
+    // one DEM run of the diagnosis into its cache: what 'parallel runs'
+    // starts as children (not for users; hidden from the help)
+    c->add_option("--one-run", a->one_run, "MODEL EFFECT VALUE")
+      ->expected(3)
+      ->group("");
+    return {c, [a] { return run(*a); }, Distribution::one_rank, false};
   }
 } // namespace torshear::apps

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <regex>
 #include <sstream>
 
@@ -104,40 +105,51 @@ namespace torshear::apps
       return "gap diagnosis: " + std::to_string(p.candidates.size()) +
              " candidates, " + std::to_string(cases.size()) + " cases";
     }
+
+    int run(const std::string &file)
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw InputError("cannot open the parameter file '" + file + "'.");
+      std::stringstream text;
+      text << in.rdbuf();
+      dealii::ParameterHandler prm;
+      declare_all_parameters(prm);
+      dem::read_parameter_file(file, prm);
+      std::string summary;
+      const auto add = [&summary](const std::string &part) {
+        summary += (summary.empty() ? "" : "; ") + part;
+      };
+      if (uses(text.str(), "dem"))
+        add(check_dem(prm, file));
+      if (uses(text.str(), "specimen"))
+        add(check_specimen(prm, file));
+      if (uses(text.str(), "torsional test"))
+        add(check_torsional_test(prm, file));
+      if (uses(text.str(), "curves"))
+        add(check_curves(prm, file));
+      if (uses(text.str(), "continuum"))
+        add(check_continuum(prm, file));
+      if (uses(text.str(), "gap diagnosis"))
+        add(check_gap(prm, file));
+      if (summary.empty())
+        throw InputError(file + " uses no known module (subsection dem, "
+                                "curves, continuum or gap diagnosis).");
+      std::cout << file << ": ok (" << summary << ")\n";
+      return 0;
+    }
   } // namespace
 
-  int prm_check_command(const std::vector<std::string> &args)
+  Command add_prm_check_command(CLI::App &front)
   {
-    if (args.size() != 1)
-      throw InputError("usage: torshear prm-check CASE.prm");
-    std::ifstream in(args[0]);
-    if (!in)
-      throw InputError("cannot open the parameter file '" + args[0] + "'.");
-    std::stringstream text;
-    text << in.rdbuf();
-    dealii::ParameterHandler prm;
-    declare_all_parameters(prm);
-    dem::read_parameter_file(args[0], prm);
-    std::string summary;
-    const auto add = [&summary](const std::string &part) {
-      summary += (summary.empty() ? "" : "; ") + part;
-    };
-    if (uses(text.str(), "dem"))
-      add(check_dem(prm, args[0]));
-    if (uses(text.str(), "specimen"))
-      add(check_specimen(prm, args[0]));
-    if (uses(text.str(), "torsional test"))
-      add(check_torsional_test(prm, args[0]));
-    if (uses(text.str(), "curves"))
-      add(check_curves(prm, args[0]));
-    if (uses(text.str(), "continuum"))
-      add(check_continuum(prm, args[0]));
-    if (uses(text.str(), "gap diagnosis"))
-      add(check_gap(prm, args[0]));
-    if (summary.empty())
-      throw InputError(args[0] + " uses no known module (subsection dem, "
-                                 "curves, continuum or gap diagnosis).");
-    std::cout << args[0] << ": ok (" << summary << ")\n";
-    return 0;
+    auto file = std::make_shared<std::string>();
+    CLI::App *c = add_subcommand(
+      front, "prm-check",
+      "Parse and validate every module a .prm file uses (dem, specimen, "
+      "torsional test, curves, continuum, gap diagnosis with the cases it "
+      "names); write nothing; exit 0, or 2 naming the entry.",
+      "torshear prm-check examples/g1_ts_test.prm");
+    add_case_file(*c, *file, "the file to check");
+    return {c, [file] { return run(*file); }, Distribution::one_rank, false};
   }
 } // namespace torshear::apps

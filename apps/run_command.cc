@@ -1,6 +1,5 @@
-// torshear run CASE.prm [--resume | --analyse | --rebuild] [--threads N]: the
-// cyclic torsional shear
-// test end to end (coupling/torsion/torsion_run.h): the specimen (built once, then
+// torshear run CASE.prm [--resume | --analyse | --rebuild] [--threads N]:
+// the cyclic torsional shear test end to end (coupling/torsion/torsion_run.h): the specimen (built once, then
 // taken from its phase-3 checkpoint), the cyclic twist of the cap and glued
 // band, G and D per amplitude against the lab, the continuum reference,
 // profiles along the height, a report with figures.
@@ -12,79 +11,91 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace torshear::apps
 {
-  int run_command(const std::vector<std::string> &args)
+  namespace
   {
-    const std::string usage = "usage: torshear run CASE.prm [--resume | "
-                              "--analyse | --rebuild] [--threads N]";
-    if (args.empty())
-      throw InputError(usage);
-    // --analyse: the analysis and report of a finished twist again (other
-    // harmonics, lab test, continuum exponent), without stepping.
-    // --threads N overrides dem/simulation/threads (the numbers do not
-    // depend on it: 'force partitions'), e.g. for runs side by side.
-    // --rebuild: the specimen built again, though one exists (a specimen
-    // made from other inputs is refused otherwise, naming the entries)
-    auto mode = coupling::TorsionRunMode::fresh;
-    bool rebuild = false;
-    unsigned int threads = 0;
-    for (std::size_t k = 1; k < args.size(); ++k)
-      if (args[k] == "--resume" && mode == coupling::TorsionRunMode::fresh)
-        mode = coupling::TorsionRunMode::resume;
-      else if (args[k] == "--analyse" &&
-               mode == coupling::TorsionRunMode::fresh)
-        mode = coupling::TorsionRunMode::analyse;
-      else if (args[k] == "--rebuild" && !rebuild)
-        rebuild = true;
-      else if (args[k] == "--threads" && threads == 0 && k + 1 < args.size())
+    struct RunArguments
+    {
+      std::string file;
+      bool resume = false, analyse = false, rebuild = false;
+      unsigned int threads = 0;
+    };
+
+    int run(const RunArguments &a)
+    {
+      const auto mode = a.resume  ? coupling::TorsionRunMode::resume :
+                        a.analyse ? coupling::TorsionRunMode::analyse :
+                                    coupling::TorsionRunMode::fresh;
+      const bool rebuild = a.rebuild;
+      const unsigned int threads = a.threads;
+      dealii::ParameterHandler prm;
+      dem::SpecimenParameters sp;
+      dem::TorsionTestParameters tp;
+      dem::DemParameters base = load_specimen_case(a.file, prm, sp, tp);
+      if (threads > 0)
         {
-          const std::string &v = args[++k];
-          char *end = nullptr;
-          const long n = std::strtol(v.c_str(), &end, 10);
-          if (v.empty() || *end != '\0' || n < 1 || n > 256)
-            throw InputError("'--threads' = '" + v +
-                             "' is outside the allowed range: an integer in "
-                             "[1, 256] (threads of this run) [-].");
-          threads = static_cast<unsigned int>(n);
+          base.n_threads = threads;
+          prm.enter_subsection("dem");
+          prm.enter_subsection("simulation");
+          prm.set("threads", static_cast<long int>(threads));
+          prm.leave_subsection();
+          prm.leave_subsection();
         }
-      else
-        throw InputError(usage);
-    dealii::ParameterHandler prm;
-    dem::SpecimenParameters sp;
-    dem::TorsionTestParameters tp;
-    dem::DemParameters base = load_specimen_case(args[0], prm, sp, tp);
-    if (threads > 0)
-      {
-        base.n_threads = threads;
-        prm.enter_subsection("dem");
-        prm.enter_subsection("simulation");
-        prm.set("threads", static_cast<long int>(threads));
-        prm.leave_subsection();
-        prm.leave_subsection();
-      }
-    if (rebuild && mode != coupling::TorsionRunMode::fresh)
-      throw InputError("'--rebuild' builds the specimen and twists it anew: "
-                       "not with --resume or --analyse.\n" +
-                       usage);
-    if (rebuild && !tp.specimen_from.empty())
-      throw InputError("'--rebuild' builds this case's own specimen, but "
-                       "'torsional test/specimen from' = '" +
-                       tp.specimen_from + "' twists another case's.");
-    std::ostringstream text;
-    prm.print_parameters(text, dealii::ParameterHandler::PRM);
-    if (rebuild)
-      {
-        dem::SpecimenRunOptions o; // from phase 1, the old states replaced
-        o.parameters_text = text.str();
-        dem::run_specimen(base, sp, o, std::cout);
-      }
-    const std::string report =
-      coupling::run_torsion_test(base, sp, tp, text.str(), mode,
-                                 apps::script_directory(), std::cout);
-    std::cout << "report: " << report << std::endl;
-    return 0;
+      if (rebuild && !tp.specimen_from.empty())
+        throw InputError("'--rebuild' builds this case's own specimen, but "
+                         "'torsional test/specimen from' = '" +
+                         tp.specimen_from + "' twists another case's.");
+      std::ostringstream text;
+      prm.print_parameters(text, dealii::ParameterHandler::PRM);
+      if (rebuild)
+        {
+          dem::SpecimenRunOptions o; // from phase 1, the old states replaced
+          o.parameters_text = text.str();
+          dem::run_specimen(base, sp, o, std::cout);
+        }
+      const std::string report =
+        coupling::run_torsion_test(base, sp, tp, text.str(), mode,
+                                   apps::script_directory(), std::cout);
+      std::cout << "report: " << report << std::endl;
+      return 0;
+    }
+  } // namespace
+
+  Command add_run_command(CLI::App &front)
+  {
+    auto a = std::make_shared<RunArguments>();
+    CLI::App *c = add_subcommand(
+      front, "run",
+      "The cyclic torsional shear test end to end: the specimen (built once, "
+      "then taken from its phase-3 checkpoint), the twist, G and D per "
+      "amplitude against the lab, the continuum reference, profiles, a "
+      "report with figures.",
+      "torshear run examples/g1_ts_test.prm --threads 2");
+    add_case_file(*c, a->file,
+                  "the test case (dem, specimen, torsional "
+                  "test sections)");
+    auto *resume = c->add_flag("--resume", a->resume,
+                               "continue an interrupted twist from its "
+                               "checkpoint");
+    auto *analyse =
+      c->add_flag("--analyse", a->analyse,
+                  "analyse a finished twist again (other harmonics, lab test, "
+                  "continuum exponent) without stepping");
+    c->add_flag("--rebuild", a->rebuild,
+                "build the specimen anew though one exists (a specimen made "
+                "from other inputs is refused otherwise)")
+      ->excludes(resume)
+      ->excludes(analyse);
+    resume->excludes(analyse);
+    c->add_option("--threads", a->threads,
+                  "overrides dem/simulation/threads; the numbers do not "
+                  "depend on it")
+      ->check(integer_in(1, 256, "threads of this run"))
+      ->type_name("N");
+    return {c, [a] { return run(*a); }, Distribution::one_rank, true};
   }
 } // namespace torshear::apps

@@ -8,53 +8,56 @@
 #include "dem/specimen/parameters.h"
 
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace torshear::apps
 {
   namespace
   {
-    unsigned int parse_phase(const std::string &v)
+    struct SpecimenArguments
     {
-      if (v != "1" && v != "2" && v != "3")
-        throw InputError("'--from-phase' = " + v +
-                         " is outside the allowed range {1, 2, 3}.");
-      return static_cast<unsigned int>(std::stoul(v));
+      std::string file;
+      unsigned int from_phase = 1;
+      bool resume = false;
+    };
+
+    int run(const SpecimenArguments &a)
+    {
+      dealii::ParameterHandler prm;
+      dem::SpecimenParameters sp;
+      dem::TorsionTestParameters tp; // declared so that a test case builds
+      const dem::DemParameters base = load_specimen_case(a.file, prm, sp, tp);
+      std::ostringstream text;
+      prm.print_parameters(text, dealii::ParameterHandler::PRM);
+      dem::SpecimenRunOptions options;
+      options.from_phase = a.from_phase;
+      options.resume = a.resume;
+      options.parameters_text = text.str();
+      dem::run_specimen(base, sp, options, std::cout);
+      std::cout << "report: " << base.output_directory << "/specimen_report.md"
+                << std::endl;
+      return 0;
     }
   } // namespace
 
-  int specimen_command(const std::vector<std::string> &args)
+  Command add_specimen_command(CLI::App &front)
   {
-    const std::string usage =
-      "usage: torshear specimen CASE.prm [--from-phase N | --resume]";
-    if (args.empty() || args.size() > 3)
-      throw InputError(usage);
-    unsigned int from_phase = 1;
-    bool resume = false;
-    for (std::size_t k = 1; k < args.size(); ++k)
-      if (args[k] == "--from-phase" && k + 1 < args.size())
-        from_phase = parse_phase(args[++k]);
-      else if (args[k] == "--resume" && !resume && from_phase == 1)
-        resume = true;
-      else
-        throw InputError("unexpected argument '" + args[k] + "'. " + usage);
-    if (resume && from_phase != 1)
-      throw InputError("'--resume' and '--from-phase' exclude each other. " +
-                       usage);
-
-    dealii::ParameterHandler prm;
-    dem::SpecimenParameters sp;
-    dem::TorsionTestParameters tp; // declared so that a test case builds too
-    const dem::DemParameters base = load_specimen_case(args[0], prm, sp, tp);
-    std::ostringstream text;
-    prm.print_parameters(text, dealii::ParameterHandler::PRM);
-    dem::SpecimenRunOptions options;
-    options.from_phase = from_phase;
-    options.resume = resume;
-    options.parameters_text = text.str();
-    dem::run_specimen(base, sp, options, std::cout);
-    std::cout << "report: " << base.output_directory << "/specimen_report.md"
-              << std::endl;
-    return 0;
+    auto a = std::make_shared<SpecimenArguments>();
+    CLI::App *c = add_subcommand(
+      front, "specimen",
+      "Build the torsional shear specimen: deposition, seating of the cap, "
+      "confinement (phases 1-3), a checkpoint after each and a report.",
+      "torshear specimen examples/g1_ts_test.prm --from-phase 3");
+    add_case_file(*c, a->file, "the specimen or test case");
+    auto *from = c->add_option("--from-phase", a->from_phase,
+                               "run again from this phase, on the previous "
+                               "phase's checkpoint")
+                   ->check(integer_in(1, 3, "specimen phase"))
+                   ->type_name("N");
+    c->add_flag("--resume", a->resume,
+                "continue an interrupted phase from its checkpoint")
+      ->excludes(from);
+    return {c, [a] { return run(*a); }, Distribution::one_rank, true};
   }
 } // namespace torshear::apps

@@ -1,4 +1,5 @@
-// torshear: one front door with subcommands.
+// torshear: one front door with subcommands, parsed with CLI11. Each
+// command answers --help with its usage, arguments and an example.
 #include "apps/commands.h"
 #include "apps/script_directory.h"
 #include "common/errors.h"
@@ -13,31 +14,75 @@
 
 namespace
 {
-  void usage(std::ostream &out)
+  using torshear::apps::Command;
+
+  std::vector<Command> add_commands(CLI::App &front)
   {
-    out << "usage: torshear <command> [arguments]   (torshear --version)\n"
-           "commands:\n"
-           "  dem CASE.prm            run a DEM scenario\n"
-           "  prm-template [--markdown]\n"
-           "                          print every parameter with default, "
-           "unit, range\n"
-           "  prm-check CASE.prm      parse and validate; exit 0 or 2\n"
-           "  loops SERIES.csv        G and D per cycle of a time,gamma,tau "
-           "record\n"
-           "  curves CASE.prm         lab curves, model fits, noise floor, "
-           "tables and plots\n"
-           "  continuum CASE.prm      deal.II torsion reference of the "
-           "specimen\n"
-           "  measure CASE.prm [N]   stress and void ratio profile of the "
-           "case's particles\n"
-           "  run CASE.prm [--resume | --analyse | --rebuild] [--threads N]\n"
-           "                          the cyclic torsional shear test end "
-           "to end\n"
-           "  gap CASE.prm            sim-to-real gap diagnosis: where, "
-           "which effect, how much, twins\n"
-           "  specimen CASE.prm [--from-phase N | --resume]\n"
-           "                          build the torsional shear specimen "
-           "(phases 1-3)\n";
+    namespace a = torshear::apps;
+    return {
+      a::add_run_command(front),       a::add_specimen_command(front),
+      a::add_gap_command(front),       a::add_dem_command(front),
+      a::add_curves_command(front),    a::add_continuum_command(front),
+      a::add_loops_command(front),     a::add_measure_command(front),
+      a::add_prm_check_command(front), a::add_prm_template_command(front)};
+  }
+
+  void print_version()
+  {
+    std::cout << "torshear " << torshear::version() << "\ncommit "
+              << torshear::git_commit() << "\nbuild " << torshear::build_flags()
+              << "\nscripts " << torshear::apps::script_directory() << "\n";
+  }
+
+  // Only the commands that distribute run on several MPI ranks; any other
+  // would run the same job once per rank into the same files.
+  void check_ranks(const Command &c)
+  {
+    const unsigned int n_ranks =
+      dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+    if (n_ranks > 1 && c.distribution == torshear::apps::Distribution::one_rank)
+      throw torshear::InputError(
+        "'torshear " + c.parser->get_name() +
+        "' runs on one MPI rank (its DEM uses the threads of one process; "
+        "'continuum' alone distributes), but it was started on " +
+        std::to_string(n_ranks) +
+        " ranks: run it without mpirun, or with -np 1.");
+  }
+
+  // The parsed command, run; the exit status (2 for bad input, 3 for a
+  // physics failure, 128 + signal when stopped at a checkpoint).
+  int run(const Command &c)
+  {
+    try
+      {
+        check_ranks(c);
+        // the commands that step a solver here stop at a checkpoint on
+        // SIGTERM / SIGINT (the gap diagnosis's children and pool keep the
+        // default: a killed child's run is made again)
+        if (c.stops_at_checkpoint)
+          torshear::dem::install_stop_handlers();
+        return c.run();
+      }
+    catch (const torshear::dem::Interrupted &e)
+      {
+        std::cerr << "torshear: " << e.what() << std::endl;
+        return 128 + e.signal();
+      }
+    catch (const torshear::InputError &e)
+      {
+        std::cerr << e.what() << std::endl;
+        return 2;
+      }
+    catch (const torshear::PhysicsError &e)
+      {
+        std::cerr << e.what() << std::endl;
+        return 3;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "torshear: " << e.what() << std::endl;
+        return 1;
+      }
   }
 } // namespace
 
@@ -49,88 +94,43 @@ int main(int argc, char **argv)
   // refuse each other. Unless the user decided otherwise, it is off.
   setenv("HDF5_USE_FILE_LOCKING", "FALSE", 0);
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  if (argc < 2)
-    {
-      usage(std::cerr);
-      return 2;
-    }
-  const std::string command = argv[1];
-  const std::vector<std::string> args(argv + 2, argv + argc);
+  CLI::App front("torshear: the cyclic torsional shear test on granular "
+                 "media, in DEM beside a deal.II continuum model, and the "
+                 "diagnosis of where simulation and laboratory disagree.",
+                 "torshear");
+  front.footer("Each command answers 'torshear COMMAND --help' with its "
+               "usage, arguments and an example.\nexit status: 0 ok, 2 bad "
+               "input, 3 a physics failure.");
+  front.require_subcommand(0, 1);
+  bool version = false;
+  front.add_flag("--version", version,
+                 "print the version, git commit, build flags and the "
+                 "scripts' directory");
+  const std::vector<Command> commands = add_commands(front);
   try
     {
-      // only the continuum model distributes over MPI ranks (the DEM runs
-      // on the threads of one process): any other command on several ranks
-      // would run the same job once per rank into the same files
-      const unsigned int n_ranks =
-        dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-      if (n_ranks > 1 && command != "continuum")
-        throw torshear::InputError(
-          "'torshear " + command +
-          "' runs on one MPI rank (its DEM uses the "
-          "threads of one process; 'continuum' alone distributes), but it "
-          "was started on " +
-          std::to_string(n_ranks) +
-          " ranks: run it without mpirun, or with -np 1.");
-      // the commands that step a solver in this process stop at a
-      // checkpoint on SIGTERM / SIGINT (the gap diagnosis's children and
-      // pool keep the default: a killed child's run is made again)
-      if (command == "dem" || command == "run" || command == "specimen")
-        torshear::dem::install_stop_handlers();
-      if (command == "dem")
-        return torshear::apps::dem_command(args);
-      if (command == "prm-template")
-        return torshear::apps::prm_template_command(args);
-      if (command == "prm-check")
-        return torshear::apps::prm_check_command(args);
-      if (command == "loops")
-        return torshear::apps::loops_command(args);
-      if (command == "curves")
-        return torshear::apps::curves_command(args);
-      if (command == "continuum")
-        return torshear::apps::continuum_command(args);
-      if (command == "measure")
-        return torshear::apps::measure_command(args);
-      if (command == "run")
-        return torshear::apps::run_command(args);
-      if (command == "gap")
-        return torshear::apps::gap_command(args);
-      if (command == "specimen")
-        return torshear::apps::specimen_command(args);
-      if (command == "--version" || command == "version")
-        {
-          std::cout << "torshear " << torshear::version() << "\ncommit "
-                    << torshear::git_commit() << "\nbuild "
-                    << torshear::build_flags() << "\nscripts "
-                    << torshear::apps::script_directory() << "\n";
-          return 0;
-        }
-      if (command == "-h" || command == "--help" || command == "help")
-        {
-          usage(std::cout);
-          return 0;
-        }
-      std::cerr << "torshear: unknown command '" << command << "'\n";
-      usage(std::cerr);
+      front.parse(argc, argv);
+    }
+  catch (const CLI::CallForHelp &e)
+    {
+      return front.exit(e);
+    }
+  catch (const CLI::ParseError &e)
+    {
+      std::cerr << "torshear: " << e.what()
+                << "\nrun 'torshear --help' or 'torshear COMMAND --help' "
+                   "for the usage."
+                << std::endl;
       return 2;
     }
-  catch (const torshear::dem::Interrupted &e)
+  if (version)
     {
-      std::cerr << "torshear: " << e.what() << std::endl;
-      return 128 + e.signal();
+      print_version();
+      return 0;
     }
-  catch (const torshear::InputError &e)
-    {
-      std::cerr << e.what() << std::endl;
-      return 2;
-    }
-  catch (const torshear::PhysicsError &e)
-    {
-      std::cerr << e.what() << std::endl;
-      return 3;
-    }
-  catch (const std::exception &e)
-    {
-      std::cerr << "torshear: " << e.what() << std::endl;
-      return 1;
-    }
+  for (const Command &c : commands)
+    if (c.parser->parsed())
+      return run(c);
+  std::cerr << front.help();
+  return 2;
 }

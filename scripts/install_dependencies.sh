@@ -7,7 +7,7 @@
 set -euo pipefail
 
 packages=(cmake make g++ pkg-config clang-format libdeal.ii-dev libeigen3-dev petsc-dev
-          libhdf5-openmpi-dev libopenmpi-dev openmpi-bin libgtest-dev
+          libhdf5-openmpi-dev libopenmpi-dev openmpi-bin libgtest-dev libcli11-dev
           python3 python3-numpy python3-matplotlib)
 if [ "${1:-}" = "--paraview" ]; then
   packages+=(paraview python3-paraview xvfb xauth)

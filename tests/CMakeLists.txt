@@ -38,6 +38,13 @@ foreach(exit_case ${torshear_exit_cases})
   set_tests_properties(${exit_case_name} PROPERTIES LABELS unit)
 endforeach()
 
+# torshear COMMAND --help for every command: usage, arguments, an example
+# whose files exist; a missing argument named with exit 2
+add_test(NAME cli_help_for_every_command
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/help_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_help_for_every_command PROPERTIES LABELS unit)
+
 # torshear loops: one row per complete cycle of a closed-form Masing record
 # (gamma_a = 1e-4, gamma_r = 6e-4: D = 3.268 % from science notes 3.5), and
 # exit status 2 without output for a record of less than one cycle.

@@ -53,9 +53,9 @@ namespace torshear::coupling
 
     void detrend(LoopSeries &s, const LoopOptions &o)
     {
-      if (o.detrend == "none")
+      if (o.detrend == Detrend::none)
         return;
-      if (o.detrend == "linear")
+      if (o.detrend == Detrend::linear)
         {
           for (auto *v : {&s.gamma, &s.tau})
             {

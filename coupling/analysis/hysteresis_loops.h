@@ -15,13 +15,19 @@ namespace torshear::coupling
     std::string source = "series"; ///< file name, for messages
   };
 
+  /** @brief Offset and drift removal before a record is split into cycles. */
+  enum class Detrend
+  {
+    none,   ///< the record as it is
+    mean,   ///< the mean of the lead-in off both signals (the apparatus's way)
+    linear, ///< a least-squares line in time off both signals
+  };
+
   /** @brief Options of the loop analysis (docs/theory/hysteresis_analysis.md). */
   struct LoopOptions
   {
-    /// Offset and drift removal before splitting: none, mean (subtract the
-    /// mean of the lead-in, as the study's apparatus) or linear (subtract a
-    /// least-squares line in time from both signals).
-    std::string detrend = "mean";
+    /// Offset and drift removal before splitting
+    Detrend detrend = Detrend::mean;
     double lead_in = 0.0; ///< lead-in duration for 'mean' [s]; 0: whole record
     /// Crossing band: an up-crossing needs gamma to pass from below -h to
     /// above +h, h = fraction x robust amplitude [-] (noise immunity)

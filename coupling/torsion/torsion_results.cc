@@ -100,7 +100,7 @@ namespace torshear::coupling
             LoopOptions o;
             // a least-squares line in time off both signals: the slow
             // relaxation of the torque after the stage change and offsets
-            o.detrend = "linear";
+            o.detrend = Detrend::linear;
             o.harmonics = harmonics;
             const auto c = analyse_loops_at(ls, starts, o);
             const auto mean =

@@ -33,7 +33,7 @@ expect_refusal stale_specimen "specimen/confining pressure: 100000 -> 150000" \
   "$exe" specimen stale_pressure.prm --resume
 expect_refusal stale_analyse "torsional test/cycles: 2 -> 3" \
   "$exe" run stale_cycles.prm --analyse
-expect_refusal rebuild_analyse "not with --resume or --analyse" \
+expect_refusal rebuild_analyse "excludes" \
   "$exe" run stale_pressure.prm --rebuild --analyse
 after=$(fingerprint)
 if [ "$before" != "$after" ]; then

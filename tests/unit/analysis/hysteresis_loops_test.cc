@@ -115,7 +115,7 @@ TEST(HysteresisLoops, OffsetsAndLinearDriftAreRemoved)
       shifted.tau[k] += 20e3 - 500.0 * shifted.time[k];
     }
   coupling::LoopOptions linear;
-  linear.detrend = "linear";
+  linear.detrend = coupling::Detrend::linear;
   const auto a = coupling::analyse_loops(clean);
   const auto b = coupling::analyse_loops(shifted, linear);
   ASSERT_EQ(a.size(), b.size());
@@ -205,7 +205,7 @@ TEST(HysteresisLoops, PeriodicFitFiltersNoise)
     }
   const std::vector<double> starts{0.0, period, 2 * period};
   coupling::LoopOptions raw, fit;
-  raw.detrend = fit.detrend = "linear";
+  raw.detrend = fit.detrend = coupling::Detrend::linear;
   fit.harmonics = 3;
   const auto a = coupling::analyse_loops_at(s, starts, raw);
   const auto b = coupling::analyse_loops_at(s, starts, fit);
@@ -231,7 +231,7 @@ TEST(HysteresisLoops, PeriodicFitKeepsMasingLoops)
   const auto s = test_support::masing_series(backbone, gr, 3, 400);
   const std::vector<double> starts{1.0, 2.0, 3.0};
   coupling::LoopOptions fit;
-  fit.detrend = "none";
+  fit.detrend = coupling::Detrend::none;
   fit.harmonics = 7;
   const auto b = coupling::analyse_loops_at(s, starts, fit);
   const double d = coupling::masing_damping_closed_form(1.0);
