@@ -18,7 +18,10 @@ namespace torshear::gap
                        std::ostringstream &md)
     {
       md << "# Sim-to-real gap diagnosis\n\n"
-         << "Made by " << build_provenance() << ".\n\n"
+         << "Made by " << build_provenance() << "; each DEM run in a child "
+         << "process of 1 thread, up to " << results.parameters.parallel_runs
+         << " side by side, 1 MPI rank (a run's numbers do not depend on "
+            "the threads).\n\n"
          << "Models: the **full** specimen (" << results.n_soil_full
          << " soil spheres) is the baseline of the lab comparison; the "
             "**screening** model ("

@@ -42,6 +42,7 @@ done
 grep "DEM runs,\|\[pool\]" gap_small.log
 grep -q "2 DEM runs, 2 side by side of one thread each" gap_small.log || { echo "runs not side by side"; exit 1; }
 test "$(grep -c '\[pool\].*: done in' gap_small.log)" -eq 2 || { echo "a side-by-side run failed"; exit 1; }
+grep -q "^Made by torshear .*child process of 1 thread, up to [0-9]* side by side, 1 MPI rank" $d/report.md || { echo "the report does not name the threads and ranks"; exit 1; }
 grep -q "## Quality gate on the runs" $d/report.md || { echo "no quality gate table"; exit 1; }
 test "$(grep -c '^screening rolling_resistance=' $d/quality.csv)" -eq 6 || { echo "quality.csv lacks the runs"; exit 1; }
 cat $d/twins.csv
