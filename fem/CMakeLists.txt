@@ -8,3 +8,4 @@ add_library(torshear_fem
 torshear_setup_target(torshear_fem)
 target_link_libraries(torshear_fem torshear_common)
 torshear_install_library(torshear_fem)
+add_subdirectory(membrane)

@@ -34,6 +34,7 @@ check dem/contact_models    common dem
 check dem/walls             common dem
 check dem/specimen          common dem
 check fem                   common fem
+check fem/membrane          common fem
 check coupling/analysis     common coupling/analysis
 check coupling/torsion      common dem fem coupling/analysis coupling/torsion
 check coupling/gap          common dem fem coupling/analysis coupling/torsion coupling/gap

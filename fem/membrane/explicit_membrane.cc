@@ -1,0 +1,172 @@
+// The membrane's explicit time stepping and its rings.
+#include "fem/membrane/explicit_membrane.h"
+
+#include "fem/fem_errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace torshear::fem
+{
+  double SvkMembraneMaterial::wave_speed() const
+  {
+    return std::sqrt((lambda_s + 2.0 * mu) / density);
+  }
+
+  ExplicitMembrane::ExplicitMembrane(MembraneKernelData kernel,
+                                     SvkMembraneMaterial material)
+    : kernel_(std::move(kernel))
+    , material_(material)
+    , mass_(lumped_masses(kernel_, material_))
+    , hold_(kernel_.n_nodes, NodeHold::free)
+    , ring_(kernel_.n_nodes, 0)
+  {
+    position_.x = kernel_.x0;
+    position_.y = kernel_.y0;
+    position_.z = kernel_.z0;
+    velocity_.assign(kernel_.n_nodes);
+    force_.assign(kernel_.n_nodes);
+    external_.assign(kernel_.n_nodes);
+  }
+
+  void ExplicitMembrane::hold(const unsigned int ring, const NodeHold how,
+                              const std::function<bool(double)> &where)
+  {
+    for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
+      if (where(kernel_.z0[n]))
+        {
+          hold_[n] = how;
+          ring_[n] = static_cast<unsigned char>(ring);
+          place_held(n);
+        }
+  }
+
+  void ExplicitMembrane::set_ring_motion(const unsigned int ring,
+                                         const RingMotion &motion)
+  {
+    motion_.at(ring) = motion;
+  }
+
+  // a held node at its ring's rigid motion (sealed: all of it; axial
+  // held: its height only)
+  void ExplicitMembrane::place_held(const unsigned int n)
+  {
+    const RingMotion &m = motion_[ring_[n]];
+    if (hold_[n] == NodeHold::axial_held)
+      {
+        position_.z[n] = kernel_.z0[n] + m.shift[2];
+        velocity_.z[n] = 0.0;
+        return;
+      }
+    const double c = std::cos(m.angle), s = std::sin(m.angle);
+    position_.x[n] = c * kernel_.x0[n] - s * kernel_.y0[n] + m.shift[0];
+    position_.y[n] = s * kernel_.x0[n] + c * kernel_.y0[n] + m.shift[1];
+    position_.z[n] = kernel_.z0[n] + m.shift[2];
+  }
+
+  double ExplicitMembrane::stable_time_step() const
+  {
+    return 0.5 * kernel_.min_edge / material_.wave_speed();
+  }
+
+  void ExplicitMembrane::compute_forces()
+  {
+    force_ = external_;
+    add_internal_forces(kernel_, material_, position_, force_);
+    if (pressure_ != 0.0)
+      add_pressure_forces(kernel_, pressure_, position_, force_);
+  }
+
+  void ExplicitMembrane::step(const double dt)
+  {
+    compute_forces();
+    const double a = 1.0 - 0.5 * damping_ * dt, b = 1.0 + 0.5 * damping_ * dt;
+    for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
+      {
+        if (hold_[n] == NodeHold::sealed)
+          {
+            const double x = position_.x[n], y = position_.y[n],
+                         z = position_.z[n];
+            place_held(n);
+            velocity_.x[n] = (position_.x[n] - x) / dt;
+            velocity_.y[n] = (position_.y[n] - y) / dt;
+            velocity_.z[n] = (position_.z[n] - z) / dt;
+            continue;
+          }
+        const double w = dt / mass_[n];
+        velocity_.x[n] = (a * velocity_.x[n] + w * force_.x[n]) / b;
+        velocity_.y[n] = (a * velocity_.y[n] + w * force_.y[n]) / b;
+        position_.x[n] += dt * velocity_.x[n];
+        position_.y[n] += dt * velocity_.y[n];
+        if (hold_[n] == NodeHold::axial_held)
+          {
+            place_held(n);
+            continue;
+          }
+        velocity_.z[n] = (a * velocity_.z[n] + w * force_.z[n]) / b;
+        position_.z[n] += dt * velocity_.z[n];
+      }
+  }
+
+  double ExplicitMembrane::free_residual() const
+  {
+    double largest = 0.0, internal = 0.0;
+    for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
+      {
+        const double fx = std::abs(force_.x[n]), fy = std::abs(force_.y[n]),
+                     fz = std::abs(force_.z[n]);
+        internal = std::max({internal, fx, fy, fz});
+        if (hold_[n] == NodeHold::sealed)
+          continue;
+        largest = std::max({largest, fx, fy});
+        if (hold_[n] == NodeHold::free)
+          largest = std::max(largest, fz);
+      }
+    return internal > 0.0 ? largest / internal : 0.0;
+  }
+
+  double ExplicitMembrane::relax(const double dt, const double tolerance,
+                                 const unsigned int max_steps)
+  {
+    for (unsigned int k = 0; k < max_steps; ++k)
+      {
+        step(dt);
+        if (k > 10 && free_residual() < tolerance)
+          return free_residual();
+      }
+    throw ConvergenceError("the membrane's dynamic relaxation did not reach "
+                           "a residual of " +
+                           std::to_string(tolerance) + " in " +
+                           std::to_string(max_steps) + " steps (" +
+                           std::to_string(free_residual()) + ").");
+  }
+
+  double ExplicitMembrane::ring_torque(const unsigned int ring) const
+  {
+    double t = 0.0;
+    for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
+      if (hold_[n] == NodeHold::sealed && ring_[n] == ring)
+        t -= position_.x[n] * force_.y[n] - position_.y[n] * force_.x[n];
+    return t;
+  }
+
+  double ExplicitMembrane::ring_axial_force(const unsigned int ring) const
+  {
+    double f = 0.0;
+    for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
+      if (hold_[n] != NodeHold::free && ring_[n] == ring)
+        f -= force_.z[n];
+    return f;
+  }
+
+  double ExplicitMembrane::kinetic_energy() const
+  {
+    double e = 0.0;
+    for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
+      e += 0.5 * mass_[n] *
+           (velocity_.x[n] * velocity_.x[n] + velocity_.y[n] * velocity_.y[n] +
+            velocity_.z[n] * velocity_.z[n]);
+    return e;
+  }
+} // namespace torshear::fem
