@@ -2,3 +2,4 @@
 add_subdirectory(analysis)
 add_subdirectory(torsion)
 add_subdirectory(gap)
+add_subdirectory(exchange)

@@ -180,6 +180,26 @@ namespace torshear::fem
     return out;
   }
 
+  double enclosed_volume(const MembraneKernelData &k, const NodalVectors &x)
+  {
+    double volume = 0.0, F[9], na[3];
+    for (unsigned int c = 0; c < k.cells.size(); ++c)
+      for (unsigned int q = 0; q < k.q_per_cell; ++q)
+        {
+          const unsigned int iq = c * k.q_per_cell + q;
+          deformation_gradient(k, c, q, x, F);
+          area_vector(F, k.frame[iq].data(), na);
+          double px = 0.0, py = 0.0;
+          for (unsigned int a = 0; a < 4; ++a)
+            {
+              px += k.shape[iq][a] * x.x[k.cells[c][a]];
+              py += k.shape[iq][a] * x.y[k.cells[c][a]];
+            }
+          volume += 0.5 * (px * na[0] + py * na[1]) * k.jxw[iq];
+        }
+    return volume;
+  }
+
   double strain_energy(const MembraneKernelData &k,
                        const SvkMembraneMaterial &m, const NodalVectors &x)
   {

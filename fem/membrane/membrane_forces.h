@@ -55,6 +55,14 @@ namespace torshear::fem
                        const SvkMembraneMaterial &material,
                        const NodalVectors &position);
 
+  /**
+   * @brief Volume enclosed by the deformed cylinder and the planes of its
+   * ends, 1/2 int (x n_x + y n_y) da [m^3]; with the pressure it gives the
+   * load's potential p V (the energy balance of docs/theory/membrane.md).
+   */
+  double enclosed_volume(const MembraneKernelData &kernel,
+                         const NodalVectors &position);
+
   /** @brief The elastic strain energy t/2 int S:E dA [J]. */
   double strain_energy(const MembraneKernelData &kernel,
                        const SvkMembraneMaterial &material,

@@ -38,6 +38,7 @@ check fem/membrane          common fem
 check coupling/analysis     common coupling/analysis
 check coupling/torsion      common dem fem coupling/analysis coupling/torsion
 check coupling/gap          common dem fem coupling/analysis coupling/torsion coupling/gap
+check coupling/exchange     common dem fem coupling/exchange
 if [ -e layout_check_failures.txt ]; then status=1; rm -f layout_check_failures.txt; fi
 for f in coupling/gap_*; do
   if [ -e "$f" ]; then echo "$f: gap files belong in coupling/gap/"; status=1; fi

@@ -8,8 +8,10 @@ torshear_add_gtest(coupling_verification_tests verification
 target_link_libraries(coupling_verification_tests torshear_analysis)
 torshear_add_gtest(membrane_verification_tests verification
   membrane_test.cc
+  membrane_contact_test.cc
 )
-target_link_libraries(membrane_verification_tests torshear_membrane)
+target_link_libraries(membrane_verification_tests torshear_exchange
+  torshear_membrane)
 
 # Continuum reference: deal.II + PETSc, run on 1 and 2 MPI ranks.
 add_executable(continuum_verification_tests

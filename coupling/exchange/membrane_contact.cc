@@ -1,0 +1,158 @@
+// Spheres against the FE membrane: the candidate search and the forces.
+#include "coupling/exchange/membrane_contact.h"
+
+#include "coupling/exchange/closest_point.h"
+#include "dem/contact_models/normal_hertz.h"
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace torshear::coupling
+{
+  namespace bg = boost::geometry;
+  using BoxPoint = bg::model::point<double, 3, bg::cs::cartesian>;
+  using Box = bg::model::box<BoxPoint>;
+
+  double membrane_contact_modulus(const double es, const double nus,
+                                  const double em, const double num)
+  {
+    return 1.0 / ((1.0 - nus * nus) / es + (1.0 - num * num) / em);
+  }
+
+  MembraneContact::MembraneContact(const fem::MembraneKernelData &kernel,
+                                   const double e_star, const double skin)
+    : cells_(kernel.cells)
+    , e_star_(e_star)
+    , skin_(skin)
+  {}
+
+  bool MembraneContact::stale(const SphereView &s,
+                              const fem::NodalVectors &m) const
+  {
+    if (sx_.size() != s.n || built_.x.size() != m.x.size())
+      return true;
+    double ds = 0.0, dm = 0.0;
+    for (unsigned int i = 0; i < s.n; ++i)
+      ds = std::max(ds, std::pow(s.x[i] - sx_[i], 2) +
+                          std::pow(s.y[i] - sy_[i], 2) +
+                          std::pow(s.z[i] - sz_[i], 2));
+    for (unsigned int n = 0; n < m.x.size(); ++n)
+      dm = std::max(dm, std::pow(m.x[n] - built_.x[n], 2) +
+                          std::pow(m.y[n] - built_.y[n], 2) +
+                          std::pow(m.z[n] - built_.z[n], 2));
+    return std::sqrt(ds) + std::sqrt(dm) > skin_;
+  }
+
+  void MembraneContact::build(const SphereView &s, const fem::NodalVectors &m)
+  {
+    const double h = 0.5 * skin_;
+    std::vector<std::pair<Box, unsigned int>> boxes;
+    boxes.reserve(cells_.size());
+    for (unsigned int c = 0; c < cells_.size(); ++c)
+      {
+        double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+        for (const unsigned int n : cells_[c])
+          {
+            const double p[3] = {m.x[n], m.y[n], m.z[n]};
+            for (unsigned int d = 0; d < 3; ++d)
+              {
+                lo[d] = std::min(lo[d], p[d] - h);
+                hi[d] = std::max(hi[d], p[d] + h);
+              }
+          }
+        boxes.emplace_back(Box(BoxPoint(lo[0], lo[1], lo[2]),
+                               BoxPoint(hi[0], hi[1], hi[2])),
+                           c);
+      }
+    const bg::index::rtree<std::pair<Box, unsigned int>,
+                           bg::index::quadratic<16>>
+      tree(boxes.begin(), boxes.end());
+    offsets_.assign(1, 0);
+    candidates_.clear();
+    std::vector<std::pair<Box, unsigned int>> hits;
+    for (unsigned int i = 0; i < s.n; ++i)
+      {
+        const double r = s.radius[i] + h;
+        hits.clear();
+        tree.query(bg::index::intersects(
+                     Box(BoxPoint(s.x[i] - r, s.y[i] - r, s.z[i] - r),
+                         BoxPoint(s.x[i] + r, s.y[i] + r, s.z[i] + r))),
+                   std::back_inserter(hits));
+        for (const auto &hit : hits)
+          candidates_.push_back(hit.second);
+        offsets_.push_back(static_cast<unsigned int>(candidates_.size()));
+      }
+    sx_.assign(s.x, s.x + s.n);
+    sy_.assign(s.y, s.y + s.n);
+    sz_.assign(s.z, s.z + s.n);
+    built_ = m;
+    ++n_builds_;
+  }
+
+  unsigned int MembraneContact::add_forces(const SphereView &s,
+                                           const fem::NodalVectors &m,
+                                           fem::NodalVectors &f)
+  {
+    if (stale(s, m))
+      build(s, m);
+    energy_ = 0.0;
+    largest_overlap_ = 0.0;
+    unsigned int n_contacts = 0;
+    for (unsigned int i = 0; i < s.n; ++i)
+      {
+        const double c[3] = {s.x[i], s.y[i], s.z[i]};
+        double deepest = 0.0;
+        SurfacePoint best{};
+        unsigned int best_cell = 0;
+        for (unsigned int k = offsets_[i]; k < offsets_[i + 1]; ++k)
+          {
+            const auto &cell = cells_[candidates_[k]];
+            double v[4][3];
+            for (unsigned int a = 0; a < 4; ++a)
+              {
+                v[a][0] = m.x[cell[a]];
+                v[a][1] = m.y[cell[a]];
+                v[a][2] = m.z[cell[a]];
+              }
+            const SurfacePoint p = closest_point_on_quad(v, c);
+            const double side = (c[0] - p.point[0]) * p.normal[0] +
+                                (c[1] - p.point[1]) * p.normal[1] +
+                                (c[2] - p.point[2]) * p.normal[2];
+            // inside (below the outward normal) or crossed over
+            const double overlap =
+              side <= 0.0 ? s.radius[i] - p.distance : s.radius[i] + p.distance;
+            if (overlap > deepest)
+              {
+                deepest = overlap;
+                best = p;
+                best_cell = candidates_[k];
+              }
+          }
+        if (deepest <= 0.0)
+          continue;
+        const auto hertz =
+          dem::HertzNormal::evaluate({e_star_}, deepest, s.radius[i]);
+        energy_ += hertz.elastic_energy;
+        largest_overlap_ = std::max(largest_overlap_, deepest);
+        ++n_contacts;
+        const double fn = hertz.elastic_force;
+        s.fx[i] -= fn * best.normal[0];
+        s.fy[i] -= fn * best.normal[1];
+        s.fz[i] -= fn * best.normal[2];
+        const double xi = best.xi, eta = best.eta;
+        const double shape[4] = {(1 - xi) * (1 - eta), xi * (1 - eta),
+                                 (1 - xi) * eta, xi * eta};
+        for (unsigned int a = 0; a < 4; ++a)
+          {
+            const unsigned int n = cells_[best_cell][a];
+            f.x[n] += shape[a] * fn * best.normal[0];
+            f.y[n] += shape[a] * fn * best.normal[1];
+            f.z[n] += shape[a] * fn * best.normal[2];
+          }
+      }
+    return n_contacts;
+  }
+} // namespace torshear::coupling

@@ -1,0 +1,72 @@
+#ifndef TORSHEAR_COUPLING_EXCHANGE_MEMBRANE_CONTACT_H
+#define TORSHEAR_COUPLING_EXCHANGE_MEMBRANE_CONTACT_H
+
+#include "fem/membrane/membrane_forces.h"
+
+#include <array>
+#include <vector>
+
+namespace torshear::coupling
+{
+  /** @brief Spheres as the DEM holds them (structure of arrays): positions
+   * and radii read, contact forces added. */
+  struct SphereView
+  {
+    unsigned int n = 0;
+    const double *x = nullptr, *y = nullptr, *z = nullptr, *radius = nullptr;
+    double *fx = nullptr, *fy = nullptr, *fz = nullptr;
+  };
+
+  /** @brief 1/E* = (1 - nu_s^2)/E_s + (1 - nu_m^2)/E_m: a sphere on the
+   * membrane as on a half-space of its material [Pa]. */
+  double membrane_contact_modulus(double sphere_modulus, double sphere_poisson,
+                                  double membrane_modulus,
+                                  double membrane_poisson);
+
+  /**
+   * @brief Frictionless Hertz contact of spheres with the FE membrane
+   * (docs/theory/membrane.md, "Contact"): against the tangent plane at the
+   * closest point of the cell a sphere overlaps most, F = 4/3 E* sqrt(r)
+   * delta^3/2 along the membrane's normal. The force on the membrane goes
+   * to the cell's four nodes through the shape functions at that point, the
+   * opposite force to the sphere: both sum to zero to round-off. A sphere
+   * whose centre has crossed the membrane is pushed back (delta = r + d),
+   * so grains cannot leak through it.
+   *
+   * Candidate cells per sphere come from a bounding-box tree (Boost.
+   * Geometry's R-tree) of the cells widened by the skin, rebuilt with the
+   * DEM's Verlet rule: when a sphere's and a node's displacement since the
+   * last build could together close the skin.
+   */
+  class MembraneContact
+  {
+  public:
+    MembraneContact(const fem::MembraneKernelData &kernel, double e_star,
+                    double skin);
+
+    /** @brief Adds the contact forces at the current positions to the
+     * spheres and to the membrane's nodal forces; returns the contacts. */
+    unsigned int add_forces(const SphereView &spheres,
+                            const fem::NodalVectors &membrane,
+                            fem::NodalVectors &membrane_force);
+
+    /** @brief Elastic energy stored in the contacts at the last call [J]. */
+    double elastic_energy() const { return energy_; }
+    double largest_overlap() const { return largest_overlap_; } ///< [m]
+    unsigned int n_builds() const { return n_builds_; }
+
+  private:
+    bool stale(const SphereView &s, const fem::NodalVectors &m) const;
+    void build(const SphereView &s, const fem::NodalVectors &m);
+
+    std::vector<std::array<unsigned int, 4>> cells_;
+    double e_star_, skin_;
+    std::vector<unsigned int> offsets_, candidates_; ///< per sphere (CSR)
+    std::vector<double> sx_, sy_, sz_;               ///< at the last build
+    fem::NodalVectors built_;                        ///< nodes at the build
+    double energy_ = 0.0, largest_overlap_ = 0.0;
+    unsigned int n_builds_ = 0;
+  };
+} // namespace torshear::coupling
+
+#endif
