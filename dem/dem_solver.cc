@@ -323,6 +323,8 @@ namespace torshear::dem
         particles_.fz[i] += particles_.mass[i] * g[2];
         sane &= particle_sane(particles_, i, parameters_);
       }
+    for (auto &b : bodies_)
+      b->add_forces(particles_, dt_);
     for (auto &g : motion_groups_)
       g.add_forces(particles_, index_of_id_, dt_);
     if (!sane || tally_.worst_overlap_ratio > parameters_.overlap_limit)
@@ -340,12 +342,22 @@ namespace torshear::dem
       g.impose(particles_, index_of_id_, time_, dt_);
     if (neighbors_.needs_rebuild(particles_))
       rebuild_neighbors();
+    for (auto &b : bodies_)
+      b->first_half(time_, dt_);
     compute_forces();
     for (auto &g : motion_groups_)
       g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_,
                     time_);
     VelocityVerlet::second_half(particles_, dt_, n_threads_, prescribed_);
+    for (auto &b : bodies_)
+      b->second_half(dt_);
     dissipated_ += tally_.dissipated_energy;
+  }
+
+  void DemSolver::attach(std::shared_ptr<CoupledBody> body)
+  {
+    body->add_forces(particles_, dt_);
+    bodies_.push_back(std::move(body));
   }
 
   void DemSolver::run_steps(const unsigned long n)
@@ -406,6 +418,8 @@ namespace torshear::dem
       }
     e.elastic = tally_.elastic_energy;
     e.dissipated = dissipated_;
+    for (const auto &b : bodies_)
+      e.coupled += b->stored_energy();
     return e;
   }
 

@@ -5,6 +5,7 @@
 #include "dem/contact_law_registry.h"
 #include "dem/contact_record.h"
 #include "dem/contact_tally.h"
+#include "dem/coupled_body.h"
 #include "dem/dem_parameters.h"
 #include "dem/force_accumulator.h"
 #include "dem/material_table.h"
@@ -14,6 +15,7 @@
 #include "dem/walls/wall_history.h"
 
 #include <array>
+#include <memory>
 
 #include <string>
 #include <variant>
@@ -47,10 +49,11 @@ namespace torshear::dem
     double elastic = 0.0;
     double gravitational = 0.0;
     double dissipated = 0.0; ///< cumulative since the start
+    double coupled = 0.0;    ///< stored in coupled bodies (CoupledBody)
     double total() const
     {
       return kinetic_translational + kinetic_rotational + elastic +
-             gravitational + dissipated;
+             gravitational + dissipated + coupled;
     }
   };
 
@@ -68,6 +71,13 @@ namespace torshear::dem
      */
     explicit DemSolver(const DemParameters &parameters,
                        const ParticleArrays *initial = nullptr);
+
+    /**
+     * @brief Steps `body` with the particles from now on (dem/
+     * coupled_body.h); its contact forces at the current state are added
+     * to the particles' forces at once.
+     */
+    void attach(std::shared_ptr<CoupledBody> body);
 
     /** @brief Advances by one time step. */
     void step();
@@ -190,6 +200,7 @@ namespace torshear::dem
     std::vector<WallHistory> wall_histories_; ///< planes, then cylinders
     std::vector<std::array<double, 3>> plane_forces_;
     std::vector<MotionGroup> motion_groups_;
+    std::vector<std::shared_ptr<CoupledBody>> bodies_;
     std::vector<std::uint8_t> prescribed_; ///< per group index: not integrated
     std::vector<unsigned int> index_of_id_;
     ContactTally tally_;

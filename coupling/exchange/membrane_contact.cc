@@ -2,6 +2,7 @@
 #include "coupling/exchange/membrane_contact.h"
 
 #include "coupling/exchange/closest_point.h"
+#include "dem/contact_models/damping_viscoelastic.h"
 #include "dem/contact_models/normal_hertz.h"
 
 #include <boost/geometry.hpp>
@@ -23,11 +24,18 @@ namespace torshear::coupling
   }
 
   MembraneContact::MembraneContact(const fem::MembraneKernelData &kernel,
-                                   const double e_star, const double skin)
+                                   const double e_star, const double skin,
+                                   const double restitution)
     : cells_(kernel.cells)
     , e_star_(e_star)
     , skin_(skin)
-  {}
+  {
+    if (restitution < 1.0)
+      {
+        const double l = std::log(restitution);
+        beta_ = l / std::sqrt(l * l + M_PI * M_PI);
+      }
+  }
 
   bool MembraneContact::stale(const SphereView &s,
                               const fem::NodalVectors &m) const
@@ -100,6 +108,8 @@ namespace torshear::coupling
       build(s, m);
     energy_ = 0.0;
     largest_overlap_ = 0.0;
+    dissipation_rate_ = 0.0;
+    const bool damped = beta_ < 0.0 && s.vx && s.mass && velocity_;
     unsigned int n_contacts = 0;
     for (unsigned int i = 0; i < s.n; ++i)
       {
@@ -138,13 +148,32 @@ namespace torshear::coupling
         energy_ += hertz.elastic_energy;
         largest_overlap_ = std::max(largest_overlap_, deepest);
         ++n_contacts;
-        const double fn = hertz.elastic_force;
-        s.fx[i] -= fn * best.normal[0];
-        s.fy[i] -= fn * best.normal[1];
-        s.fz[i] -= fn * best.normal[2];
         const double xi = best.xi, eta = best.eta;
         const double shape[4] = {(1 - xi) * (1 - eta), xi * (1 - eta),
                                  (1 - xi) * eta, xi * eta};
+        double fn = hertz.elastic_force;
+        if (damped)
+          {
+            // normal velocity of the sphere relative to the membrane's
+            // point, > 0 when the sphere moves outwards (closing)
+            double vn = s.vx[i] * best.normal[0] + s.vy[i] * best.normal[1] +
+                        s.vz[i] * best.normal[2];
+            for (unsigned int a = 0; a < 4; ++a)
+              {
+                const unsigned int n = cells_[best_cell][a];
+                vn -= shape[a] * (velocity_->x[n] * best.normal[0] +
+                                  velocity_->y[n] * best.normal[1] +
+                                  velocity_->z[n] * best.normal[2]);
+              }
+            const double gamma =
+              dem::ViscoelasticDamping::coefficient({beta_}, hertz.stiffness,
+                                                    s.mass[i]);
+            fn += gamma * vn;
+            dissipation_rate_ += gamma * vn * vn;
+          }
+        s.fx[i] -= fn * best.normal[0];
+        s.fy[i] -= fn * best.normal[1];
+        s.fz[i] -= fn * best.normal[2];
         for (unsigned int a = 0; a < 4; ++a)
           {
             const unsigned int n = cells_[best_cell][a];

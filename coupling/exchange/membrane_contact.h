@@ -14,6 +14,8 @@ namespace torshear::coupling
   {
     unsigned int n = 0;
     const double *x = nullptr, *y = nullptr, *z = nullptr, *radius = nullptr;
+    const double *vx = nullptr, *vy = nullptr, *vz = nullptr; ///< or null
+    const double *mass = nullptr;                             ///< or null
     double *fx = nullptr, *fy = nullptr, *fz = nullptr;
   };
 
@@ -41,8 +43,18 @@ namespace torshear::coupling
   class MembraneContact
   {
   public:
+    /**
+     * `restitution` < 1 adds the DEM's viscoelastic normal dashpot
+     * (dem/contact_models/damping_viscoelastic.h) on the normal velocity
+     * of the sphere relative to the membrane's point, with the sphere's
+     * mass as m* (as against a wall); it needs the spheres' velocities and
+     * masses and the membrane's nodal velocities.
+     */
     MembraneContact(const fem::MembraneKernelData &kernel, double e_star,
-                    double skin);
+                    double skin, double restitution = 1.0);
+
+    /** @brief The membrane's nodal velocities, for the dashpot. */
+    void set_membrane_velocity(const fem::NodalVectors *v) { velocity_ = v; }
 
     /** @brief Adds the contact forces at the current positions to the
      * spheres and to the membrane's nodal forces; returns the contacts. */
@@ -53,6 +65,8 @@ namespace torshear::coupling
     /** @brief Elastic energy stored in the contacts at the last call [J]. */
     double elastic_energy() const { return energy_; }
     double largest_overlap() const { return largest_overlap_; } ///< [m]
+    /** @brief Power dissipated by the dashpots at the last call [W]. */
+    double dissipation_rate() const { return dissipation_rate_; }
     unsigned int n_builds() const { return n_builds_; }
 
   private:
@@ -64,7 +78,9 @@ namespace torshear::coupling
     std::vector<unsigned int> offsets_, candidates_; ///< per sphere (CSR)
     std::vector<double> sx_, sy_, sz_;               ///< at the last build
     fem::NodalVectors built_;                        ///< nodes at the build
-    double energy_ = 0.0, largest_overlap_ = 0.0;
+    double beta_ = 0.0; ///< ln e / sqrt(ln^2 e + pi^2)
+    const fem::NodalVectors *velocity_ = nullptr;
+    double energy_ = 0.0, largest_overlap_ = 0.0, dissipation_rate_ = 0.0;
     unsigned int n_builds_ = 0;
   };
 } // namespace torshear::coupling

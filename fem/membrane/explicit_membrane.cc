@@ -70,7 +70,7 @@ namespace torshear::fem
     return 0.5 * kernel_.min_edge / material_.wave_speed();
   }
 
-  void ExplicitMembrane::compute_forces()
+  void ExplicitMembrane::evaluate_forces()
   {
     force_ = external_;
     add_internal_forces(kernel_, material_, position_, force_);
@@ -78,10 +78,26 @@ namespace torshear::fem
       add_pressure_forces(kernel_, pressure_, position_, force_);
   }
 
-  void ExplicitMembrane::step(const double dt)
+  // v += h (f/m - c v), the damping taken at the midpoint of the kick
+  void ExplicitMembrane::kick(const double h)
   {
-    compute_forces();
-    const double a = 1.0 - 0.5 * damping_ * dt, b = 1.0 + 0.5 * damping_ * dt;
+    const double a = 1.0 - 0.5 * damping_ * h, b = 1.0 + 0.5 * damping_ * h;
+    for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
+      {
+        if (hold_[n] == NodeHold::sealed)
+          continue;
+        const double w = h / mass_[n];
+        velocity_.x[n] = (a * velocity_.x[n] + w * force_.x[n]) / b;
+        velocity_.y[n] = (a * velocity_.y[n] + w * force_.y[n]) / b;
+        if (hold_[n] == NodeHold::free)
+          velocity_.z[n] = (a * velocity_.z[n] + w * force_.z[n]) / b;
+      }
+  }
+
+  // positions by dt; held nodes placed at their ring, sealed ones with the
+  // ring's velocity
+  void ExplicitMembrane::drift(const double dt)
+  {
     for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
       {
         if (hold_[n] == NodeHold::sealed)
@@ -94,19 +110,31 @@ namespace torshear::fem
             velocity_.z[n] = (position_.z[n] - z) / dt;
             continue;
           }
-        const double w = dt / mass_[n];
-        velocity_.x[n] = (a * velocity_.x[n] + w * force_.x[n]) / b;
-        velocity_.y[n] = (a * velocity_.y[n] + w * force_.y[n]) / b;
         position_.x[n] += dt * velocity_.x[n];
         position_.y[n] += dt * velocity_.y[n];
         if (hold_[n] == NodeHold::axial_held)
-          {
-            place_held(n);
-            continue;
-          }
-        velocity_.z[n] = (a * velocity_.z[n] + w * force_.z[n]) / b;
-        position_.z[n] += dt * velocity_.z[n];
+          place_held(n);
+        else
+          position_.z[n] += dt * velocity_.z[n];
       }
+  }
+
+  void ExplicitMembrane::step(const double dt)
+  {
+    evaluate_forces();
+    kick(dt);
+    drift(dt);
+  }
+
+  void ExplicitMembrane::first_half(const double dt)
+  {
+    kick(0.5 * dt);
+    drift(dt);
+  }
+
+  void ExplicitMembrane::second_half(const double dt)
+  {
+    kick(0.5 * dt);
   }
 
   double ExplicitMembrane::free_residual() const

@@ -41,6 +41,7 @@ namespace torshear::fem
               const std::function<bool(double z)> &where);
     void set_ring_motion(unsigned int ring, const RingMotion &motion);
     void set_pressure(double p) { pressure_ = p; } ///< on the outer face [Pa]
+    double pressure() const { return pressure_; }
     void set_mass_damping(double c) { damping_ = c; } ///< [1/s]
     /** @brief Forces added at every step (contacts, loads) [N]. */
     NodalVectors &external_force() { return external_; }
@@ -48,7 +49,20 @@ namespace torshear::fem
     /** @brief Critical step of the lumped central-difference scheme, with
      * safety 0.5: 0.5 h_min / c_d [s]. */
     double stable_time_step() const;
+    /** @brief One leapfrog step: forces at x_n (external_force() as set),
+     * then velocities to n+1/2 and positions to n+1. */
     void step(double dt);
+
+    /**
+     * @brief The same as velocity Verlet in three calls, for stepping in
+     * step with the DEM: first_half (velocities by dt/2 with the last
+     * forces, positions by dt), then the caller sets external_force() at
+     * the new positions (contacts) and calls evaluate_forces(), then
+     * second_half (velocities by dt/2).
+     */
+    void first_half(double dt);
+    void evaluate_forces();
+    void second_half(double dt);
     /**
      * @brief Dynamic relaxation to static equilibrium: steps until the
      * largest free nodal force is below `tolerance` times the largest
@@ -71,7 +85,8 @@ namespace torshear::fem
     double kinetic_energy() const;
 
   private:
-    void compute_forces();
+    void kick(double h);
+    void drift(double dt);
     void place_held(unsigned int n);
     double free_residual() const;
 

@@ -9,6 +9,7 @@ target_link_libraries(coupling_verification_tests torshear_analysis)
 torshear_add_gtest(membrane_verification_tests verification
   membrane_test.cc
   membrane_contact_test.cc
+  fe_membrane_dem_test.cc
 )
 target_link_libraries(membrane_verification_tests torshear_exchange
   torshear_membrane)

@@ -1,0 +1,38 @@
+#ifndef TORSHEAR_DEM_COUPLED_BODY_H
+#define TORSHEAR_DEM_COUPLED_BODY_H
+
+#include "dem/particle_arrays.h"
+
+#include <string>
+
+namespace torshear::dem
+{
+  /**
+   * @brief A body stepped with the particles and touching them, such as the
+   * FE membrane (coupling/exchange/fe_membrane_body.h). The DEM knows it
+   * only through this interface: one virtual call per step and phase of
+   * velocity Verlet, none per contact. Its contact loop runs over the
+   * particles' contiguous arrays.
+   *
+   * Order within DemSolver::step(): the particles' first half, then
+   * first_half (the body moves to t + dt), the particles' forces, then
+   * add_forces (its contact forces on the particles at the new positions,
+   * their reactions on itself, its own internal forces), the particles'
+   * second half, then second_half.
+   */
+  class CoupledBody
+  {
+  public:
+    virtual ~CoupledBody() = default;
+    virtual void first_half(double time, double dt) = 0;
+    virtual void add_forces(ParticleArrays &particles, double dt) = 0;
+    virtual void second_half(double dt) = 0;
+    /** @brief Elastic energy stored in the body and its contacts, and its
+     * kinetic energy [J] (the solver's energy budget). */
+    virtual double stored_energy() const = 0;
+    /** @brief Its name in messages and reports. */
+    virtual std::string name() const = 0;
+  };
+} // namespace torshear::dem
+
+#endif
