@@ -8,59 +8,60 @@ namespace torshear::fem
 {
   namespace
   {
+    // The kinematics of one quadrature point in the reference tangent
+    // basis T1, T2 (docs/theory/membrane.md, eq. 2): the deformed tangents
+    // a_alpha = F T_alpha = sum_a x_a G_a,alpha, the Green-Lagrange strain
+    // E_ab = (a_a . a_b - delta_ab) / 2 and the stress S_ab.
     struct QPoint
     {
-      double F[9]; ///< deformation gradient (row-major)
-      double E[9]; ///< Green-Lagrange strain
-      double S[9]; ///< second Piola-Kirchhoff stress
+      double a[2][3];
+      double E[3]; ///< E_11, E_22, E_12
+      double S[3]; ///< S_11, S_22, S_12
     };
 
-    void deformation_gradient(const MembraneKernelData &k, const unsigned int c,
-                              const unsigned int q, const NodalVectors &x,
-                              double *F)
+    void tangents(const MembraneKernelData &k, const unsigned int c,
+                  const unsigned int iq, const NodalVectors &x, QPoint &s)
     {
-      const auto &g = k.gradient[c * k.q_per_cell + q];
-      for (unsigned int i = 0; i < 9; ++i)
-        F[i] = 0.0;
+      const auto &g = k.gradient[iq];
+      for (unsigned int t = 0; t < 2; ++t)
+        s.a[t][0] = s.a[t][1] = s.a[t][2] = 0.0;
       for (unsigned int a = 0; a < 4; ++a)
         {
           const unsigned int n = k.cells[c][a];
-          const double p[3] = {x.x[n], x.y[n], x.z[n]};
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int j = 0; j < 3; ++j)
-              F[3 * i + j] += p[i] * g[3 * a + j];
+          const double px = x.x[n], py = x.y[n], pz = x.z[n];
+          for (unsigned int t = 0; t < 2; ++t)
+            {
+              const double w = g[2 * a + t];
+              s.a[t][0] += w * px;
+              s.a[t][1] += w * py;
+              s.a[t][2] += w * pz;
+            }
         }
     }
 
-    void evaluate(const MembraneKernelData &k, const SvkMembraneMaterial &m,
-                  const unsigned int c, const unsigned int q,
-                  const NodalVectors &x, QPoint &s)
+    double dot(const double *u, const double *v)
     {
-      deformation_gradient(k, c, q, x, s.F);
-      const double *n = &k.frame[c * k.q_per_cell + q][6];
-      for (unsigned int i = 0; i < 3; ++i)
-        for (unsigned int j = 0; j < 3; ++j)
-          {
-            double cij = 0.0;
-            for (unsigned int l = 0; l < 3; ++l)
-              cij += s.F[3 * l + i] * s.F[3 * l + j];
-            const double pij = (i == j ? 1.0 : 0.0) - n[i] * n[j];
-            s.E[3 * i + j] = 0.5 * (cij - pij);
-          }
-      m.stress(s.E, n, s.S);
+      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     }
 
-    // a1 x a2 with a_i = F T_i: the deformed area vector per reference area
-    void area_vector(const double *F, const double *frame, double *na)
+    void evaluate(const MembraneKernelData &k, const SvkMembraneMaterial &m,
+                  const unsigned int c, const unsigned int iq,
+                  const NodalVectors &x, QPoint &s)
     {
-      double a[2][3];
-      for (unsigned int t = 0; t < 2; ++t)
-        for (unsigned int i = 0; i < 3; ++i)
-          a[t][i] = F[3 * i] * frame[3 * t] + F[3 * i + 1] * frame[3 * t + 1] +
-                    F[3 * i + 2] * frame[3 * t + 2];
-      na[0] = a[0][1] * a[1][2] - a[0][2] * a[1][1];
-      na[1] = a[0][2] * a[1][0] - a[0][0] * a[1][2];
-      na[2] = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+      tangents(k, c, iq, x, s);
+      s.E[0] = 0.5 * (dot(s.a[0], s.a[0]) - 1.0);
+      s.E[1] = 0.5 * (dot(s.a[1], s.a[1]) - 1.0);
+      s.E[2] = 0.5 * dot(s.a[0], s.a[1]);
+      m.stress(s.E, s.S);
+    }
+
+    // a1 x a2: the deformed area vector per reference area
+    void area_vector(const QPoint &s, double *na)
+    {
+      const double *u = s.a[0], *v = s.a[1];
+      na[0] = u[1] * v[2] - u[2] * v[1];
+      na[1] = u[2] * v[0] - u[0] * v[2];
+      na[2] = u[0] * v[1] - u[1] * v[0];
     }
   } // namespace
 
@@ -73,23 +74,20 @@ namespace torshear::fem
     for (unsigned int c = 0; c < n_cells; ++c)
       for (unsigned int q = 0; q < k.q_per_cell; ++q)
         {
-          evaluate(k, m, c, q, x, s);
           const unsigned int iq = c * k.q_per_cell + q;
-          double P[9]; // first Piola-Kirchhoff F S, times t JxW
+          evaluate(k, m, c, iq, x, s);
+          // f_a -= t JxW sum_ab S_ab G_a,b a_a (P g_a in the tangent basis)
           const double w = m.thickness * k.jxw[iq];
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int j = 0; j < 3; ++j)
-              P[3 * i + j] =
-                w * (s.F[3 * i] * s.S[j] + s.F[3 * i + 1] * s.S[3 + j] +
-                     s.F[3 * i + 2] * s.S[6 + j]);
           const auto &g = k.gradient[iq];
           for (unsigned int a = 0; a < 4; ++a)
             {
+              const double g1 = g[2 * a], g2 = g[2 * a + 1];
+              const double c1 = w * (s.S[0] * g1 + s.S[2] * g2),
+                           c2 = w * (s.S[2] * g1 + s.S[1] * g2);
               const unsigned int n = k.cells[c][a];
-              const double *ga = &g[3 * a];
-              f.x[n] -= P[0] * ga[0] + P[1] * ga[1] + P[2] * ga[2];
-              f.y[n] -= P[3] * ga[0] + P[4] * ga[1] + P[5] * ga[2];
-              f.z[n] -= P[6] * ga[0] + P[7] * ga[1] + P[8] * ga[2];
+              f.x[n] -= c1 * s.a[0][0] + c2 * s.a[1][0];
+              f.y[n] -= c1 * s.a[0][1] + c2 * s.a[1][1];
+              f.z[n] -= c1 * s.a[0][2] + c2 * s.a[1][2];
             }
         }
   }
@@ -97,22 +95,23 @@ namespace torshear::fem
   void add_pressure_forces(const MembraneKernelData &k, const double pressure,
                            const NodalVectors &x, NodalVectors &f)
   {
-    double F[9], na[3];
+    QPoint s;
+    double na[3];
     const unsigned int n_cells = static_cast<unsigned int>(k.cells.size());
     for (unsigned int c = 0; c < n_cells; ++c)
       for (unsigned int q = 0; q < k.q_per_cell; ++q)
         {
           const unsigned int iq = c * k.q_per_cell + q;
-          deformation_gradient(k, c, q, x, F);
-          area_vector(F, k.frame[iq].data(), na);
+          tangents(k, c, iq, x, s);
+          area_vector(s, na);
           const double w = pressure * k.jxw[iq];
           for (unsigned int a = 0; a < 4; ++a)
             {
               const unsigned int n = k.cells[c][a];
-              const double s = w * k.shape[iq][a];
-              f.x[n] -= s * na[0];
-              f.y[n] -= s * na[1];
-              f.z[n] -= s * na[2];
+              const double sa = w * k.shape[iq][a];
+              f.x[n] -= sa * na[0];
+              f.y[n] -= sa * na[1];
+              f.z[n] -= sa * na[2];
             }
         }
   }
@@ -141,36 +140,26 @@ namespace torshear::fem
     for (unsigned int c = 0; c < k.cells.size(); ++c)
       for (unsigned int q = 0; q < k.q_per_cell; ++q)
         {
-          evaluate(k, m, c, q, x, s);
           const unsigned int iq = c * k.q_per_cell + q;
+          evaluate(k, m, c, iq, x, s);
           double na[3];
-          area_vector(s.F, k.frame[iq].data(), na);
-          const double J =
-            std::sqrt(na[0] * na[0] + na[1] * na[1] + na[2] * na[2]);
-          // the deformed position of the point, for the cylindrical axes
-          double p[3] = {0.0, 0.0, 0.0};
+          area_vector(s, na);
+          const double J = std::sqrt(dot(na, na));
+          double px = 0.0, py = 0.0; // the deformed point, for the axes
           for (unsigned int a = 0; a < 4; ++a)
             {
-              const unsigned int n = k.cells[c][a];
-              p[0] += k.shape[iq][a] * x.x[n];
-              p[1] += k.shape[iq][a] * x.y[n];
+              px += k.shape[iq][a] * x.x[k.cells[c][a]];
+              py += k.shape[iq][a] * x.y[k.cells[c][a]];
             }
-          const double r = std::hypot(p[0], p[1]);
-          const double e_phi[3] = {-p[1] / r, p[0] / r, 0.0};
-          const double e_z[3] = {0.0, 0.0, 1.0};
-          // n = t/J F S F^T, projected: e_i . F S F^T . e_j
+          const double r = std::hypot(px, py);
+          const double e_phi[3] = {-py / r, px / r, 0.0},
+                       e_z[3] = {0.0, 0.0, 1.0};
+          // n = t/J sum_ab S_ab a_a (x) a_b, projected on u and v
           auto project = [&](const double *u, const double *v) {
-            double Fu[3] = {0, 0, 0}, Fv[3] = {0, 0, 0};
-            for (unsigned int i = 0; i < 3; ++i)
-              for (unsigned int j = 0; j < 3; ++j)
-                {
-                  Fu[j] += u[i] * s.F[3 * i + j];
-                  Fv[j] += v[i] * s.F[3 * i + j];
-                }
-            double sum = 0.0;
-            for (unsigned int i = 0; i < 3; ++i)
-              for (unsigned int j = 0; j < 3; ++j)
-                sum += Fu[i] * s.S[3 * i + j] * Fv[j];
+            const double u1 = dot(u, s.a[0]), u2 = dot(u, s.a[1]),
+                         v1 = dot(v, s.a[0]), v2 = dot(v, s.a[1]);
+            const double sum = s.S[0] * u1 * v1 + s.S[1] * u2 * v2 +
+                               s.S[2] * (u1 * v2 + u2 * v1);
             return m.thickness / J * sum / k.q_per_cell;
           };
           out[c].hoop += project(e_phi, e_phi);
@@ -182,13 +171,14 @@ namespace torshear::fem
 
   double enclosed_volume(const MembraneKernelData &k, const NodalVectors &x)
   {
-    double volume = 0.0, F[9], na[3];
+    double volume = 0.0, na[3];
+    QPoint s;
     for (unsigned int c = 0; c < k.cells.size(); ++c)
       for (unsigned int q = 0; q < k.q_per_cell; ++q)
         {
           const unsigned int iq = c * k.q_per_cell + q;
-          deformation_gradient(k, c, q, x, F);
-          area_vector(F, k.frame[iq].data(), na);
+          tangents(k, c, iq, x, s);
+          area_vector(s, na);
           double px = 0.0, py = 0.0;
           for (unsigned int a = 0; a < 4; ++a)
             {
@@ -208,11 +198,11 @@ namespace torshear::fem
     for (unsigned int c = 0; c < k.cells.size(); ++c)
       for (unsigned int q = 0; q < k.q_per_cell; ++q)
         {
-          evaluate(k, m, c, q, x, s);
-          double se = 0.0;
-          for (unsigned int i = 0; i < 9; ++i)
-            se += s.S[i] * s.E[i];
-          energy += 0.5 * m.thickness * se * k.jxw[c * k.q_per_cell + q];
+          const unsigned int iq = c * k.q_per_cell + q;
+          evaluate(k, m, c, iq, x, s);
+          const double se =
+            s.S[0] * s.E[0] + s.S[1] * s.E[1] + 2.0 * s.S[2] * s.E[2];
+          energy += 0.5 * m.thickness * se * k.jxw[iq];
         }
     return energy;
   }

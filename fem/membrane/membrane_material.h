@@ -32,16 +32,15 @@ namespace torshear::fem
     double wave_speed() const;
 
     /**
-     * @brief S (3x3, row-major) from E (3x3, row-major, in the tangent
-     * plane of normal n): S = lambda_s tr(E) (I - n n) + 2 mu E.
+     * @brief S from E in an orthonormal tangent basis, both as (11, 22, 12):
+     * S = lambda_s tr(E) I + 2 mu E.
      */
-    void stress(const double *E, const double *n, double *S) const
+    void stress(const double *E, double *S) const
     {
-      const double tr = E[0] + E[4] + E[8];
-      for (unsigned int i = 0; i < 3; ++i)
-        for (unsigned int j = 0; j < 3; ++j)
-          S[3 * i + j] = lambda_s * tr * ((i == j ? 1.0 : 0.0) - n[i] * n[j]) +
-                         2.0 * mu * E[3 * i + j];
+      const double tr = lambda_s * (E[0] + E[1]);
+      S[0] = tr + 2.0 * mu * E[0];
+      S[1] = tr + 2.0 * mu * E[1];
+      S[2] = 2.0 * mu * E[2];
     }
   };
 } // namespace torshear::fem

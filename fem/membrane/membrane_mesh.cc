@@ -96,18 +96,21 @@ namespace torshear::fem
           {
             k.jxw.push_back(fv.JxW(q));
             std::array<double, 4> shape;
-            std::array<double, 12> gradient;
-            for (unsigned int a = 0; a < 4; ++a)
-              {
-                shape[a] = fv.shape_value(a, q);
-                for (unsigned int d = 0; d < 3; ++d)
-                  gradient[3 * a + d] = fv.shape_grad(a, q)[d];
-              }
-            k.shape.push_back(shape);
-            k.gradient.push_back(gradient);
             std::array<double, 9> frame;
             add_frame(fv, q, frame);
             k.frame.push_back(frame);
+            std::array<double, 8> gradient;
+            for (unsigned int a = 0; a < 4; ++a)
+              {
+                shape[a] = fv.shape_value(a, q);
+                const auto g = fv.shape_grad(a, q);
+                for (unsigned int t = 0; t < 2; ++t)
+                  gradient[2 * a + t] = g[0] * frame[3 * t] +
+                                        g[1] * frame[3 * t + 1] +
+                                        g[2] * frame[3 * t + 2];
+              }
+            k.shape.push_back(shape);
+            k.gradient.push_back(gradient);
           }
       }
     return k;

@@ -32,8 +32,9 @@ namespace torshear::fem
    * arrays (no deal.II object in the time loop): per node its reference
    * position and per cell its four nodes, and per quadrature point (4 per
    * cell, 2x2 Gauss) the weight J x w, the shape values, the surface
-   * gradients dN_a/dX (3 components each) and the reference tangent basis
-   * T1, T2 and unit normal N (T1 x T2 = N).
+   * gradients in the reference tangent basis, G_a,alpha = dN_a/dX . T_alpha
+   * (two per node), and that basis T1, T2 with the unit normal N
+   * (T1 x T2 = N).
    *
    * Nodes and cells are numbered globally (deal.II's vertex and active cell
    * indices). A domain decomposition keeps this layout: a rank holds the
@@ -49,7 +50,7 @@ namespace torshear::fem
     std::vector<std::array<unsigned int, 4>> cells; ///< node ids per cell
     std::vector<double> jxw;                        ///< per q point [m^2]
     std::vector<std::array<double, 4>> shape;       ///< N_a per q point
-    std::vector<std::array<double, 12>> gradient;   ///< dN_a/dX [1/m]
+    std::vector<std::array<double, 8>> gradient;    ///< G_a,alpha [1/m]
     std::vector<std::array<double, 9>> frame;       ///< T1, T2, N per q
     double min_edge = 0.0;                          ///< shortest edge [m]
   };
