@@ -109,6 +109,7 @@ namespace torshear::coupling
     energy_ = 0.0;
     largest_overlap_ = 0.0;
     dissipation_rate_ = 0.0;
+    largest_stiffness_ = 0.0;
     const bool damped = beta_ < 0.0 && s.vx && s.mass && velocity_;
     unsigned int n_contacts = 0;
     for (unsigned int i = 0; i < s.n; ++i)
@@ -147,6 +148,7 @@ namespace torshear::coupling
           dem::HertzNormal::evaluate({e_star_}, deepest, s.radius[i]);
         energy_ += hertz.elastic_energy;
         largest_overlap_ = std::max(largest_overlap_, deepest);
+        largest_stiffness_ = std::max(largest_stiffness_, hertz.stiffness);
         ++n_contacts;
         const double xi = best.xi, eta = best.eta;
         const double shape[4] = {(1 - xi) * (1 - eta), xi * (1 - eta),

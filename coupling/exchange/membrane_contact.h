@@ -65,6 +65,9 @@ namespace torshear::coupling
     /** @brief Elastic energy stored in the contacts at the last call [J]. */
     double elastic_energy() const { return energy_; }
     double largest_overlap() const { return largest_overlap_; } ///< [m]
+    /** @brief Largest contact stiffness dF/d delta at the last call
+     * [N/m]. */
+    double largest_stiffness() const { return largest_stiffness_; }
     /** @brief Power dissipated by the dashpots at the last call [W]. */
     double dissipation_rate() const { return dissipation_rate_; }
     unsigned int n_builds() const { return n_builds_; }
@@ -80,7 +83,8 @@ namespace torshear::coupling
     fem::NodalVectors built_;                        ///< nodes at the build
     double beta_ = 0.0; ///< ln e / sqrt(ln^2 e + pi^2)
     const fem::NodalVectors *velocity_ = nullptr;
-    double energy_ = 0.0, largest_overlap_ = 0.0, dissipation_rate_ = 0.0;
+    double energy_ = 0.0, largest_overlap_ = 0.0, dissipation_rate_ = 0.0,
+           largest_stiffness_ = 0.0;
     unsigned int n_builds_ = 0;
   };
 } // namespace torshear::coupling

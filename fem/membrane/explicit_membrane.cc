@@ -126,15 +126,23 @@ namespace torshear::fem
     drift(dt);
   }
 
-  void ExplicitMembrane::first_half(const double dt)
+  void ExplicitMembrane::kick_with(const NodalVectors &f, const double h)
   {
-    kick(0.5 * dt);
-    drift(dt);
+    for (unsigned int n = 0; n < kernel_.n_nodes; ++n)
+      {
+        if (hold_[n] == NodeHold::sealed)
+          continue;
+        const double w = h / mass_[n];
+        velocity_.x[n] += w * f.x[n];
+        velocity_.y[n] += w * f.y[n];
+        if (hold_[n] == NodeHold::free)
+          velocity_.z[n] += w * f.z[n];
+      }
   }
 
-  void ExplicitMembrane::second_half(const double dt)
+  double ExplicitMembrane::min_mass() const
   {
-    kick(0.5 * dt);
+    return *std::min_element(mass_.begin(), mass_.end());
   }
 
   double ExplicitMembrane::free_residual() const

@@ -54,15 +54,21 @@ namespace torshear::fem
     void step(double dt);
 
     /**
-     * @brief The same as velocity Verlet in three calls, for stepping in
-     * step with the DEM: first_half (velocities by dt/2 with the last
-     * forces, positions by dt), then the caller sets external_force() at
-     * the new positions (contacts) and calls evaluate_forces(), then
-     * second_half (velocities by dt/2).
+     * @brief The leapfrog's parts, for stepping with the DEM: drift
+     * (positions by dt with the current velocities, held nodes at their
+     * rings), evaluate_forces (internal, pressure and external_force() at
+     * the current positions) and kick (velocities by h with those forces,
+     * mass damping at the kick's midpoint). step(dt) is evaluate_forces,
+     * kick(dt), drift(dt).
      */
-    void first_half(double dt);
+    void drift(double dt);
     void evaluate_forces();
-    void second_half(double dt);
+    void kick(double h);
+    /** @brief Velocities by h f / m for the given forces only (no damping,
+     * held components untouched): a contact impulse. */
+    void kick_with(const NodalVectors &f, double h);
+    /** @brief The smallest nodal mass [kg]. */
+    double min_mass() const;
     /**
      * @brief Dynamic relaxation to static equilibrium: steps until the
      * largest free nodal force is below `tolerance` times the largest
@@ -76,6 +82,9 @@ namespace torshear::fem
     double ring_torque(unsigned int ring) const;
     /** @brief Force along z that the ring applies to the membrane [N]. */
     double ring_axial_force(unsigned int ring) const;
+    /** @brief How node n is held, and by which ring. */
+    NodeHold hold_of(unsigned int n) const { return hold_[n]; }
+    unsigned int ring_of(unsigned int n) const { return ring_[n]; }
 
     const MembraneKernelData &kernel() const { return kernel_; }
     const SvkMembraneMaterial &material() const { return material_; }
@@ -85,8 +94,6 @@ namespace torshear::fem
     double kinetic_energy() const;
 
   private:
-    void kick(double h);
-    void drift(double dt);
     void place_held(unsigned int n);
     double free_residual() const;
 

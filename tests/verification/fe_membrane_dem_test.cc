@@ -31,10 +31,13 @@ TEST(FeMembraneDem, PouredColumnRestsInsideAndBalancesItsWeight)
   m.hold(0, fem::NodeHold::sealed, [](double z) { return z < 1e-9; });
   m.hold(1, fem::NodeHold::sealed, [=](double z) { return z > H - 1e-9; });
   m.set_mass_damping(300.0);
-  ASSERT_LT(s.time_step(), m.stable_time_step());
+  // the membrane's internal forces every 10 DEM steps (1.5e-5 s; its
+  // stable step is 2.2e-5 s)
+  const unsigned int substeps = 10;
+  ASSERT_LT(substeps * s.time_step(), m.stable_time_step());
   auto body = std::make_shared<coupling::FeMembraneBody>(
-    std::move(m), coupling::membrane_contact_modulus(6.3e9, 0.256, e_m, nu_m),
-    2e-4, 0.2);
+    std::move(m), coupling::membrane_contact_modulus(6.3e8, 0.256, e_m, nu_m),
+    2e-4, 0.2, substeps);
   s.attach(body);
   const double e_start = s.energies().total();
   while (s.time() < s.parameters().end_time)
@@ -49,8 +52,7 @@ TEST(FeMembraneDem, PouredColumnRestsInsideAndBalancesItsWeight)
       v2 += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
     }
   const double base = -s.plane_force(0)[2];
-  const double rings =
-    body->membrane().ring_axial_force(0) + body->membrane().ring_axial_force(1);
+  const double rings = body->ring_axial_force(0) + body->ring_axial_force(1);
   std::cout << "weight " << weight << " N: base " << base / weight
             << ", membrane rings " << rings / weight << "; rms speed "
             << std::sqrt(v2 / p.n_local) << " m/s; contacts with the membrane "
