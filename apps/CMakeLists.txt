@@ -17,6 +17,7 @@ add_executable(torshear
 torshear_setup_target(torshear)
 target_link_libraries(torshear torshear_gap torshear_torsion torshear_analysis
   torshear_specimen torshear_fem torshear_dem torshear_common CLI11::CLI11)
-set_source_files_properties(script_directory.cc PROPERTIES
-  COMPILE_DEFINITIONS TORSHEAR_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")
+set_property(SOURCE script_directory.cc APPEND PROPERTY COMPILE_DEFINITIONS
+  TORSHEAR_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts"
+  TORSHEAR_EXAMPLE_DIR="${PROJECT_SOURCE_DIR}/examples")
 install(TARGETS torshear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,6 +12,12 @@ namespace torshear::apps
    * executable; the source tree the executable was built from.
    */
   std::string script_directory();
+
+  /**
+   * @brief Where the example cases are, in the same order: TORSHEAR_EXAMPLES;
+   * <bindir>/../share/torshear/examples; the source tree's examples/.
+   */
+  std::string example_directory();
 } // namespace torshear::apps
 
 #endif

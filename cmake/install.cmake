@@ -12,6 +12,13 @@ foreach(_dir common dem fem coupling)
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/torshear
     FILES_MATCHING PATTERN "*.h")
 endforeach()
+# the example cases (without the packed specimen states) and the lab data
+# they read (../data from the examples): 'torshear prm-template COMMAND'
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/torshear/examples
+  PATTERN "state" EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/torshear/data)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/
   DESTINATION ${TORSHEAR_INSTALL_SCRIPTDIR}
   FILES_MATCHING PATTERN "plot_*.py" PATTERN "paraview_screenshot.py")

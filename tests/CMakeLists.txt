@@ -45,6 +45,14 @@ add_test(NAME cli_help_for_every_command
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_help_for_every_command PROPERTIES LABELS unit)
 
+# torshear prm-template COMMAND: a starting case per command that passes
+# prm-check from another directory
+add_test(NAME cli_prm_template_cases_pass_prm_check
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/prm_template_test.sh
+    $<TARGET_FILE:torshear>)
+set_tests_properties(cli_prm_template_cases_pass_prm_check PROPERTIES
+  LABELS unit)
+
 # torshear loops: one row per complete cycle of a closed-form Masing record
 # (gamma_a = 1e-4, gamma_r = 6e-4: D = 3.268 % from science notes 3.5), and
 # exit status 2 without output for a record of less than one cycle.

@@ -27,4 +27,9 @@ cmake --build "$work" -j2 > build.log 2>&1 ||
   { "$stage/bin/torshear" --version; echo "the installed torshear does not find its scripts"; exit 1; }
 TORSHEAR_SCRIPTS=/elsewhere "$stage/bin/torshear" --version | grep -qx "scripts /elsewhere" ||
   { echo "TORSHEAR_SCRIPTS does not override the script directory"; exit 1; }
+# its starting cases come from the installed examples and data
+"$stage/bin/torshear" prm-template gap > installed_gap.prm &&
+  grep -q "= $stage/share/torshear/examples/g1_screening.prm" installed_gap.prm &&
+  "$stage/bin/torshear" prm-check installed_gap.prm > /dev/null ||
+  { echo "the installed torshear's gap template does not use the installed examples"; exit 1; }
 echo "install and downstream OK"
