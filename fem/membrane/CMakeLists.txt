@@ -5,6 +5,7 @@ add_library(torshear_membrane
   membrane_mesh.cc
   membrane_forces.cc
   explicit_membrane.cc
+  membrane_output.cc
 )
 torshear_setup_target(torshear_membrane)
 target_link_libraries(torshear_membrane torshear_common)

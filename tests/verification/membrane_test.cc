@@ -4,10 +4,13 @@
 // torque G t 2 pi R^3 theta / H, 2 %), both by dynamic relaxation of the
 // explicit model that the DEM steps; and the explicit scheme's energy.
 #include "fem/membrane/explicit_membrane.h"
+#include "fem/membrane/membrane_output.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 using namespace torshear::fem;
@@ -157,4 +160,43 @@ TEST(FeMembrane, ExplicitSchemeConservesEnergy)
     }
   std::cout << "energy band " << (e_max - e_min) / e0 << " of the initial\n";
   EXPECT_LT((e_max - e_min) / e0, 1e-2);
+}
+
+// The snapshot ParaView reads: the displacement field at the nodes (a tube
+// twisted by its rings), the membrane forces per cell, a PVD index
+TEST(FeMembrane, SnapshotHoldsTheFields)
+{
+  CylinderSurface g;
+  g.radius = R;
+  g.height = H;
+  g.n_around = 16;
+  g.n_along = 4;
+  dealii::Triangulation<2, 3> tria;
+  make_cylinder_surface(g, tria);
+  ExplicitMembrane m(make_kernel_data(tria),
+                     SvkMembraneMaterial::from(E, nu, t, 930.0));
+  m.hold(0, NodeHold::sealed, at_bottom);
+  RingMotion twist;
+  twist.angle = 1e-3;
+  m.set_ring_motion(1, twist);
+  m.hold(1, NodeHold::sealed, at_top);
+  m.set_mass_damping(1500.0);
+  m.relax(m.stable_time_step(), 1e-6, 200000);
+  const std::string dir = "membrane_snapshot_out";
+  std::filesystem::remove_all(dir);
+  MembraneOutput out(tria, dir);
+  out.write(m, 0.0);
+  const std::string file = out.write(m, 1e-3);
+  std::ifstream f(file);
+  const std::string text((std::istreambuf_iterator<char>(f)),
+                         std::istreambuf_iterator<char>());
+  for (const char *field :
+       {"displacement", "hoop_force_N_per_m", "axial_force_N_per_m"})
+    EXPECT_NE(text.find(field), std::string::npos) << field;
+  EXPECT_NE(text.find("NumberOfCells=\"64\""), std::string::npos);
+  std::ifstream pvd(dir + "/membrane.pvd");
+  const std::string index((std::istreambuf_iterator<char>(pvd)),
+                          std::istreambuf_iterator<char>());
+  EXPECT_NE(index.find("membrane_00001.vtu"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/membrane.pvd.part"));
 }
