@@ -100,6 +100,57 @@ namespace torshear::coupling
     ++n_builds_;
   }
 
+  MembraneContact::Touch
+  MembraneContact::deepest_touch(const SphereView &s, const unsigned int i,
+                                 const fem::NodalVectors &m) const
+  {
+    const double c[3] = {s.x[i], s.y[i], s.z[i]};
+    Touch t;
+    for (unsigned int k = offsets_[i]; k < offsets_[i + 1]; ++k)
+      {
+        const auto &cell = cells_[candidates_[k]];
+        double v[4][3];
+        for (unsigned int a = 0; a < 4; ++a)
+          {
+            v[a][0] = m.x[cell[a]];
+            v[a][1] = m.y[cell[a]];
+            v[a][2] = m.z[cell[a]];
+          }
+        const SurfacePoint p = closest_point_on_quad(v, c);
+        const double side = (c[0] - p.point[0]) * p.normal[0] +
+                            (c[1] - p.point[1]) * p.normal[1] +
+                            (c[2] - p.point[2]) * p.normal[2];
+        // inside (below the outward normal) or crossed over
+        const double overlap =
+          side <= 0.0 ? s.radius[i] - p.distance : s.radius[i] + p.distance;
+        if (overlap > t.overlap)
+          {
+            t.overlap = overlap;
+            t.point = p;
+            t.cell = candidates_[k];
+          }
+      }
+    return t;
+  }
+
+  // normal velocity of the sphere relative to the membrane's point, > 0
+  // when the sphere moves outwards (closing)
+  double MembraneContact::closing_speed(const SphereView &s,
+                                        const unsigned int i, const Touch &t,
+                                        const double (&shape)[4]) const
+  {
+    const double *n = t.point.normal;
+    double vn = s.vx[i] * n[0] + s.vy[i] * n[1] + s.vz[i] * n[2];
+    for (unsigned int a = 0; a < 4; ++a)
+      {
+        const unsigned int node = cells_[t.cell][a];
+        vn -=
+          shape[a] * (velocity_->x[node] * n[0] + velocity_->y[node] * n[1] +
+                      velocity_->z[node] * n[2]);
+      }
+    return vn;
+  }
+
   unsigned int MembraneContact::add_forces(const SphereView &s,
                                            const fem::NodalVectors &m,
                                            fem::NodalVectors &f)
@@ -114,74 +165,38 @@ namespace torshear::coupling
     unsigned int n_contacts = 0;
     for (unsigned int i = 0; i < s.n; ++i)
       {
-        const double c[3] = {s.x[i], s.y[i], s.z[i]};
-        double deepest = 0.0;
-        SurfacePoint best{};
-        unsigned int best_cell = 0;
-        for (unsigned int k = offsets_[i]; k < offsets_[i + 1]; ++k)
-          {
-            const auto &cell = cells_[candidates_[k]];
-            double v[4][3];
-            for (unsigned int a = 0; a < 4; ++a)
-              {
-                v[a][0] = m.x[cell[a]];
-                v[a][1] = m.y[cell[a]];
-                v[a][2] = m.z[cell[a]];
-              }
-            const SurfacePoint p = closest_point_on_quad(v, c);
-            const double side = (c[0] - p.point[0]) * p.normal[0] +
-                                (c[1] - p.point[1]) * p.normal[1] +
-                                (c[2] - p.point[2]) * p.normal[2];
-            // inside (below the outward normal) or crossed over
-            const double overlap =
-              side <= 0.0 ? s.radius[i] - p.distance : s.radius[i] + p.distance;
-            if (overlap > deepest)
-              {
-                deepest = overlap;
-                best = p;
-                best_cell = candidates_[k];
-              }
-          }
-        if (deepest <= 0.0)
+        const Touch t = deepest_touch(s, i, m);
+        if (t.overlap <= 0.0)
           continue;
         const auto hertz =
-          dem::HertzNormal::evaluate({e_star_}, deepest, s.radius[i]);
+          dem::HertzNormal::evaluate({e_star_}, t.overlap, s.radius[i]);
         energy_ += hertz.elastic_energy;
-        largest_overlap_ = std::max(largest_overlap_, deepest);
+        largest_overlap_ = std::max(largest_overlap_, t.overlap);
         largest_stiffness_ = std::max(largest_stiffness_, hertz.stiffness);
         ++n_contacts;
-        const double xi = best.xi, eta = best.eta;
+        const double xi = t.point.xi, eta = t.point.eta;
         const double shape[4] = {(1 - xi) * (1 - eta), xi * (1 - eta),
                                  (1 - xi) * eta, xi * eta};
         double fn = hertz.elastic_force;
         if (damped)
           {
-            // normal velocity of the sphere relative to the membrane's
-            // point, > 0 when the sphere moves outwards (closing)
-            double vn = s.vx[i] * best.normal[0] + s.vy[i] * best.normal[1] +
-                        s.vz[i] * best.normal[2];
-            for (unsigned int a = 0; a < 4; ++a)
-              {
-                const unsigned int n = cells_[best_cell][a];
-                vn -= shape[a] * (velocity_->x[n] * best.normal[0] +
-                                  velocity_->y[n] * best.normal[1] +
-                                  velocity_->z[n] * best.normal[2]);
-              }
+            const double vn = closing_speed(s, i, t, shape);
             const double gamma =
               dem::ViscoelasticDamping::coefficient({beta_}, hertz.stiffness,
                                                     s.mass[i]);
             fn += gamma * vn;
             dissipation_rate_ += gamma * vn * vn;
           }
-        s.fx[i] -= fn * best.normal[0];
-        s.fy[i] -= fn * best.normal[1];
-        s.fz[i] -= fn * best.normal[2];
+        const double *n = t.point.normal;
+        s.fx[i] -= fn * n[0];
+        s.fy[i] -= fn * n[1];
+        s.fz[i] -= fn * n[2];
         for (unsigned int a = 0; a < 4; ++a)
           {
-            const unsigned int n = cells_[best_cell][a];
-            f.x[n] += shape[a] * fn * best.normal[0];
-            f.y[n] += shape[a] * fn * best.normal[1];
-            f.z[n] += shape[a] * fn * best.normal[2];
+            const unsigned int node = cells_[t.cell][a];
+            f.x[node] += shape[a] * fn * n[0];
+            f.y[node] += shape[a] * fn * n[1];
+            f.z[node] += shape[a] * fn * n[2];
           }
       }
     return n_contacts;

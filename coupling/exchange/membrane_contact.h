@@ -1,6 +1,7 @@
 #ifndef TORSHEAR_COUPLING_EXCHANGE_MEMBRANE_CONTACT_H
 #define TORSHEAR_COUPLING_EXCHANGE_MEMBRANE_CONTACT_H
 
+#include "coupling/exchange/closest_point.h"
 #include "fem/membrane/membrane_forces.h"
 
 #include <array>
@@ -73,6 +74,17 @@ namespace torshear::coupling
     unsigned int n_builds() const { return n_builds_; }
 
   private:
+    /** @brief The candidate cell a sphere overlaps most (overlap 0: none). */
+    struct Touch
+    {
+      double overlap = 0.0;
+      SurfacePoint point{};
+      unsigned int cell = 0;
+    };
+    Touch deepest_touch(const SphereView &s, unsigned int i,
+                        const fem::NodalVectors &m) const;
+    double closing_speed(const SphereView &s, unsigned int i, const Touch &t,
+                         const double (&shape)[4]) const;
     bool stale(const SphereView &s, const fem::NodalVectors &m) const;
     void build(const SphereView &s, const fem::NodalVectors &m);
 
