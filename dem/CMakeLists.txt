@@ -24,6 +24,7 @@ add_library(torshear_dem
   stop_request.cc
   stepping_loop.cc
   watchdog.cc
+  energy_watchdog.cc
   dem_inputs_record.cc
 )
 torshear_setup_target(torshear_dem)

@@ -30,6 +30,9 @@ namespace torshear::dem
     /** @brief Elastic energy stored in the body and its contacts, and its
      * kinetic energy [J] (the solver's energy budget). */
     virtual double stored_energy() const = 0;
+    /** @brief True if it may put work into the particles (a load or a
+     * prescribed motion); the energy watchdog is idle while one does. */
+    virtual bool drives() const { return true; }
     /** @brief Its name in messages and reports. */
     virtual std::string name() const = 0;
   };

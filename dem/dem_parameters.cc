@@ -383,6 +383,10 @@ namespace torshear::dem
                          std::to_string(k) + ": " +
                          default_text(domain_min[k]) +
                          " >= " + default_text(domain_max[k]) + " m.");
+    if (energy_factor != 0.0 && !(energy_factor > 1.0))
+      throw InputError("'dem/watchdog/kinetic energy factor' = " +
+                       default_text(energy_factor) +
+                       " is outside the allowed range: 0 (off) or above 1.");
     std::set<std::string> names;
     for (unsigned int k = 0; k < materials.size(); ++k)
       if (!names.insert(materials[k].name).second)

@@ -125,6 +125,10 @@ namespace torshear::dem
     double overlap_limit = 1.0; ///< stop above delta / min(r_i, r_j) [-]
     std::array<double, 3> domain_min{{-100.0, -100.0, -100.0}}; ///< [m]
     std::array<double, 3> domain_max{{100.0, 100.0, 100.0}};    ///< [m]
+    /// stop when the kinetic energy grows by more than this factor within a
+    /// window while nothing drives the particles; 0: off [-]
+    double energy_factor = 10.0;
+    double energy_window = 1.0e-3; ///< simulated time between readings [s]
 
     /** Directory of the .prm file; relative paths are resolved from it. */
     std::string input_directory = ".";

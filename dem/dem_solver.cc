@@ -54,6 +54,7 @@ namespace torshear::dem
   DemSolver::DemSolver(const DemParameters &parameters,
                        const ParticleArrays *initial)
     : parameters_(parameters)
+    , energy_watchdog_(parameters.energy_factor, parameters.energy_window)
   {
     parameters_.validate();
     materials_.set_materials(parameters_.materials);
@@ -352,6 +353,35 @@ namespace torshear::dem
     for (auto &b : bodies_)
       b->second_half(dt_);
     dissipated_ += tally_.dissipated_energy;
+    if (energy_watchdog_.due(time_))
+      watch_energy();
+  }
+
+  bool DemSolver::driven() const
+  {
+    for (const auto &w : planes_)
+      if (w.vx != 0.0 || w.vy != 0.0 || w.vz != 0.0)
+        return true;
+    for (const auto &c : cylinders_)
+      if (c.angular_velocity != 0.0)
+        return true;
+    for (const auto &g : motion_groups_)
+      if (g.drives())
+        return true;
+    for (const auto &b : bodies_)
+      if (b->drives())
+        return true;
+    return false;
+  }
+
+  void DemSolver::watch_energy()
+  {
+    const EnergyState e = energies();
+    EnergyReading r;
+    r.kinetic = e.kinetic_translational + e.kinetic_rotational;
+    r.stored = e.elastic + e.coupled;
+    r.total = e.total();
+    energy_watchdog_.observe(r, driven(), particles_, time_, n_steps_);
   }
 
   void DemSolver::attach(std::shared_ptr<CoupledBody> body)

@@ -7,6 +7,7 @@
 #include "dem/contact_tally.h"
 #include "dem/coupled_body.h"
 #include "dem/dem_parameters.h"
+#include "dem/energy_watchdog.h"
 #include "dem/force_accumulator.h"
 #include "dem/material_table.h"
 #include "dem/neighbor_list.h"
@@ -174,6 +175,10 @@ namespace torshear::dem
 
     /** @brief Forces a neighbour list rebuild (and re-sort) now. */
     void rebuild_neighbors();
+    /** True if a wall, motion group or coupled body may do work now. */
+    bool driven() const;
+    /** The energy watchdog's reading, when one is due. */
+    void watch_energy();
 
   private:
     void compute_forces();
@@ -204,6 +209,7 @@ namespace torshear::dem
     std::vector<std::uint8_t> prescribed_; ///< per group index: not integrated
     std::vector<unsigned int> index_of_id_;
     ContactTally tally_;
+    EnergyWatchdog energy_watchdog_;
     std::vector<std::string> warnings_;
     std::string inputs_record_;
 

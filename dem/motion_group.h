@@ -101,6 +101,33 @@ namespace torshear::dem
     bool integrated() const { return kind == Kind::tethered; }
 
     /**
+     * @brief True if the group may put work into the particles: a motion
+     * prescribed in time, a load on a free body, or tethers (whose spring
+     * energy is not in the solver's budget). Only 'fixed' groups, zero
+     * velocities and unloaded bodies held still drive nothing.
+     */
+    bool drives() const
+    {
+      const bool twist =
+        amplitude != 0.0 || angular_rate != 0.0 || !schedule.empty();
+      switch (kind)
+        {
+          case Kind::fixed:
+            return false;
+          case Kind::velocity:
+            return vx != 0.0 || vy != 0.0 || vz != 0.0;
+          case Kind::rotation:
+            return twist;
+          case Kind::rigid_body:
+            return (translation_free && applied_force != 0.0) ||
+                   (rotation_free ? applied_torque != 0.0 : twist);
+          case Kind::tethered:
+            return true;
+        }
+      return true;
+    }
+
+    /**
      * @brief rigid_body: resultant axial force and torque on the members
      * from the last force evaluation (plus loads and gravity), then the
      * second half kick of the body. Call after the forces; `time` [s] is

@@ -52,6 +52,17 @@ namespace torshear::dem::internal
     prm.declare_entry("domain max", default_text(d.domain_max),
                       List(Double(), 3, 3),
                       "Upper corner of that box [m]; above 'domain min'.");
+    prm.declare_entry("kinetic energy factor", default_text(d.energy_factor),
+                      Double(0.0, 1.0e12),
+                      "The run stops (exit 3) when, while nothing drives the "
+                      "particles, their kinetic energy grows by more than "
+                      "this factor within one window and the total energy "
+                      "grows with it (energy from nothing: an unstable "
+                      "step); 0: off [-]. Range 0 or (1, 1e12].");
+    prm.declare_entry("kinetic energy window", default_text(d.energy_window),
+                      Double(1.0e-9, 1.0e6),
+                      "Simulated time between two readings of that "
+                      "watchdog [s]. Range [1e-9, 1e6].");
     prm.leave_subsection();
   }
 
@@ -74,6 +85,8 @@ namespace torshear::dem::internal
     p.overlap_limit = prm.get_double("overlap limit");
     p.domain_min = internal::vector3(prm.get("domain min"));
     p.domain_max = internal::vector3(prm.get("domain max"));
+    p.energy_factor = prm.get_double("kinetic energy factor");
+    p.energy_window = prm.get_double("kinetic energy window");
     prm.leave_subsection();
   }
 } // namespace torshear::dem::internal
