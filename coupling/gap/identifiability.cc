@@ -1,5 +1,7 @@
 #include "coupling/gap/identifiability.h"
 
+#include <boost/math/distributions/non_central_chi_squared.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -12,30 +14,11 @@ namespace torshear::gap
   {
     if (lambda <= 0.0)
       return 1.0 - chi2_cdf(dof, x);
-    // Poisson weights from the mode outwards, so large lambda do not underflow
-    const double mu = 0.5 * lambda;
-    const long mode = static_cast<long>(std::floor(mu));
-    const auto weight = [mu](const long j) {
-      return std::exp(j * std::log(mu) - mu - std::lgamma(j + 1.0));
-    };
-    double sf = 0.0, mass = 0.0;
-    for (long j = mode; j >= 0; --j)
-      {
-        const double w = weight(j);
-        sf += w * (1.0 - chi2_cdf(dof + 2.0 * j, x));
-        mass += w;
-        if (w < 1e-16 && j < mode)
-          break;
-      }
-    for (long j = mode + 1; 1.0 - mass > 1e-14 && j < mode + 100000; ++j)
-      {
-        const double w = weight(j);
-        sf += w * (1.0 - chi2_cdf(dof + 2.0 * j, x));
-        mass += w;
-        if (w < 1e-16)
-          break;
-      }
-    return std::clamp(sf, 0.0, 1.0);
+    if (x <= 0.0)
+      return 1.0;
+    return boost::math::cdf(boost::math::complement(
+      boost::math::non_central_chi_squared_distribution<double>(dof, lambda),
+      x));
   }
 
   RivalFit Identifiability::nearest() const

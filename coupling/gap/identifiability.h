@@ -10,8 +10,7 @@ namespace torshear::gap
 {
   /**
    * @brief Survival function of the noncentral chi2 (dof k, noncentrality
-   * lambda) at x: the Poisson(lambda / 2) mixture of central chi2 with
-   * k + 2 j dof, summed until the Poisson tail is below 1e-14.
+   * lambda) at x (Boost.Math's non_central_chi_squared).
    */
   double noncentral_chi2_sf(double dof, double lambda, double x);
 

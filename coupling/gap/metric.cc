@@ -1,5 +1,7 @@
 #include "coupling/gap/metric.h"
 
+#include <boost/math/distributions/chi_squared.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -87,31 +89,18 @@ namespace torshear::gap
 
   double chi2_cdf(const double dof, const double x)
   {
-    // P(dof/2, x/2) by its series (regularised lower incomplete gamma)
-    const double a = 0.5 * dof, y = 0.5 * x;
-    if (dof <= 0.0 || y <= 0.0)
-      return dof <= 0.0 && y >= 0.0 ? 1.0 : 0.0;
-    double term = 1.0 / a, sum = term;
-    for (int k = 1; k < 100000 && term > 1e-16 * sum; ++k)
-      {
-        term *= y / (a + k);
-        sum += term;
-      }
-    return std::min(1.0, std::exp(a * std::log(y) - y - std::lgamma(a)) * sum);
+    if (dof <= 0.0 || x <= 0.0)
+      return dof <= 0.0 && x >= 0.0 ? 1.0 : 0.0;
+    return boost::math::cdf(boost::math::chi_squared_distribution<double>(dof),
+                            x);
   }
 
   double chi2_quantile_95(const unsigned int n)
   {
     if (n == 0)
       return 0.0;
-    // the series CDF inverted by bisection
-    double lo = 0.0, hi = n + 20.0 * std::sqrt(2.0 * n) + 20.0;
-    for (int it = 0; it < 200; ++it)
-      {
-        const double mid = 0.5 * (lo + hi);
-        (chi2_cdf(n, mid) < 0.95 ? lo : hi) = mid;
-      }
-    return 0.5 * (lo + hi);
+    return boost::math::quantile(
+      boost::math::chi_squared_distribution<double>(n), 0.95);
   }
 
   namespace

@@ -89,11 +89,11 @@ namespace torshear::gap
   /** @brief The residual keys every one of `gaps` has. */
   std::set<long long> common_keys(const std::vector<const Gap *> &gaps);
 
-  /** @brief CDF of chi2 with `dof` degrees of freedom at x (series of the
-   * regularised lower incomplete gamma; 1 at x >= 0 for dof = 0). */
+  /** @brief CDF of chi2 with `dof` degrees of freedom at x (Boost.Math;
+   * 1 at x >= 0 for dof = 0). */
   double chi2_cdf(double dof, double x);
 
-  /** @brief 95 % quantile of chi2 with n dof (chi2_cdf inverted). */
+  /** @brief 95 % quantile of chi2 with n dof (Boost.Math; 0 for n = 0). */
   double chi2_quantile_95(unsigned int n);
 
   /**

@@ -46,8 +46,12 @@ namespace torshear::gap
          << dir << std::endl;
     const auto t0 = std::chrono::steady_clock::now();
     Run r;
+    // a runner that checks the specimen's rest itself (its own message and
+    // advice, exit 2) lets the build finish; any other refuses it (exit 3)
+    dem::TorsionTestParameters test = c.test;
+    test.accept_not_at_rest = !rest_what_.empty();
     r.twist =
-      coupling::run_cyclic_twist(c.base, c.specimen, c.test, c.parameters_text,
+      coupling::run_cyclic_twist(c.base, c.specimen, test, c.parameters_text,
                                  finished ? coupling::TorsionRunMode::analyse :
                                             coupling::TorsionRunMode::resume,
                                  run_log);

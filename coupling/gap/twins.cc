@@ -2,9 +2,11 @@
 
 #include "common/errors.h"
 
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/normal_distribution.hpp>
+
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 namespace torshear::gap
 {
@@ -27,8 +29,11 @@ namespace torshear::gap
                           const coupling::StrainBands &bands,
                           const unsigned int seed, const std::string &label)
   {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> normal(0.0, 1.0);
+    // Boost.Random's engine and ziggurat normal: the same draws whatever the
+    // compiler and standard library (std::normal_distribution's algorithm is
+    // left to the implementation)
+    boost::random::mt19937_64 rng(seed);
+    boost::random::normal_distribution<double> normal(0.0, 1.0);
     TargetCurve t;
     t.label = label;
     // the level of the whole curve, then the shape point by point

@@ -4,5 +4,6 @@ torshear_add_gtest(gap_unit_tests unit
   identifiability_test.cc
   conditions_test.cc
   emulation_error_test.cc
+  twin_noise_test.cc
 )
 target_link_libraries(gap_unit_tests torshear_gap)

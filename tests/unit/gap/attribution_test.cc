@@ -16,10 +16,14 @@ using namespace analytic_gap;
 
 TEST(GapMetric, ChiSquareQuantileMatchesTables)
 {
-  // 95 % quantiles: 3.841 (1), 18.307 (10), 43.773 (30)
-  EXPECT_NEAR(gap::chi2_quantile_95(1), 3.841, 0.05);
-  EXPECT_NEAR(gap::chi2_quantile_95(10), 18.307, 0.05);
-  EXPECT_NEAR(gap::chi2_quantile_95(30), 43.773, 0.05);
+  // 95 % quantiles as tabulated to three decimals (Abramowitz and Stegun,
+  // table 26.8; NIST/SEMATECH e-Handbook 1.3.6.7.4): 3.841 (1),
+  // 18.307 (10), 43.773 (30); half a unit of the last digit
+  EXPECT_NEAR(gap::chi2_quantile_95(1), 3.841, 5e-4);
+  EXPECT_NEAR(gap::chi2_quantile_95(10), 18.307, 5e-4);
+  EXPECT_NEAR(gap::chi2_quantile_95(30), 43.773, 5e-4);
+  // 1 dof: the square of the normal's 97.5 % point, 1.959963984540054
+  EXPECT_NEAR(gap::chi2_quantile_95(1), std::pow(1.959963984540054, 2), 1e-12);
 }
 
 TEST(GapMetric, ResidualsNormalisedByTheBandNoise)
