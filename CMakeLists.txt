@@ -27,6 +27,27 @@ option(TORSHEAR_WARNINGS "Compile with -Wall -Wextra" ON)
 option(TORSHEAR_NATIVE "Tune for the build machine (-march=native)" ON)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-march=native" TORSHEAR_HAS_MARCH_NATIVE)
+# GCC 12.0-12.2 warn "'__Y' may be used uninitialized" inside their own
+# AVX-512 intrinsics (avx512fintrin.h initialises its undefined vectors with
+# themselves) wherever Eigen's AVX-512 code is inlined into a project file:
+# about 500 false warnings on a processor with AVX-512. Only there is that
+# warning turned off, so that the project's own count stays visible at zero.
+set(TORSHEAR_NO_MAYBE_UNINITIALIZED OFF)
+if(TORSHEAR_NATIVE AND TORSHEAR_HAS_MARCH_NATIVE
+   AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS "-march=native")
+  check_cxx_source_compiles("
+    #ifndef __AVX512F__
+    #error no AVX-512
+    #endif
+    int main() { return 0; }" TORSHEAR_NATIVE_HAS_AVX512)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(TORSHEAR_NATIVE_HAS_AVX512)
+    set(TORSHEAR_NO_MAYBE_UNINITIALIZED ON)
+  endif()
+endif()
 
 include(GNUInstallDirs)
 set(TORSHEAR_INSTALL_SCRIPTDIR ${CMAKE_INSTALL_DATADIR}/torshear/scripts)
@@ -48,6 +69,9 @@ function(torshear_setup_target target)
   endif()
   if(TORSHEAR_NATIVE AND TORSHEAR_HAS_MARCH_NATIVE)
     target_compile_options(${target} PRIVATE -march=native)
+  endif()
+  if(TORSHEAR_WARNINGS AND TORSHEAR_NO_MAYBE_UNINITIALIZED)
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
 endfunction()
 
