@@ -3,6 +3,7 @@ add_executable(torshear
   command.cc
   dem_command.cc
   prm_check_command.cc
+  case_check.cc
   prm_template_command.cc
   load_parameters.cc
   loops_command.cc

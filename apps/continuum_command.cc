@@ -22,7 +22,7 @@ namespace torshear::apps
       declare_all_parameters(prm);
       dem::read_parameter_file(file, prm);
       fem::FemParameters p;
-      p.parse(prm);
+      dem::parse_entries(file, [&] { p.parse(prm); });
       p.validate();
       const bool root =
         dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;

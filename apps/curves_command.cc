@@ -19,7 +19,7 @@ namespace torshear::apps
       coupling::CurvesParameters::declare(prm);
       dem::read_parameter_file(file, prm);
       coupling::CurvesParameters p;
-      p.parse(prm);
+      dem::parse_entries(file, [&] { p.parse(prm); });
       p.input_directory = directory_of(file);
       const auto files =
         coupling::write_curves_report(p, apps::script_directory() +

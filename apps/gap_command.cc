@@ -99,7 +99,7 @@ namespace torshear::apps
       gap::GapParameters::declare(prm);
       dem::read_parameter_file(a.file, prm);
       gap::GapParameters p;
-      p.parse(prm);
+      dem::parse_entries(a.file, [&] { p.parse(prm); });
       p.input_directory = directory_of(a.file);
       // every case is read and checked before anything is written
       const auto screening = load_case(p.input_directory, p.screening_case);

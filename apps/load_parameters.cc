@@ -34,11 +34,11 @@ namespace torshear::apps
     dem::TorsionTestParameters::declare(prm);
     dem::read_parameter_file(file, prm);
     dem::DemParameters base;
-    base.parse(prm);
+    dem::parse_entries(file, [&] { base.parse(prm); });
     base.input_directory = directory_of(file);
     base.validate();
-    specimen.parse(prm);
-    test.parse(prm);
+    dem::parse_entries(file, [&] { specimen.parse(prm); });
+    dem::parse_entries(file, [&] { test.parse(prm); });
     return base;
   }
 
@@ -48,7 +48,7 @@ namespace torshear::apps
     dem::DemParameters::declare(prm);
     dem::read_parameter_file(file, prm);
     dem::DemParameters parameters;
-    parameters.parse(prm);
+    dem::parse_entries(file, [&] { parameters.parse(prm); });
     parameters.input_directory = directory_of(file);
     parameters.validate();
     return parameters;

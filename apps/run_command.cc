@@ -22,6 +22,7 @@ namespace torshear::apps
     {
       std::string file;
       bool resume = false, analyse = false, rebuild = false;
+      bool accept_not_at_rest = false;
       unsigned int threads = 0;
     };
 
@@ -45,6 +46,7 @@ namespace torshear::apps
           prm.leave_subsection();
           prm.leave_subsection();
         }
+      tp.accept_not_at_rest = a.accept_not_at_rest;
       if (rebuild && !tp.specimen_from.empty())
         throw InputError("'--rebuild' builds this case's own specimen, but "
                          "'torsional test/specimen from' = '" +
@@ -55,6 +57,7 @@ namespace torshear::apps
         {
           dem::SpecimenRunOptions o; // from phase 1, the old states replaced
           o.parameters_text = text.str();
+          o.accept_not_at_rest = a.accept_not_at_rest;
           dem::run_specimen(base, sp, o, std::cout);
         }
       const std::string report =
@@ -91,6 +94,9 @@ namespace torshear::apps
       ->excludes(resume)
       ->excludes(analyse);
     resume->excludes(analyse);
+    c->add_flag("--accept-not-at-rest", a->accept_not_at_rest,
+                "build on and twist a specimen whose preparation ended "
+                "still moving (otherwise exit 3)");
     c->add_option("--threads", a->threads,
                   "overrides dem/simulation/threads; the numbers do not "
                   "depend on it")

@@ -20,6 +20,7 @@ namespace torshear::apps
       std::string file;
       unsigned int from_phase = 1;
       bool resume = false;
+      bool accept_not_at_rest = false;
     };
 
     int run(const SpecimenArguments &a)
@@ -33,6 +34,7 @@ namespace torshear::apps
       dem::SpecimenRunOptions options;
       options.from_phase = a.from_phase;
       options.resume = a.resume;
+      options.accept_not_at_rest = a.accept_not_at_rest;
       options.parameters_text = text.str();
       dem::run_specimen(base, sp, options, std::cout);
       std::cout << "report: " << base.output_directory << "/specimen_report.md"
@@ -58,6 +60,9 @@ namespace torshear::apps
     c->add_flag("--resume", a->resume,
                 "continue an interrupted phase from its checkpoint")
       ->excludes(from);
+    c->add_flag("--accept-not-at-rest", a->accept_not_at_rest,
+                "take a stage that ends at its max time still moving as "
+                "built (otherwise exit 3, its state kept for inspection)");
     return {c, [a] { return run(*a); }, Distribution::one_rank, true};
   }
 } // namespace torshear::apps

@@ -25,6 +25,7 @@ add_library(torshear_dem
   stepping_loop.cc
   watchdog.cc
   energy_watchdog.cc
+  hdf5_checks.cc
   dem_inputs_record.cc
 )
 torshear_setup_target(torshear_dem)

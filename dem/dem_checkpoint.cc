@@ -1,6 +1,7 @@
 // Checkpoint and restart of DemSolver in HDF5 (docs/theory/checkpoint.md).
 #include "common/errors.h"
 #include "dem/dem_solver.h"
+#include "dem/hdf5_checks.h"
 
 #include <deal.II/base/hdf5.h>
 
@@ -50,6 +51,100 @@ namespace torshear::dem
               &p.radius, &p.mass, &p.inertia, &p.inv_mass, &p.inv_inertia};
     }
 
+    /** InputError naming the file unless `size` is `expected`. */
+    void require_size(const std::string &file, const std::string &what,
+                      const std::size_t size, const std::size_t expected)
+    {
+      if (size != expected)
+        throw InputError("checkpoint '" + file + "' is damaged: " + what +
+                         " has " + std::to_string(size) + " entries, not " +
+                         std::to_string(expected) + ".");
+    }
+
+    /** The format attribute, read safely; InputError unless it is ours. */
+    void require_format(const std::string &file)
+    {
+      if (!std::filesystem::exists(file))
+        throw InputError("checkpoint '" + file + "' does not exist.");
+      bool found = false;
+      if (read_string_attribute(file, "format", found) !=
+          "torshear dem checkpoint 1")
+        throw InputError("'" + file + "' is not a torshear checkpoint.");
+      check_dataset_shapes(file);
+    }
+
+    void check_particles(const std::string &file, const ParticleArrays &p)
+    {
+      const std::size_t n = p.id.size();
+      for (const auto *v : double_arrays(const_cast<ParticleArrays &>(p)))
+        require_size(file, "a particle array", v->size(), n);
+      require_size(file, "particles/type", p.type.size(), n);
+      require_size(file, "particles/group", p.group.size(), n);
+    }
+
+    void check_neighbors(const std::string &file, const NeighborList &nl,
+                         const std::size_t n)
+    {
+      require_size(file, "neighbors/first", nl.first.size(), n + 1);
+      for (std::size_t i = 0; i < n; ++i)
+        if (nl.first[i] > nl.first[i + 1])
+          throw InputError("checkpoint '" + file +
+                           "' is damaged: neighbors/first decreases.");
+      const std::size_t m = nl.first[n];
+      require_size(file, "neighbors/partner", nl.partner.size(), m);
+      for (const auto j : nl.partner)
+        if (j >= n)
+          throw InputError("checkpoint '" + file +
+                           "' is damaged: neighbors/partner names particle " +
+                           std::to_string(j) + " of " + std::to_string(n) +
+                           ".");
+      if (m > 0)
+        {
+          require_size(file, "neighbors/touching", nl.touching.size(), m);
+          for (const auto &h : history(const_cast<NeighborList &>(nl)))
+            require_size(file, std::string("neighbors/") + h.first,
+                         h.second->size(), m);
+        }
+      require_size(file, "neighbors/x0", nl.x0.size(), n);
+      require_size(file, "neighbors/y0", nl.y0.size(), n);
+      require_size(file, "neighbors/z0", nl.z0.size(), n);
+    }
+
+    /** The datasets read_particles opens. */
+    std::vector<std::string> particle_paths()
+    {
+      std::vector<std::string> paths;
+      for (const char *name : double_fields)
+        paths.push_back(std::string("particles/") + name);
+      for (const char *name : {"id", "type", "group"})
+        paths.push_back(std::string("particles/") + name);
+      return paths;
+    }
+
+    /** The datasets of walls and motion groups load_checkpoint opens. */
+    std::vector<std::string> state_paths(const std::size_t n_walls,
+                                         const std::size_t n_planes,
+                                         const std::size_t n_groups)
+    {
+      std::vector<std::string> paths = particle_paths();
+      for (const char *name : {"first", "x0", "y0", "z0"})
+        paths.push_back(std::string("neighbors/") + name);
+      for (std::size_t k = 0; k < n_walls; ++k)
+        {
+          const std::string w = "walls/wall " + std::to_string(k) + "/";
+          for (const char *name : {"spring_x", "spring_y", "spring_z", "roll_x",
+                                   "roll_y", "roll_z", "touching"})
+            paths.push_back(w + name);
+          if (k < n_planes)
+            paths.push_back(w + "point");
+        }
+      for (std::size_t k = 0; k < n_groups; ++k)
+        for (const char *name :
+             {"member_ids", "x_ref", "y_ref", "z_ref", "body_state"})
+          paths.push_back("motion/group " + std::to_string(k) + "/" + name);
+      return paths;
+    }
+
     void read_particles(dealii::HDF5::File &f, ParticleArrays &p)
     {
       auto g = f.open_group("particles");
@@ -67,13 +162,22 @@ namespace torshear::dem
     }
 
     /** The neighbour list and its contact history of a checkpoint. */
-    void read_neighbors(dealii::HDF5::File &f, NeighborList &nl)
+    void read_neighbors(dealii::HDF5::File &f, const std::string &file_name,
+                        NeighborList &nl)
     {
       auto n = f.open_group("neighbors");
       from_unsigned(n.open_dataset("first").read<std::vector<unsigned int>>(),
                     nl.first);
-      if (nl.first.back() > 0)
+      if (!nl.first.empty() && nl.first.back() > 0)
         {
+          // missing: left empty, found by check_neighbors once the file is
+          // closed (an exception while deal.II's File is open aborts)
+          if (!has_datasets(file_name,
+                            {"neighbors/partner", "neighbors/touching",
+                             "neighbors/spring_x", "neighbors/spring_y",
+                             "neighbors/spring_z", "neighbors/roll_x",
+                             "neighbors/roll_y", "neighbors/roll_z"}))
+            return;
           from_unsigned(
             n.open_dataset("partner").read<std::vector<unsigned int>>(),
             nl.partner);
@@ -95,53 +199,61 @@ namespace torshear::dem
                                  ParticleArrays &p, double &time)
   {
     using dealii::HDF5::File;
-    if (!std::filesystem::exists(file_name))
-      throw InputError("checkpoint '" + file_name + "' does not exist.");
-    File f(file_name, File::FileAccessMode::open);
-    if (f.get_attribute<std::string>("format") != "torshear dem checkpoint 1")
-      throw InputError("'" + file_name + "' is not a torshear checkpoint.");
-    time = f.get_attribute<double>("time");
-    internal::read_particles(f, p);
+    internal::require_format(file_name);
+    require_datasets(file_name, internal::particle_paths());
+    require_attributes(file_name, {"time"});
+    ParticleArrays read;
+    time = [&] {
+      File f(file_name, File::FileAccessMode::open);
+      internal::read_particles(f, read);
+      return f.get_attribute<double>("time");
+    }();
+    internal::check_particles(file_name, read);
+    p = std::move(read);
   }
 
   std::string read_checkpoint_inputs(const std::string &file_name)
   {
-    using dealii::HDF5::File;
-    if (!std::filesystem::exists(file_name))
-      throw InputError("checkpoint '" + file_name + "' does not exist.");
-    {
-      File f(file_name, File::FileAccessMode::open);
-      if (f.get_attribute<std::string>("format") != "torshear dem checkpoint 1")
-        throw InputError("'" + file_name + "' is not a torshear checkpoint.");
-    }
-    // deal.II's HDF5 wrapper cannot ask whether an attribute exists
-    const hid_t file = H5Fopen(file_name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (file < 0)
-      throw InputError("cannot open checkpoint '" + file_name + "'.");
-    const htri_t has = H5Aexists(file, "inputs");
-    H5Fclose(file);
-    if (has <= 0)
-      return std::string();
-    File f(file_name, File::FileAccessMode::open);
-    return f.get_attribute<std::string>("inputs");
+    internal::require_format(file_name);
+    bool found = false;
+    return read_string_attribute(file_name, "inputs", found);
   }
 
   std::vector<std::vector<double>>
   read_checkpoint_motion_states(const std::string &file_name)
   {
     using dealii::HDF5::File;
-    if (!std::filesystem::exists(file_name))
-      throw InputError("checkpoint '" + file_name + "' does not exist.");
-    File f(file_name, File::FileAccessMode::open);
-    const unsigned int n = f.get_attribute<unsigned int>("n_groups");
-    std::vector<std::vector<double>> states;
-    auto m = f.open_group("motion");
-    for (unsigned int k = 0; k < n; ++k)
-      states.push_back(m.open_group("group " + std::to_string(k))
-                         .open_dataset("body_state")
-                         .read<std::vector<double>>());
+    internal::require_format(file_name);
+    require_attributes(file_name, {"n_groups"});
+    bool missing = false;
+    auto states = [&] {
+      File f(file_name, File::FileAccessMode::open);
+      const unsigned int n = f.get_attribute<unsigned int>("n_groups");
+      std::vector<std::string> paths;
+      for (unsigned int k = 0; k < n && k < 1000; ++k)
+        paths.push_back("motion/group " + std::to_string(k) + "/body_state");
+      std::vector<std::vector<double>> v;
+      missing = n >= 1000 || !has_datasets(file_name, paths);
+      if (missing)
+        return v; // thrown below, once the file is closed
+      auto m = f.open_group("motion");
+      for (unsigned int k = 0; k < n; ++k)
+        v.push_back(m.open_group("group " + std::to_string(k))
+                      .open_dataset("body_state")
+                      .read<std::vector<double>>());
+      return v;
+    }();
+    if (missing)
+      throw InputError("checkpoint '" + file_name +
+                       "' is damaged or incomplete: a motion group's "
+                       "body_state is missing.");
+    for (const auto &st : states)
+      if (st.size() < 8)
+        internal::require_size(file_name, "a motion group's body_state",
+                               st.size(), 10);
     return states;
   }
+
 
   void DemSolver::save_checkpoint(const std::string &file_name) const
   {
@@ -224,16 +336,14 @@ namespace torshear::dem
   void DemSolver::load_checkpoint(const std::string &file_name)
   {
     using dealii::HDF5::File;
-    if (!std::filesystem::exists(file_name))
-      throw InputError("checkpoint '" + file_name + "' does not exist.");
-    std::string mismatch;
-    {
+    internal::require_format(file_name);
+    require_attributes(file_name,
+                       {"n_types", "n_walls", "n_groups", "time_step", "time",
+                        "n_steps", "dissipated", "elastic_energy", "n_builds"});
+    const std::string mismatch = [&] {
+      std::string mismatch;
       File probe(file_name, File::FileAccessMode::open);
-      if (probe.get_attribute<std::string>("format") !=
-          "torshear dem checkpoint 1")
-        mismatch = "format";
-      else if (probe.get_attribute<unsigned int>("n_types") !=
-               materials_.n_types())
+      if (probe.get_attribute<unsigned int>("n_types") != materials_.n_types())
         mismatch = "number of materials";
       else if (probe.get_attribute<unsigned int>("n_walls") !=
                wall_histories_.size())
@@ -243,22 +353,60 @@ namespace torshear::dem
         mismatch = "number of motion groups";
       else if (probe.get_attribute<double>("time_step") != dt_)
         mismatch = "time step";
-    } // closed before any exception leaves this function
+      return mismatch;
+    }(); // closed before any exception leaves this function
     if (!mismatch.empty())
       throw InputError("checkpoint '" + file_name + "' does not match this " +
                        ".prm (" + mismatch + ").");
-    File f(file_name, File::FileAccessMode::open);
-    time_ = f.get_attribute<double>("time");
-    n_steps_ = f.get_attribute<unsigned int>("n_steps");
-    dissipated_ = f.get_attribute<double>("dissipated");
-    tally_ = ContactTally();
-    tally_.elastic_energy = f.get_attribute<double>("elastic_energy");
-    neighbors_.n_builds = f.get_attribute<unsigned int>("n_builds");
+    require_datasets(file_name, internal::state_paths(wall_histories_.size(),
+                                                      planes_.size(),
+                                                      motion_groups_.size()));
+    read_checkpoint_state(file_name);
+    index_particles();
+  }
 
-    internal::read_particles(f, particles_);
+  void DemSolver::read_checkpoint_state(const std::string &file_name)
+  {
+    using dealii::HDF5::File;
+    // an exception while deal.II's File is open aborts the program: the
+    // damage found while reading is thrown once it is closed
+    std::string damage;
+    {
+      File f(file_name, File::FileAccessMode::open);
+      time_ = f.get_attribute<double>("time");
+      n_steps_ = f.get_attribute<unsigned int>("n_steps");
+      dissipated_ = f.get_attribute<double>("dissipated");
+      tally_ = ContactTally();
+      tally_.elastic_energy = f.get_attribute<double>("elastic_energy");
+      neighbors_.n_builds = f.get_attribute<unsigned int>("n_builds");
+      internal::read_particles(f, particles_);
+      internal::read_neighbors(f, file_name, neighbors_);
+      damage = read_wall_and_group_states(f);
+    }
+    if (!damage.empty())
+      throw InputError("checkpoint '" + file_name + "' is damaged: " + damage +
+                       ".");
+    internal::check_particles(file_name, particles_);
+    internal::check_neighbors(file_name, neighbors_, particles_.size());
+    for (const auto &h : wall_histories_)
+      {
+        for (const auto &[name, v] :
+             internal::history(const_cast<WallHistory &>(h)))
+          internal::require_size(file_name, std::string("a wall's ") + name,
+                                 v->size(), particles_.size());
+        internal::require_size(file_name, "a wall's touching",
+                               h.touching.size(), particles_.size());
+      }
+    for (const auto &mg : motion_groups_)
+      for (const auto *r : {&mg.x_ref, &mg.y_ref, &mg.z_ref})
+        if (!r->empty())
+          internal::require_size(file_name, "a motion group's reference",
+                                 r->size(), mg.member_ids.size());
+  }
 
-    internal::read_neighbors(f, neighbors_);
-
+  std::string DemSolver::read_wall_and_group_states(dealii::HDF5::File &f)
+  {
+    std::string damage;
     auto w = f.open_group("walls");
     for (std::size_t k = 0; k < wall_histories_.size(); ++k)
       {
@@ -273,9 +421,15 @@ namespace torshear::dem
           {
             const auto pt =
               wk.open_dataset("point").read<std::vector<double>>();
-            planes_[k].px = pt[0];
-            planes_[k].py = pt[1];
-            planes_[k].pz = pt[2];
+            if (pt.size() == 3)
+              {
+                planes_[k].px = pt[0];
+                planes_[k].py = pt[1];
+                planes_[k].pz = pt[2];
+              }
+            else
+              damage = "a plane's point has " + std::to_string(pt.size()) +
+                       " entries, not 3";
           }
       }
     auto m = f.open_group("motion");
@@ -289,9 +443,14 @@ namespace torshear::dem
         mg.x_ref = gk.open_dataset("x_ref").read<std::vector<double>>();
         mg.y_ref = gk.open_dataset("y_ref").read<std::vector<double>>();
         mg.z_ref = gk.open_dataset("z_ref").read<std::vector<double>>();
-        mg.set_body_state(
-          gk.open_dataset("body_state").read<std::vector<double>>());
+        const auto state =
+          gk.open_dataset("body_state").read<std::vector<double>>();
+        if (state.size() >= 8)
+          mg.set_body_state(state);
+        else
+          damage = "a motion group's body_state has " +
+                   std::to_string(state.size()) + " entries, not 10";
       }
-    index_particles();
+    return damage;
   }
 } // namespace torshear::dem

@@ -1,6 +1,7 @@
 #ifndef TORSHEAR_DEM_DEM_PARAMETERS_H
 #define TORSHEAR_DEM_DEM_PARAMETERS_H
 
+#include "common/errors.h"
 #include "common/keywords.h"
 #include "dem/contact_law_registry.h"
 #include "dem/material_table.h"
@@ -12,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -145,6 +147,28 @@ namespace torshear::dem
    */
   void read_parameter_file(const std::string &file_name,
                            dealii::ParameterHandler &prm);
+
+  /**
+   * @brief Runs `parse` (the get_* calls of a module's parse()) with
+   * deal.II's conversion errors turned into an InputError naming the file,
+   * the entry and its value: a value its pattern accepts may still not
+   * convert (1e-320 passes Patterns::Double, get_double refuses it).
+   */
+  template <class F>
+  void parse_entries(const std::string &file_name, F &&parse)
+  {
+    try
+      {
+        parse();
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        std::ostringstream info;
+        e.print_info(info);
+        throw InputError("in parameter file '" + file_name +
+                         "': " + info.str());
+      }
+  }
 } // namespace torshear::dem
 
 #endif

@@ -79,7 +79,22 @@ namespace torshear::dem
     for (auto &g : motion_groups_)
       g.impose(particles_, index_of_id_, 0.0, 0.0);
     rebuild_neighbors();
-    compute_forces();
+    try
+      {
+        compute_forces();
+      }
+    catch (const PhysicsError &e)
+      {
+        if (initial != nullptr)
+          throw; // a state handed over by a previous stage
+        // particles of the .prm (insertion or file) placed where the
+        // watchdog refuses them: the input's fault, before any output
+        throw InputError(std::string("the particles of the .prm start in a "
+                                     "state the watchdog refuses (check "
+                                     "'dem/particles' against 'dem/walls' and "
+                                     "'dem/watchdog'): ") +
+                         e.what());
+      }
     for (auto &g : motion_groups_)
       g.finish_step(particles_, index_of_id_, parameters_.gravity[2], dt_,
                     time_, false);

@@ -22,6 +22,11 @@
 #include <variant>
 #include <vector>
 
+namespace dealii::HDF5
+{
+  class File;
+}
+
 namespace torshear::dem
 {
   /** @brief Per-pair parameter tables of one law (particles and walls). */
@@ -177,10 +182,15 @@ namespace torshear::dem
     void rebuild_neighbors();
     /** True if a wall, motion group or coupled body may do work now. */
     bool driven() const;
-    /** The energy watchdog's reading, when one is due. */
-    void watch_energy();
 
   private:
+    /** The energy watchdog's reading, when one is due. */
+    void watch_energy();
+    /** The reads of load_checkpoint after its checks (deal.II's HDF5). */
+    void read_checkpoint_state(const std::string &file_name);
+    /** Walls' and groups' states from an open checkpoint; the damage found
+     * ("" if none), thrown by the caller once the file is closed. */
+    std::string read_wall_and_group_states(dealii::HDF5::File &f);
     void compute_forces();
     void setup_time_step();
     /** Rebuilds index_of_id_ and max_radius_ from the particle arrays. */

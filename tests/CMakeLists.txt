@@ -16,6 +16,16 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(verification)
+add_subdirectory(fuzz)
+# Every reader fed 10 500 mutated inputs from a fixed seed under ASan and
+# UBSan (docs/verification/fuzzing.md).
+if(TORSHEAR_FUZZ)
+  add_test(NAME fuzz_readers_sanitized
+    COMMAND fuzz_readers ${PROJECT_SOURCE_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work)
+  set_tests_properties(fuzz_readers_sanitized PROPERTIES
+    LABELS verification TIMEOUT 900)
+endif()
 
 # Every shipped .prm parses and validates (prm-check exits 0).
 file(GLOB_RECURSE torshear_shipped_prm ${PROJECT_SOURCE_DIR}/examples/*.prm)
@@ -181,6 +191,13 @@ add_test(NAME cli_kill_resume_is_bitwise_identical
 set_tests_properties(cli_kill_resume_is_bitwise_identical PROPERTIES
   LABELS slow PROCESSORS 2 TIMEOUT 900
   FIXTURES_REQUIRED small_twist RESOURCE_LOCK small_twist_out)
+# A stage that ends still moving fails the build (exit 3, its state kept);
+# one accepted with --accept-not-at-rest is refused by run (about 20 s).
+add_test(NAME cli_specimen_not_at_rest_exits_3
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/specimen_not_at_rest_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_specimen_not_at_rest_exits_3 PROPERTIES
+  LABELS verification PROCESSORS 2 TIMEOUT 300)
 # The watchdogs stop a run with a diagnosis and keep its state (seconds).
 add_test(NAME cli_watchdogs_stop_with_diagnosis
   COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/watchdog_test.sh

@@ -42,6 +42,34 @@ namespace torshear::coupling
     };
 
     /**
+     * PhysicsError (exit 3) if a stage of the specimen in `dir` ended
+     * without coming to rest (its stage.csv), unless `accept`, which the
+     * log then states.
+     */
+    void require_rested(const std::string &dir, const bool accept,
+                        std::ostream &log)
+    {
+      const dem::SpecimenEnd e = dem::specimen_end(dir);
+      if (!e.found || e.at_rest)
+        return;
+      std::ostringstream m;
+      m << "the specimen in " << dir << " did not come to rest: its " << e.stage
+        << " ended at t = " << e.time << " s with an rms speed of "
+        << e.rms_speed << " m/s";
+      if (accept)
+        {
+          log << "warning: " << m.str()
+              << "; twisted anyway (--accept-not-at-rest)\n";
+          return;
+        }
+      throw PhysicsError(m.str() +
+                         ". A twist of a moving specimen is not the soil's "
+                         "response. Build it again with more time for that "
+                         "stage, or pass --accept-not-at-rest to twist it "
+                         "anyway.");
+    }
+
+    /**
      * The specimen's end state, built once (a finished build is reused) or
      * the one of another case ('specimen from', same specimen section):
      * its directory and its end checkpoint.
@@ -67,6 +95,7 @@ namespace torshear::coupling
           dem::SpecimenRunOptions o;
           o.resume = true;
           o.parameters_text = parameters_text;
+          o.accept_not_at_rest = tp.accept_not_at_rest;
           dem::run_specimen(base, sp, o, log);
         }
       else if (tp.specimen_from.empty())
@@ -81,6 +110,7 @@ namespace torshear::coupling
       else
         log << "specimen: " << specimen << " ('specimen from', reused as "
             << "it is)\n";
+      require_rested(specimen_dir, tp.accept_not_at_rest, log);
       return {specimen_dir, specimen};
     }
 

@@ -132,6 +132,31 @@ namespace torshear::dem
       write_text(out + "/specimen_report.md", r.str());
     }
 
+    /** Why a stage that ended at its max time is not at rest, with the
+     * numbers of each rest criterion and the remedies. */
+    std::string not_at_rest_message(const SpecimenStage &st,
+                                    const DemSolver &solver,
+                                    const SpecimenParameters &sp,
+                                    const std::string &kept)
+    {
+      std::ostringstream m;
+      m.precision(4);
+      m << "the specimen's " << st.name << " (" << st.title
+        << ") ended at its max time t = " << solver.time()
+        << " s without coming to rest: rms speed " << rms_speed(solver)
+        << " m/s (at rest below 'specimen/rest speed' = " << sp.rest_speed
+        << " m/s), cap load imbalance " << rigid_body_imbalance(solver)
+        << " (below 0.02), membrane servo error "
+        << membrane_servo_error(solver) << " (below 'specimen/phase 3/"
+        << "membrane servo tolerance' = " << sp.membrane_servo_tolerance
+        << "). A specimen still moving is not the soil's response: it was "
+           "not taken as built. Its end state is kept in "
+        << kept
+        << " for inspection. Give the stage more time (its 'max time'), or "
+           "pass --accept-not-at-rest to build on it anyway.";
+      return m.str();
+    }
+
     /**
      * One preparation stage from the previous one's end state (`previous`,
      * replaced by this stage's): stepped until at rest or its max time, its
@@ -142,6 +167,7 @@ namespace torshear::dem
                                   const unsigned int k, const bool restart,
                                   const std::string &end_file,
                                   const InputsRecord &record,
+                                  const bool accept_not_at_rest,
                                   ParticleArrays &previous, std::ostream &log)
     {
       const SpecimenStage st = builder.stage(k, previous);
@@ -187,7 +213,11 @@ namespace torshear::dem
       };
       const double seconds =
         run_stepping_loop(solver, st.parameters, output, loop, log);
-      solver.save_checkpoint(end_file);
+      const bool taken = at_rest || accept_not_at_rest;
+      const std::string kept =
+        taken ? end_file :
+                end_file.substr(0, end_file.size() - 3) + "_not_at_rest.h5";
+      solver.save_checkpoint(kept);
       output.write_final(solver);
       const auto summary = summarize_specimen(solver, builder);
       write_text(st.parameters.output_directory + "/strips.csv",
@@ -205,8 +235,11 @@ namespace torshear::dem
           << " N, by membrane " << summary.cap_force_membrane << " N (load "
           << builder.axial_load() << " N); lateral pressure on the membrane "
           << summary.lateral_pressure << " Pa (membrane-membrane "
-          << summary.membrane_force_membrane << " N); checkpoint " << end_file
+          << summary.membrane_force_membrane << " N); checkpoint " << kept
+          << (at_rest || !taken ? "" : " (accepted: --accept-not-at-rest)")
           << std::endl;
+      if (!taken)
+        throw PhysicsError(not_at_rest_message(st, solver, sp, kept));
       previous = solver.particles();
       return {st.name, solver.time(), solver.n_steps(),
               seconds, at_rest,       summary};
@@ -280,8 +313,17 @@ namespace torshear::dem
     for (unsigned int k = start; k < SpecimenBuilder::n_stages; ++k)
       {
         const bool restart = k == start && restart_running;
-        results.push_back(run_stage(builder, sp, k, restart, end_file(k),
-                                    record(k), previous, log));
+        try
+          {
+            results.push_back(run_stage(builder, sp, k, restart, end_file(k),
+                                        record(k), o.accept_not_at_rest,
+                                        previous, log));
+          }
+        catch (const PhysicsError &)
+          {
+            write_report(out, builder, base.n_threads); // up to the failure
+            throw;
+          }
         write_report(out, builder, base.n_threads);
       }
     return results;

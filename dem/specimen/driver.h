@@ -17,6 +17,10 @@ namespace torshear::dem
     unsigned int from_phase = 1; ///< 1-3: from the end of phase N-1
     bool resume = false;         ///< skip finished stages, resume the next
     std::string parameters_text; ///< written as parameters_used.prm
+    /// false: a stage that ends at its max time without coming to rest is a
+    /// failed build (PhysicsError, exit 3; its end state is kept as
+    /// <stage>_not_at_rest.h5); true: it is taken as the next stage's start
+    bool accept_not_at_rest = false;
   };
 
   /** @brief What one stage ended with. */

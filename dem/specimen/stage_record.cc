@@ -86,16 +86,27 @@ namespace torshear::dem
 
   SpecimenEnd specimen_end(const std::string &specimen_directory)
   {
+    // the first stage that did not come to rest, else the last
     SpecimenEnd e;
-    e.stage = SpecimenBuilder::stage_names().back();
-    const std::string file = specimen_directory + "/" + e.stage + "/stage.csv";
-    if (!std::filesystem::exists(file))
-      return e;
-    const StageRecord s = read_stage_record(file);
-    e.at_rest = s.at_rest;
-    e.time = s.time;
-    e.rms_speed = s.rms_speed;
-    e.found = true;
+    for (const auto &name : SpecimenBuilder::stage_names())
+      {
+        const std::string file = specimen_directory + "/" + name + "/stage.csv";
+        if (!std::filesystem::exists(file))
+          continue;
+        const StageRecord s = read_stage_record(file);
+        e.stage = name;
+        e.at_rest = s.at_rest;
+        e.time = s.time;
+        e.rms_speed = s.rms_speed;
+        e.found = true;
+        if (!s.at_rest)
+          return e;
+      }
+    if (!e.found || e.stage != SpecimenBuilder::stage_names().back())
+      {
+        e = SpecimenEnd{};
+        e.stage = SpecimenBuilder::stage_names().back();
+      }
     return e;
   }
 } // namespace torshear::dem

@@ -44,10 +44,11 @@ namespace torshear::dem
    */
   StageRecord read_stage_record(const std::string &file);
 
-  /** @brief How a specimen's last preparation stage ended. */
+  /** @brief How a specimen's preparation ended: its first stage that did
+   * not come to rest, else its last stage. */
   struct SpecimenEnd
   {
-    std::string stage;  ///< the last stage's name (e.g. "phase3")
+    std::string stage;  ///< that stage's name (e.g. "phase3")
     bool found = false; ///< its stage.csv was read
     bool at_rest = false;
     double time = std::numeric_limits<double>::quiet_NaN(); ///< simulated [s]
@@ -55,9 +56,10 @@ namespace torshear::dem
   };
 
   /**
-   * @brief From <specimen_directory>/<last stage>/stage.csv: whether the
-   * built specimen was at rest when its last stage ended. found = false
-   * when there is no such file (a specimen read from elsewhere).
+   * @brief From the stage.csv of each stage in <specimen_directory>: the
+   * first stage that ended without coming to rest (at_rest false), else the
+   * last stage (at_rest true). found = false when the last stage has no
+   * stage.csv and no earlier one failed (a specimen read from elsewhere).
    */
   SpecimenEnd specimen_end(const std::string &specimen_directory);
 } // namespace torshear::dem

@@ -53,6 +53,27 @@ TEST(SpecimenEnd, ReadsWhetherTheLastStageCameToRest)
   EXPECT_TRUE(still.at_rest);
 }
 
+// An earlier stage that did not come to rest is the finding, though the
+// last one did (a build accepted with --accept-not-at-rest).
+TEST(SpecimenEnd, AnEarlierStageStillMovingIsTheFinding)
+{
+  const std::string dir =
+    specimen("earlier",
+             "phase3,0.0200001,66667,131.804,1,0.00059362,5548,640,0.0526015,"
+             "0.726816,0.675176,4.59687,88414.9,38.0843,11.6271,398.92,9.88033,"
+             "95834\n");
+  fs::create_directories(fs::path(dir) / "phase2_seating");
+  std::ofstream(fs::path(dir) / "phase2_seating" / "stage.csv")
+    << header
+    << "phase2_seating,0.0200001,66667,20.5,0,0.0123,651,300,0.0531,0.73,"
+       "0.68,4.1,90000,38.1,0,0,0,nan\n";
+  const auto e = dem::specimen_end(dir);
+  EXPECT_TRUE(e.found);
+  EXPECT_EQ(e.stage, "phase2_seating");
+  EXPECT_FALSE(e.at_rest);
+  EXPECT_DOUBLE_EQ(e.rms_speed, 0.0123);
+}
+
 TEST(SpecimenEnd, NoRecordIsNotAFinding)
 {
   const fs::path dir = fs::temp_directory_path() / "specimen_end_none";
