@@ -20,6 +20,23 @@ namespace torshear::gap
 
   namespace
   {
+    /** A number of a list entry; InputError naming the entry otherwise
+     * (std::stod throws for "abc" and for 1e-320 alike). */
+    double list_number(const std::string &entry, const std::string &text)
+    {
+      try
+        {
+          std::size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && std::isfinite(v))
+            return v;
+        }
+      catch (const std::exception &)
+        {}
+      throw InputError("'gap diagnosis/" + entry + "': '" + text +
+                       "' is not a finite number.");
+    }
+
     std::string all_effects()
     {
       std::string s;
@@ -352,7 +369,13 @@ namespace torshear::gap
     candidates = list(prm.get("candidates"));
     screening_seeds.clear();
     for (const auto &s : list(prm.get("screening seeds")))
-      screening_seeds.push_back(std::stoul(s));
+      {
+        const double v = list_number("screening seeds", s);
+        if (v < 0.0 || v > 4294967295.0 || v != std::floor(v))
+          throw InputError("'gap diagnosis/screening seeds': '" + s +
+                           "' is not an integer in [0, 4294967295].");
+        screening_seeds.push_back(static_cast<unsigned long>(v));
+      }
     twins = prm.get_bool("twins");
     twin_planted_fraction = prm.get_double("twin planted fraction");
     twin_planted_from =
@@ -360,10 +383,11 @@ namespace torshear::gap
                    "gap diagnosis/twin planted from");
     twin_heldout_amplitudes.clear();
     for (const auto &s : list(prm.get("twin held-out amplitudes")))
-      twin_heldout_amplitudes.push_back(std::stod(s));
+      twin_heldout_amplitudes.push_back(
+        list_number("twin held-out amplitudes", s));
     twin_confinements_kpa.clear();
     for (const auto &s : list(prm.get("twin confinements")))
-      twin_confinements_kpa.push_back(std::stod(s));
+      twin_confinements_kpa.push_back(list_number("twin confinements", s));
     twin_confinement_floor =
       from_keyword(confinement_floor_keywords,
                    prm.get("twin confinement floor"),
@@ -387,7 +411,7 @@ namespace torshear::gap
     parallel_runs = prm.get_integer("parallel runs");
     band_edges.clear();
     for (const auto &s : list(prm.get("strain band edges")))
-      band_edges.push_back(std::stod(s));
+      band_edges.push_back(list_number("strain band edges", s));
     output_directory = prm.get("output directory");
     ranges.clear();
     for (const auto &n : effect_names())
@@ -400,8 +424,8 @@ namespace torshear::gap
                            prm.get("range") + "': give LOW, HIGH or nothing.");
         if (v.size() == 2)
           {
-            r.low = std::stod(v[0]);
-            r.high = std::stod(v[1]);
+            r.low = list_number(n + "/range", v[0]);
+            r.high = list_number(n + "/range", v[1]);
           }
         r.grid_points = prm.get_integer("grid points");
         ranges[n] = r;

@@ -51,13 +51,17 @@ namespace
                  const std::uint64_t seed,
                  const std::function<void(const std::string &)> &read)
   {
+    const auto placed = [](const fuzz::Seed &s, const std::string &text) {
+      return s.directory.empty() ? text :
+                                   fuzz::absolute_paths(text, s.directory);
+    };
     for (const auto &s : seeds)
-      h.require_read(reader, s.file_name, s.text, read);
+      h.require_read(reader, s.file_name, placed(s, s.text), read);
     fuzz::TextMutator m(seed);
     for (unsigned int k = 0; k < n; ++k)
       {
         const auto &s = seeds[k % seeds.size()];
-        h.feed(reader, s.file_name, m.mutate(s.text), read);
+        h.feed(reader, s.file_name, placed(s, m.mutate(s.text)), read);
       }
   }
 

@@ -22,42 +22,45 @@ namespace torshear::fuzz
       return s.str();
     }
 
-    /** In `set key = value` lines, every token of the value that is an
-     * existing relative path (from the file's directory) gets the absolute
-     * path ("TS2-100-01: g2_ts_test.prm" keeps its label). */
-    std::string absolute_paths(const std::string &text, const fs::path &dir)
-    {
-      static const std::regex line(R"(^(\s*set [^=]+=\s*)(.*)$)");
-      static const std::regex token(R"([A-Za-z0-9_./-]+)");
-      std::istringstream in(text);
-      std::ostringstream out;
-      std::string l;
-      while (std::getline(in, l))
-        {
-          std::smatch m;
-          if (std::regex_match(l, m, line))
-            {
-              const std::string value = m[2].str();
-              std::string done;
-              std::size_t tail = 0;
-              for (std::sregex_iterator t(value.begin(), value.end(), token), e;
-                   t != e; ++t)
-                {
-                  const std::string v = t->str();
-                  const bool path = fs::path(v).is_relative() &&
-                                    v.find('.') != std::string::npos &&
-                                    fs::exists(dir / v);
-                  done += value.substr(tail, t->position() - tail) +
-                          (path ? fs::absolute(dir / v).string() : v);
-                  tail = t->position() + t->length();
-                }
-              l = m[1].str() + done + value.substr(tail);
-            }
-          out << l << '\n';
-        }
-      return out.str();
-    }
+  } // namespace
 
+  std::string absolute_paths(const std::string &text,
+                             const std::string &directory)
+  {
+    const fs::path dir(directory);
+    static const std::regex line(R"(^(\s*set [^=]+=\s*)(.*)$)");
+    static const std::regex token(R"([A-Za-z0-9_./-]+)");
+    std::istringstream in(text);
+    std::ostringstream out;
+    std::string l;
+    while (std::getline(in, l))
+      {
+        std::smatch m;
+        if (std::regex_match(l, m, line))
+          {
+            const std::string value = m[2].str();
+            std::string done;
+            std::size_t tail = 0;
+            for (std::sregex_iterator t(value.begin(), value.end(), token), e;
+                 t != e; ++t)
+              {
+                const std::string v = t->str();
+                const bool path = fs::path(v).is_relative() &&
+                                  v.find('.') != std::string::npos &&
+                                  fs::exists(dir / v);
+                done += value.substr(tail, t->position() - tail) +
+                        (path ? fs::absolute(dir / v).string() : v);
+                tail = t->position() + t->length();
+              }
+            l = m[1].str() + done + value.substr(tail);
+          }
+        out << l << '\n';
+      }
+    return out.str();
+  }
+
+  namespace
+  {
     std::vector<Seed> seeds(const std::string &source,
                             const std::vector<std::string> &files,
                             const bool absolute)
@@ -67,9 +70,8 @@ namespace torshear::fuzz
         {
           const fs::path p = fs::path(source) / f;
           const std::string text = read_file(p);
-          s.push_back(
-            {p.filename().string(),
-             absolute ? absolute_paths(text, p.parent_path()) : text});
+          s.push_back({p.filename().string(), text,
+                       absolute ? p.parent_path().string() : std::string()});
         }
       return s;
     }
@@ -115,7 +117,7 @@ namespace torshear::fuzz
         s << t << ',' << 1e-4 * std::sin(w) << ',' << 1e4 * std::sin(w - lag)
           << '\n';
       }
-    return {"series.csv", s.str()};
+    return {"series.csv", s.str(), std::string()};
   }
 
   CheckpointSeed checkpoint_seed(const std::string &work)

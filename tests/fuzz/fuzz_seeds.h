@@ -15,12 +15,20 @@ namespace torshear::fuzz
   {
     std::string file_name; ///< the name the mutated copy is written under
     std::string text;
+    /// not empty: the relative input paths of a (mutated) copy are made
+    /// absolute from here after the mutation, so that the inputs do not
+    /// depend on where the source tree is
+    std::string directory;
   };
+
+  /** @brief In `set key = value` lines, every token of the value that is an
+   * existing relative path from `directory` gets the absolute path. */
+  std::string absolute_paths(const std::string &text,
+                             const std::string &directory);
 
   /**
    * @brief Shipped cases of every module (dem, specimen and test, continuum,
-   * curves, gap diagnosis), their relative input paths made absolute so
-   * that a copy elsewhere still finds them.
+   * curves, gap diagnosis), with their directory for absolute_paths.
    */
   std::vector<Seed> prm_seeds(const std::string &source_directory);
 
