@@ -36,7 +36,9 @@ namespace torshear::fuzz
     while (std::getline(in, l))
       {
         std::smatch m;
-        if (std::regex_match(l, m, line))
+        // libstdc++'s regex recurses per character: a mutated line of
+        // 100 000 characters would overflow the stack (and holds no path)
+        if (l.size() < 1000 && std::regex_match(l, m, line))
           {
             const std::string value = m[2].str();
             std::string done;
