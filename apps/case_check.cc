@@ -15,6 +15,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <system_error>
 
 namespace torshear::apps
 {
@@ -93,7 +94,8 @@ namespace torshear::apps
         {
           const auto file =
             (std::filesystem::path(directory_of(file_name)) / c).string();
-          if (!std::filesystem::exists(file))
+          std::error_code unusable; // a name too long is no file either
+          if (!std::filesystem::exists(file, unusable))
             throw InputError("'gap diagnosis': the case '" + c + "' (" + file +
                              ") does not exist.");
           dealii::ParameterHandler case_prm;
