@@ -161,27 +161,35 @@ namespace torshear::dem
     }
   } // namespace
 
+  namespace
+  {
+    /** The first of `paths` that is not a dataset of the file, or "". */
+    std::string first_missing(const std::string &file_name,
+                              const std::vector<std::string> &paths)
+    {
+      Handles h;
+      h.file = open_or_throw(file_name);
+      for (const auto &path : paths)
+        if (!dataset_present(h.file, path))
+          return path.empty() ? std::string("/") : path;
+      return std::string();
+    }
+  } // namespace
+
   bool has_datasets(const std::string &file_name,
                     const std::vector<std::string> &paths)
   {
-    Handles h;
-    h.file = open_or_throw(file_name);
-    for (const auto &path : paths)
-      if (!dataset_present(h.file, path))
-        return false;
-    return true;
+    return first_missing(file_name, paths).empty();
   }
 
   void require_datasets(const std::string &file_name,
                         const std::vector<std::string> &paths)
   {
-    Handles h;
-    h.file = open_or_throw(file_name);
-    for (const auto &path : paths)
-      if (!dataset_present(h.file, path))
-        throw InputError("checkpoint '" + file_name +
-                         "' is damaged or incomplete: it has no dataset '" +
-                         path + "'.");
+    const std::string missing = first_missing(file_name, paths);
+    if (!missing.empty())
+      throw InputError("checkpoint '" + file_name +
+                       "' is damaged or incomplete: it has no dataset '" +
+                       missing + "'.");
   }
 
   void require_attributes(const std::string &file_name,
