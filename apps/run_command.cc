@@ -6,6 +6,7 @@
 #include "apps/commands.h"
 #include "apps/script_directory.h"
 #include "common/errors.h"
+#include "coupling/exchange/specimen_membrane.h"
 #include "coupling/torsion/torsion_run.h"
 #include "dem/specimen/driver.h"
 
@@ -58,6 +59,7 @@ namespace torshear::apps
           dem::SpecimenRunOptions o; // from phase 1, the old states replaced
           o.parameters_text = text.str();
           o.accept_not_at_rest = a.accept_not_at_rest;
+          o.attach_membrane = coupling::specimen_membrane_model();
           dem::run_specimen(base, sp, o, std::cout);
         }
       const std::string report =

@@ -3,6 +3,7 @@
 // end of each, a report of what the study measured.
 #include "apps/commands.h"
 #include "common/errors.h"
+#include "coupling/exchange/specimen_membrane.h"
 #include "dem/dem_parameters.h"
 #include "dem/specimen/driver.h"
 #include "dem/specimen/parameters.h"
@@ -36,6 +37,7 @@ namespace torshear::apps
       options.resume = a.resume;
       options.accept_not_at_rest = a.accept_not_at_rest;
       options.parameters_text = text.str();
+      options.attach_membrane = coupling::specimen_membrane_model();
       dem::run_specimen(base, sp, options, std::cout);
       std::cout << "report: " << base.output_directory << "/specimen_report.md"
                 << std::endl;

@@ -17,6 +17,7 @@ add_library(torshear_dem
   particle_insertion.cc
   particle_grading.cc
   dem_solver.cc
+  dem_attached_state.cc
   dem_checkpoint.cc
   series_file.cc
   dem_output.cc

@@ -4,6 +4,7 @@
 #include "dem/particle_arrays.h"
 
 #include <string>
+#include <vector>
 
 namespace torshear::dem
 {
@@ -35,6 +36,21 @@ namespace torshear::dem
     virtual bool drives() const { return true; }
     /** @brief Its name in messages and reports. */
     virtual std::string name() const = 0;
+    /** @brief What a continuation needs to go on bitwise, written into the
+     * solver's checkpoints ("attached/coupled body k"); empty: nothing. */
+    virtual std::vector<double> state() const { return {}; }
+    /** @brief Restores state() (from a checkpoint loaded before or after
+     * the body is attached); InputError naming what does not fit. */
+    virtual void set_state(const std::vector<double> &) {}
+    /** @brief One line of its state for the log (contacts, loads); empty
+     * by default. */
+    virtual std::string summary() const { return std::string(); }
+    /** @brief Its fields beside the particles' snapshot number `index` at
+     * `time` [s] in `directory` (nothing by default). A restart writes the
+     * same indices again from the one after the checkpoint. */
+    virtual void write_snapshot(const std::string & /*directory*/,
+                                unsigned int /*index*/, double /*time*/)
+    {}
   };
 } // namespace torshear::dem
 

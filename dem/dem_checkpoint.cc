@@ -329,6 +329,7 @@ namespace torshear::dem
           gk.write_dataset("z_ref", mg.z_ref);
           gk.write_dataset("body_state", mg.body_state());
         }
+      write_attached_states(f);
     }
     std::rename(temporary.c_str(), file_name.c_str());
   }
@@ -362,6 +363,7 @@ namespace torshear::dem
                                                       planes_.size(),
                                                       motion_groups_.size()));
     read_checkpoint_state(file_name);
+    read_attached_states(file_name);
     index_particles();
   }
 

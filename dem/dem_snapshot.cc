@@ -214,6 +214,8 @@ namespace torshear::dem
         }
     }
     std::rename((file + ".tmp").c_str(), file.c_str());
+    for (const auto &body : solver.coupled_bodies())
+      body->write_snapshot(directory_, n_written(), solver.time());
     entries_.push_back(
       {solver.time(), name, n, static_cast<unsigned int>(contacts.size())});
     write_index();

@@ -401,6 +401,10 @@ namespace torshear::dem
 
   void DemSolver::attach(std::shared_ptr<CoupledBody> body)
   {
+    const auto loaded =
+      loaded_state("coupled body " + std::to_string(bodies_.size()));
+    if (!loaded.empty())
+      body->set_state(loaded); // (a checkpoint loaded before it came)
     body->add_forces(particles_, dt_);
     bodies_.push_back(std::move(body));
   }

@@ -16,6 +16,8 @@
 #include "dem/walls/wall_history.h"
 
 #include <array>
+#include <functional>
+#include <map>
 #include <memory>
 
 #include <string>
@@ -84,6 +86,22 @@ namespace torshear::dem
      * to the particles' forces at once.
      */
     void attach(std::shared_ptr<CoupledBody> body);
+    const std::vector<std::shared_ptr<CoupledBody>> &coupled_bodies() const
+    {
+      return bodies_;
+    }
+
+    /**
+     * @brief A state kept outside the solver that a continuation needs
+     * (the twist recorder's running means): `read` is called at every
+     * checkpoint and its numbers stored as "attached/<name>", beside the
+     * coupled bodies' state() ("coupled body k", restored by the solver).
+     */
+    void attach_state(const std::string &name,
+                      std::function<std::vector<double>()> read);
+    /** @brief The attached state `name` of the checkpoint loaded last
+     * (empty: none, or no such state in it). */
+    std::vector<double> loaded_state(const std::string &name) const;
 
     /** @brief Advances by one time step. */
     void step();
@@ -191,6 +209,10 @@ namespace torshear::dem
     /** Walls' and groups' states from an open checkpoint; the damage found
      * ("" if none), thrown by the caller once the file is closed. */
     std::string read_wall_and_group_states(dealii::HDF5::File &f);
+    /** The attached states of a checkpoint (loaded_state), and the coupled
+     * bodies' among them restored. */
+    void read_attached_states(const std::string &file_name);
+    void write_attached_states(dealii::HDF5::File &f) const;
     void compute_forces();
     void setup_time_step();
     /** Rebuilds index_of_id_ and max_radius_ from the particle arrays. */
@@ -216,6 +238,9 @@ namespace torshear::dem
     std::vector<std::array<double, 3>> plane_forces_;
     std::vector<MotionGroup> motion_groups_;
     std::vector<std::shared_ptr<CoupledBody>> bodies_;
+    std::vector<std::pair<std::string, std::function<std::vector<double>()>>>
+      attached_;
+    std::map<std::string, std::vector<double>> loaded_attached_;
     std::vector<std::uint8_t> prescribed_; ///< per group index: not integrated
     std::vector<unsigned int> index_of_id_;
     ContactTally tally_;

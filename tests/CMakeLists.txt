@@ -130,6 +130,14 @@ add_test(NAME cli_specimen_small_three_phases
     $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
 set_tests_properties(cli_specimen_small_three_phases PROPERTIES
   LABELS slow PROCESSORS 2 TIMEOUT 300)
+# The reduced specimen confined by the FE membrane at 200 kPa: at rest, no
+# grain outside, cap load on the soil (5 %), mean stress (10 %), membrane
+# snapshots, a byte-identical resume of phase 3 after SIGKILL.
+add_test(NAME cli_specimen_fe_membrane_200kpa
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/specimen_fe_membrane_test.sh
+    $<TARGET_FILE:torshear> ${PROJECT_SOURCE_DIR}/tests/data/specimen_small.prm)
+set_tests_properties(cli_specimen_fe_membrane_200kpa PROPERTIES
+  LABELS slow PROCESSORS 2 TIMEOUT 600)
 # The cyclic torsional shear test through the whole pipeline on the reduced
 # specimen (physical sanity of G and D, report and figures; 85-110 s measured).
 add_test(NAME cli_run_small_pipeline

@@ -5,8 +5,9 @@ add_library(torshear_exchange
   closest_point.cc
   membrane_contact.cc
   fe_membrane_body.cc
+  specimen_membrane.cc
 )
 torshear_setup_target(torshear_exchange)
-target_link_libraries(torshear_exchange torshear_membrane torshear_dem
+target_link_libraries(torshear_exchange torshear_membrane torshear_specimen torshear_dem
   torshear_common)
 torshear_install_library(torshear_exchange)

@@ -17,6 +17,7 @@ namespace torshear::coupling
     , substeps_(substeps)
   {
     contact_.set_membrane_velocity(&membrane_.velocity());
+    contact_.set_membrane_mass(&membrane_.mass());
     contact_force_.assign(membrane_.kernel().n_nodes);
   }
 
@@ -47,23 +48,112 @@ namespace torshear::coupling
     n_contacts_ = contact_.add_forces(s, membrane_.position(), f);
     // the contacts' impulse at once, in step with the spheres'
     membrane_.kick_with(f, dt);
+    if (react_group_ >= 0)
+      react_on_cap(p);
   }
 
-  void FeMembraneBody::check_step(const double h) const
+  void FeMembraneBody::react_on_cap(dem::ParticleArrays &p) const
   {
-    const double stable = membrane_.stable_time_step();
+    // what the membrane does to the cap: minus what ring 1 does to it; the
+    // torque as hoop forces a r_i / sum r^2 (their moments sum to it)
+    const double fz = -ring_axial_force(1), torque = -ring_torque(1);
+    double sum_r2 = 0.0;
+    unsigned int n = 0;
+    for (unsigned int i = 0; i < p.n_local; ++i)
+      if (p.group[i] == react_group_)
+        {
+          sum_r2 += p.x[i] * p.x[i] + p.y[i] * p.y[i];
+          ++n;
+        }
+    if (n == 0)
+      return;
+    const double a = sum_r2 > 0.0 ? torque / sum_r2 : 0.0;
+    for (unsigned int i = 0; i < p.n_local; ++i)
+      if (p.group[i] == react_group_)
+        {
+          p.fx[i] -= a * p.y[i];
+          p.fy[i] += a * p.x[i];
+          p.fz[i] += fz / n;
+        }
+  }
+
+  void FeMembraneBody::enable_snapshots(const dealii::Triangulation<2, 3> &mesh)
+  {
+    mesh_ = std::make_shared<dealii::Triangulation<2, 3>>();
+    mesh_->copy_triangulation(mesh);
+  }
+
+  void FeMembraneBody::write_snapshot(const std::string &directory,
+                                      const unsigned int index,
+                                      const double time)
+  {
+    if (!mesh_)
+      return;
+    if (!output_ || output_directory_ != directory)
+      {
+        output_ = std::make_shared<fem::MembraneOutput>(*mesh_, directory);
+        output_directory_ = directory;
+      }
+    output_->write(membrane_, time, index);
+  }
+
+  std::vector<double> FeMembraneBody::state() const
+  {
+    const auto &x = membrane_.position();
+    const auto &v = membrane_.velocity();
+    std::vector<double> s{double(step_in_cycle_), double(substeps_)};
+    for (const auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z})
+      s.insert(s.end(), a->begin(), a->end());
+    return s;
+  }
+
+  void FeMembraneBody::set_state(const std::vector<double> &s)
+  {
+    const std::size_t n = membrane_.kernel().n_nodes;
+    if (s.size() != 2 + 6 * n || !(s[1] >= 1.0 && s[1] <= 1e5) ||
+        !(s[0] >= 0.0 && s[0] < s[1]))
+      throw InputError("the FE membrane's state in the checkpoint has " +
+                       std::to_string(s.size()) + " numbers, this membrane " +
+                       std::to_string(2 + 6 * n) + " (" + std::to_string(n) +
+                       " nodes), or a cycle of DEM steps outside [1, 1e5] "
+                       "or a step in it outside the cycle: not the same "
+                       "membrane ('specimen/phase 3/fe membrane').");
+    fem::NodalVectors x, v;
+    std::size_t at = 2;
+    for (auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z})
+      {
+        a->assign(s.begin() + at, s.begin() + at + n);
+        at += n;
+      }
+    membrane_.restore(x, v);
+    step_in_cycle_ = static_cast<unsigned int>(s[0]);
+    substeps_ = static_cast<unsigned int>(s[1]);
+    contact_.invalidate();
+  }
+
+  double FeMembraneBody::step_limit() const
+  {
     const double s = contact_.largest_stiffness();
     const double contact =
       s > 0.0 ? 2.0 * std::sqrt(membrane_.min_mass() / s) : 1e300;
-    if (h <= stable && h <= 0.5 * contact)
+    return std::min(membrane_.stable_time_step(), 0.5 * contact);
+  }
+
+  void FeMembraneBody::check_step(const double h, const double factor) const
+  {
+    if (h <= factor * step_limit())
       return;
+    const double s = contact_.largest_stiffness();
     std::ostringstream m;
     m << "the FE membrane's step " << h << " s ('substeps' " << substeps_
-      << " x the DEM step) exceeds its stable step " << stable
-      << " s or half the period limit 2 sqrt(m/S) = " << contact
+      << " x the DEM step) exceeds " << factor << " x its stable step "
+      << membrane_.stable_time_step()
+      << " s or half the period limit 2 sqrt(m/S) = "
+      << (s > 0.0 ? 2.0 * std::sqrt(membrane_.min_mass() / s) : 1e300)
       << " s of its stiffest contact (S = " << s << " N/m on a node of "
       << membrane_.min_mass()
-      << " kg): lower 'substeps', or refine the membrane less.";
+      << " kg): lower 'substeps' (0: adaptive), or refine the membrane "
+         "less.";
     throw PhysicsError(m.str());
   }
 
@@ -72,12 +162,15 @@ namespace torshear::coupling
     if (++step_in_cycle_ < substeps_)
       return;
     const double h = substeps_ * dt;
-    check_step(h);
+    check_step(h, adaptive_ ? 2.0 : 1.0);
     // the internal and pressure forces (external_force() stays zero: the
     // contacts have kicked the nodes at every DEM step)
     membrane_.evaluate_forces();
     membrane_.kick(h);
     step_in_cycle_ = 0;
+    if (adaptive_)
+      substeps_ = std::max(1u, static_cast<unsigned int>(
+                                 std::floor(0.8 * step_limit() / dt)));
   }
 
   double FeMembraneBody::ring_axial_force(const unsigned int ring) const
@@ -99,6 +192,20 @@ namespace torshear::coupling
           membrane_.ring_of(n) == ring)
         t -= x.x[n] * contact_force_.y[n] - x.y[n] * contact_force_.x[n];
     return t;
+  }
+
+  std::string FeMembraneBody::summary() const
+  {
+    std::ostringstream m;
+    m.precision(4);
+    m << "FE membrane: " << n_contacts_ << " grain contacts, largest overlap "
+      << contact_.largest_overlap() << " m, stiffest "
+      << contact_.largest_stiffness() << " N/m; a membrane step every "
+      << substeps_ << " DEM steps; seal forces on the membrane along z: base "
+      << ring_axial_force(0) << " N, cap " << ring_axial_force(1)
+      << " N; torque about z: base " << ring_torque(0) << " N m, cap "
+      << ring_torque(1) << " N m";
+    return m.str();
   }
 
   double FeMembraneBody::stored_energy() const

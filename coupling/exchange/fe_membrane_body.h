@@ -4,8 +4,11 @@
 #include "coupling/exchange/membrane_contact.h"
 #include "dem/coupled_body.h"
 #include "fem/membrane/explicit_membrane.h"
+#include "fem/membrane/membrane_output.h"
 
+#include <cstdint>
 #include <functional>
+#include <memory>
 
 namespace torshear::coupling
 {
@@ -38,15 +41,32 @@ namespace torshear::coupling
       cap_motion_ = std::move(cap_motion);
     }
 
+    /** @brief The particles of `group` (the cap's rigid body) take the
+     * reactions of ring 1: the membrane's pull along z and its torque about
+     * z, spread over them (docs/theory/membrane.md, "Seals"). */
+    void react_on_group(std::uint16_t group) { react_group_ = group; }
+
+    /** @brief Its VTU snapshots (membrane_NNNNN.vtu, membrane.pvd) beside
+     * the particles' from now on, for the membrane meshed as `mesh`. */
+    void enable_snapshots(const dealii::Triangulation<2, 3> &mesh);
+    void write_snapshot(const std::string &directory, unsigned int index,
+                        double time) override;
+
     void first_half(double time, double dt) override;
     void add_forces(dem::ParticleArrays &particles, double dt) override;
     void second_half(double dt) override;
     double stored_energy() const override;
     std::string name() const override { return "FE membrane"; }
+    std::string summary() const override;
+    /** @brief The step within the membrane's cycle and the cycle's length,
+     * then the nodes' positions and velocities (x, y, z of each). */
+    std::vector<double> state() const override;
+    void set_state(const std::vector<double> &state) override;
 
     const fem::ExplicitMembrane &membrane() const { return membrane_; }
     fem::ExplicitMembrane &membrane() { return membrane_; }
     const MembraneContact &contact() const { return contact_; }
+    MembraneContact &contact() { return contact_; }
     unsigned int n_contacts() const { return n_contacts_; }
     /** @brief Force along z and torque about z that ring `ring` applies
      * to the membrane [N], [N m]: the held nodes' reactions to the internal
@@ -55,8 +75,25 @@ namespace torshear::coupling
     double ring_axial_force(unsigned int ring) const;
     double ring_torque(unsigned int ring) const;
 
+    /**
+     * @brief Adaptive cycle: after each membrane step the next cycle is the
+     * longest whose step keeps 0.8 of both limits (the stable step and
+     * half the stiffest contact's period limit), which change as the
+     * grains press in; a step beyond twice a limit (past the safety
+     * factors in both) is still the PhysicsError. Off: a step beyond a
+     * limit is the error.
+     */
+    void adapt_substeps(bool on) { adaptive_ = on; }
+    unsigned int substeps() const { return substeps_; }
+
   private:
-    void check_step(double dt) const;
+    /** The longest membrane step both limits allow now [s]. */
+    double step_limit() const;
+    /** PhysicsError naming both limits if step h exceeds `factor` x the
+     * limit. */
+    void check_step(double h, double factor) const;
+    /** Ring 1's reactions added to the particles of react_group_. */
+    void react_on_cap(dem::ParticleArrays &particles) const;
 
     fem::ExplicitMembrane membrane_;
     MembraneContact contact_;
@@ -64,6 +101,11 @@ namespace torshear::coupling
     unsigned int substeps_, step_in_cycle_ = 0;
     fem::NodalVectors contact_force_; ///< at the last DEM step [N]
     unsigned int n_contacts_ = 0;
+    int react_group_ = -1; ///< -1: none
+    bool adaptive_ = false;
+    std::shared_ptr<dealii::Triangulation<2, 3>> mesh_; ///< for snapshots
+    std::shared_ptr<fem::MembraneOutput> output_;
+    std::string output_directory_;
   };
 } // namespace torshear::coupling
 

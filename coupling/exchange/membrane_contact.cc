@@ -83,7 +83,7 @@ namespace torshear::coupling
     std::vector<std::pair<Box, unsigned int>> hits;
     for (unsigned int i = 0; i < s.n; ++i)
       {
-        const double r = s.radius[i] + h;
+        const double r = s.radius[i] + h + offset_;
         hits.clear();
         tree.query(bg::index::intersects(
                      Box(BoxPoint(s.x[i] - r, s.y[i] - r, s.z[i] - r),
@@ -120,9 +120,14 @@ namespace torshear::coupling
         const double side = (c[0] - p.point[0]) * p.normal[0] +
                             (c[1] - p.point[1]) * p.normal[1] +
                             (c[2] - p.point[2]) * p.normal[2];
-        // inside (below the outward normal) or crossed over
+        // inside (below the outward normal) or crossed over. Where the
+        // closest point is inside the cell, c - p is along the normal
+        // (side = +-d); on an edge or corner it is along the normal only if
+        // the surface is smooth there: a grain that the membrane wraps
+        // around lies beside a tilted neighbour (side << d), not beyond it
+        const bool crossed = side > 0.9 * p.distance;
         const double overlap =
-          side <= 0.0 ? s.radius[i] - p.distance : s.radius[i] + p.distance;
+          crossed ? s.radius[i] + p.distance : s.radius[i] - p.distance;
         if (overlap > t.overlap)
           {
             t.overlap = overlap;
@@ -151,6 +156,87 @@ namespace torshear::coupling
     return vn;
   }
 
+  double MembraneContact::reduced_mass(const double sphere, const Touch &t,
+                                       const double (&shape)[4]) const
+  {
+    if (!mass_)
+      return sphere;
+    double inverse = 0.0; // 1 / m_p = sum N_a^2 / m_a
+    for (unsigned int a = 0; a < 4; ++a)
+      inverse += shape[a] * shape[a] / (*mass_)[cells_[t.cell][a]];
+    return sphere / (1.0 + sphere * inverse);
+  }
+
+  void MembraneContact::use_node_penalty(const double stiffness_per_area,
+                                         std::vector<double> node_area,
+                                         const double offset)
+  {
+    node_penalty_ = true;
+    stiffness_per_area_ = stiffness_per_area;
+    node_area_ = std::move(node_area);
+    offset_ = offset;
+    stamp_.assign(node_area_.size(), 0u);
+  }
+
+  bool MembraneContact::node_touch(const SphereView &s, const unsigned int i,
+                                   const fem::NodalVectors &m,
+                                   const unsigned int n, fem::NodalVectors &f)
+  {
+    const double d[3] = {m.x[n] - s.x[i], m.y[n] - s.y[i], m.z[n] - s.z[i]};
+    const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double overlap = s.radius[i] + offset_ - dist;
+    if (overlap <= 0.0 || dist <= 0.0)
+      return false;
+    const double u[3] = {d[0] / dist, d[1] / dist, d[2] / dist};
+    const double k = stiffness_per_area_ * node_area_[n];
+    double fn = k * overlap;
+    energy_ += 0.5 * k * overlap * overlap;
+    largest_overlap_ = std::max(largest_overlap_, overlap);
+    largest_stiffness_ = std::max(largest_stiffness_, k);
+    if (beta_ < 0.0 && s.vx && s.mass && velocity_ && mass_)
+      {
+        // closing: the sphere moving towards the node along u
+        const double vc = (s.vx[i] - velocity_->x[n]) * u[0] +
+                          (s.vy[i] - velocity_->y[n]) * u[1] +
+                          (s.vz[i] - velocity_->z[n]) * u[2];
+        const double ms = s.mass[i], mn = (*mass_)[n];
+        const double gamma =
+          dem::ViscoelasticDamping::coefficient({beta_}, k,
+                                                ms * mn / (ms + mn));
+        fn += gamma * vc;
+        dissipation_rate_ += gamma * vc * vc;
+      }
+    f.x[n] += fn * u[0];
+    f.y[n] += fn * u[1];
+    f.z[n] += fn * u[2];
+    s.fx[i] -= fn * u[0];
+    s.fy[i] -= fn * u[1];
+    s.fz[i] -= fn * u[2];
+    return true;
+  }
+
+  unsigned int MembraneContact::add_node_forces(const SphereView &s,
+                                                const fem::NodalVectors &m,
+                                                fem::NodalVectors &f)
+  {
+    unsigned int n_contacts = 0;
+    for (unsigned int i = 0; i < s.n; ++i)
+      {
+        bool touching = false;
+        // the nodes of the candidate cells, each once (stamp)
+        for (unsigned int k = offsets_[i]; k < offsets_[i + 1]; ++k)
+          for (const unsigned int n : cells_[candidates_[k]])
+            if (stamp_[n] != i + 1)
+              {
+                stamp_[n] = i + 1;
+                touching = node_touch(s, i, m, n, f) || touching;
+              }
+        n_contacts += touching ? 1u : 0u;
+      }
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    return n_contacts;
+  }
+
   unsigned int MembraneContact::add_forces(const SphereView &s,
                                            const fem::NodalVectors &m,
                                            fem::NodalVectors &f)
@@ -161,6 +247,8 @@ namespace torshear::coupling
     largest_overlap_ = 0.0;
     dissipation_rate_ = 0.0;
     largest_stiffness_ = 0.0;
+    if (node_penalty_)
+      return add_node_forces(s, m, f);
     const bool damped = beta_ < 0.0 && s.vx && s.mass && velocity_;
     unsigned int n_contacts = 0;
     for (unsigned int i = 0; i < s.n; ++i)
@@ -181,9 +269,8 @@ namespace torshear::coupling
         if (damped)
           {
             const double vn = closing_speed(s, i, t, shape);
-            const double gamma =
-              dem::ViscoelasticDamping::coefficient({beta_}, hertz.stiffness,
-                                                    s.mass[i]);
+            const double gamma = dem::ViscoelasticDamping::coefficient(
+              {beta_}, hertz.stiffness, reduced_mass(s.mass[i], t, shape));
             fn += gamma * vn;
             dissipation_rate_ += gamma * vn * vn;
           }

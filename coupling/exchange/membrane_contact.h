@@ -47,8 +47,8 @@ namespace torshear::coupling
     /**
      * `restitution` < 1 adds the DEM's viscoelastic normal dashpot
      * (dem/contact_models/damping_viscoelastic.h) on the normal velocity
-     * of the sphere relative to the membrane's point, with the sphere's
-     * mass as m* (as against a wall); it needs the spheres' velocities and
+     * of the sphere relative to the membrane's point, with m* the reduced
+     * mass of the sphere and that point (set_membrane_mass); it needs the spheres' velocities and
      * masses and the membrane's nodal velocities.
      */
     MembraneContact(const fem::MembraneKernelData &kernel, double e_star,
@@ -56,12 +56,36 @@ namespace torshear::coupling
 
     /** @brief The membrane's nodal velocities, for the dashpot. */
     void set_membrane_velocity(const fem::NodalVectors *v) { velocity_ = v; }
+    /** @brief Its lumped nodal masses [kg]: the dashpot's m* is then the
+     * reduced mass of the sphere and the contact point, m_p = 1 / sum
+     * N_a^2 / m_a (without them, the sphere's mass: a dashpot on a node
+     * far lighter than the sphere is unstable at the DEM's step). */
+    void set_membrane_mass(const std::vector<double> *m) { mass_ = m; }
 
     /** @brief Adds the contact forces at the current positions to the
      * spheres and to the membrane's nodal forces; returns the contacts. */
     unsigned int add_forces(const SphereView &spheres,
                             const fem::NodalVectors &membrane,
                             fem::NodalVectors &membrane_force);
+
+    /**
+     * @brief Node-on-sphere penalty instead of Hertz on the cells, for
+     * grains larger than the cells (docs/theory/membrane.md, "Contact"):
+     * every node closer to a sphere's centre than r + offset is pushed out
+     * along the line from the centre with F = k_a A_n delta (+ the
+     * dashpot), the opposite force on the sphere. k_a [Pa/m] is the
+     * stiffness per area (E_m / t: the latex layer compressed across its
+     * thickness), A_n the node's tributary area [m^2], offset half the
+     * thickness [m]. With cells smaller than the grains, a grain presses on
+     * several nodes and its force moves smoothly between them (the single
+     * deepest cell of the Hertz law jumps, and feeds energy in).
+     */
+    void use_node_penalty(double stiffness_per_area,
+                          std::vector<double> node_area, double offset);
+
+    /** @brief The candidates are rebuilt at the next call (after a
+     * restart, or when the spheres were renumbered). */
+    void invalidate() { sx_.clear(); }
 
     /** @brief Elastic energy stored in the contacts at the last call [J]. */
     double elastic_energy() const { return energy_; }
@@ -85,6 +109,16 @@ namespace torshear::coupling
                         const fem::NodalVectors &m) const;
     double closing_speed(const SphereView &s, unsigned int i, const Touch &t,
                          const double (&shape)[4]) const;
+    unsigned int add_node_forces(const SphereView &s,
+                                 const fem::NodalVectors &m,
+                                 fem::NodalVectors &f);
+    /** The force of sphere i on node n (node penalty); false if apart. */
+    bool node_touch(const SphereView &s, unsigned int i,
+                    const fem::NodalVectors &m, unsigned int n,
+                    fem::NodalVectors &f);
+    /** m* of the dashpot: sphere and contact point in series. */
+    double reduced_mass(double sphere, const Touch &t,
+                        const double (&shape)[4]) const;
     bool stale(const SphereView &s, const fem::NodalVectors &m) const;
     void build(const SphereView &s, const fem::NodalVectors &m);
 
@@ -95,6 +129,11 @@ namespace torshear::coupling
     fem::NodalVectors built_;                        ///< nodes at the build
     double beta_ = 0.0; ///< ln e / sqrt(ln^2 e + pi^2)
     const fem::NodalVectors *velocity_ = nullptr;
+    const std::vector<double> *mass_ = nullptr;
+    bool node_penalty_ = false;
+    double stiffness_per_area_ = 0.0, offset_ = 0.0;
+    std::vector<double> node_area_;
+    std::vector<unsigned int> stamp_; ///< per node: last sphere + 1
     double energy_ = 0.0, largest_overlap_ = 0.0, dissipation_rate_ = 0.0,
            largest_stiffness_ = 0.0;
     unsigned int n_builds_ = 0;

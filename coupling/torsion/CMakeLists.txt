@@ -11,6 +11,6 @@ add_library(torshear_torsion
   settle_check.cc
 )
 torshear_setup_target(torshear_torsion)
-target_link_libraries(torshear_torsion torshear_specimen torshear_fem
+target_link_libraries(torshear_torsion torshear_exchange torshear_specimen torshear_fem
   torshear_analysis torshear_common)
 torshear_install_library(torshear_torsion)

@@ -1,6 +1,7 @@
 #include "coupling/torsion/torsion_run.h"
 
 #include "common/errors.h"
+#include "coupling/exchange/specimen_membrane.h"
 #include "coupling/torsion/continuum_alongside.h"
 #include "coupling/torsion/profile_lockin.h"
 #include "coupling/torsion/profile_report.h"
@@ -96,6 +97,7 @@ namespace torshear::coupling
           o.resume = true;
           o.parameters_text = parameters_text;
           o.accept_not_at_rest = tp.accept_not_at_rest;
+          o.attach_membrane = specimen_membrane_model();
           dem::run_specimen(base, sp, o, log);
         }
       else if (tp.specimen_from.empty())
@@ -169,6 +171,7 @@ namespace torshear::coupling
       rs.lagrangian_strips = tp.strip_membership == dem::StripMembership::start;
       rs.strip_outlier_cut = tp.strip_outlier_cut;
       rs.membrane_tangential_drag = tp.membrane_tangential_drag;
+      rs.attach_membrane = specimen_membrane_model();
       if (rs.max_time < rs.window)
         throw InputError("'torsional test/rest max time' = " +
                          std::to_string(tp.rest_max_time) +
@@ -232,12 +235,16 @@ namespace torshear::coupling
         }
       else
         solver.load_checkpoint(start_state);
+      attach_specimen_membrane(builder, st.initial, solver);
       log << solver.header();
       dem::DemOutput output(solver, st.parameters.output_directory, restart);
       dem::TwistRecorder recorder(st.parameters.output_directory, t.segments,
                                   tp, t.height, builder.radius(), t.confined,
                                   restart ? solver.time() : 0.0,
                                   builder.soil_type(), t.t_confined);
+      if (restart)
+        recorder.set_state(solver.loaded_state("twist recorder"));
+      solver.attach_state("twist recorder", [&] { return recorder.state(); });
       dem::SteppingLoop loop;
       loop.phase = "twist";
       loop.end_time = end;
@@ -293,8 +300,9 @@ namespace torshear::coupling
     // 3. the twist
     auto st = builder.twist_stage(start.confined,
                                   dem::motion_schedule(segments), end, "twist");
-    st.parameters.motion_groups[2].motion.tether_tangential_drag =
-      tp.membrane_tangential_drag;
+    if (st.parameters.motion_groups.size() > 2) // the tethered membrane
+      st.parameters.motion_groups[2].motion.tether_tangential_drag =
+        tp.membrane_tangential_drag;
     if (analyse_only && !fs::exists(out + "/twist.h5"))
       throw InputError("--analyse: " + out +
                        "/twist.h5 does not exist; the "

@@ -5,6 +5,7 @@ add_library(torshear_specimen
   geometry.cc
   measurement.cc
   parameters.cc
+  membrane_inputs.cc
   builder.cc
   state.cc
   driver.cc
@@ -14,6 +15,7 @@ add_library(torshear_specimen
   torsion_test.cc
   boundary_torques.cc
   cached_inputs.cc
+  attach_membrane.cc
 )
 torshear_setup_target(torshear_specimen)
 target_link_libraries(torshear_specimen torshear_dem torshear_common)

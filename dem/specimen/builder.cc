@@ -202,13 +202,18 @@ namespace torshear::dem
         else if (confined.group[i] == 3)
           membrane.member_ids.push_back(confined.id[i]);
       }
+    const bool fe = s_.membrane == MembraneKind::fe;
     if (body.member_ids.empty() || base.member_ids.empty() ||
-        membrane.member_ids.empty())
-      throw InputError("the state given to the twist is not a confined "
-                       "specimen (cap, base and membrane groups); start from "
-                       "the end checkpoint of phase 3.");
+        membrane.member_ids.empty() != fe)
+      throw InputError(
+        std::string("the state given to the twist is not a confined "
+                    "specimen (cap, base and ") +
+        (fe ? "no membrane spheres: 'membrane' = fe" :
+              "membrane groups: 'membrane' = tethered") +
+        "); start from the end checkpoint of phase 3 built with the same "
+        "'specimen/phase 3/membrane'.");
     // the tether and servo of phase 3 (tethers referenced to the confined
-    // positions)
+    // positions); the FE membrane is the caller's coupled body
     membrane.motion.kind = MotionGroup::Kind::tethered;
     membrane.motion.tether_stiffness = s_.tether_stiffness;
     membrane.motion.radial_force =
@@ -227,7 +232,9 @@ namespace torshear::dem
           static_cast<double>(membrane.member_ids.size());
         membrane.motion.servo_time = s_.membrane_servo_time;
       }
-    st.parameters.motion_groups = {body, base, membrane};
+    st.parameters.motion_groups = {body, base};
+    if (!fe)
+      st.parameters.motion_groups.push_back(membrane);
     return st;
   }
 
@@ -374,6 +381,16 @@ namespace torshear::dem
     if (body.member_ids.empty())
       throw InputError("the state given to phase 3 has no cap (group 1); "
                        "start from the end checkpoint of phase 2.");
+    if (s_.membrane == MembraneKind::fe)
+      {
+        // the FE membrane is a coupled body, attached by the driver's
+        // caller (SpecimenRunOptions::attach_membrane)
+        st.title = "phase 3: FE membrane confinement, rigid wall removed";
+        st.parameters.motion_groups.push_back(body);
+        if (!base.member_ids.empty())
+          st.parameters.motion_groups.push_back(base);
+        return;
+      }
     const Centres centres = wrapped_membrane(previous);
     const std::uint64_t first = next_id(previous);
     for (std::size_t m = 0; m < centres.size(); ++m)

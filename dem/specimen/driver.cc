@@ -162,13 +162,12 @@ namespace torshear::dem
      * replaced by this stage's): stepped until at rest or its max time, its
      * end checkpoint, strips.csv and stage.csv written.
      */
-    SpecimenStageResult run_stage(const SpecimenBuilder &builder,
-                                  const SpecimenParameters &sp,
-                                  const unsigned int k, const bool restart,
-                                  const std::string &end_file,
-                                  const InputsRecord &record,
-                                  const bool accept_not_at_rest,
-                                  ParticleArrays &previous, std::ostream &log)
+    SpecimenStageResult
+    run_stage(const SpecimenBuilder &builder, const SpecimenParameters &sp,
+              const unsigned int k, const bool restart,
+              const std::string &end_file, const InputsRecord &record,
+              const bool accept_not_at_rest, const AttachMembrane &attach,
+              ParticleArrays &previous, std::ostream &log)
     {
       const SpecimenStage st = builder.stage(k, previous);
       DemSolver solver(st.parameters, k == 0 ? nullptr : &st.initial);
@@ -180,6 +179,8 @@ namespace torshear::dem
           require_same_inputs(running, record, resume_remedy);
           solver.load_checkpoint(running);
         }
+      if (SpecimenBuilder::phase_of(k) == 3 && attach)
+        attach(builder, st.initial, solver);
       log << "== " << st.title << " (" << st.name
           << "): " << solver.particles().n_local << " particles, at most "
           << st.timing.max_time << " s ==\n"
@@ -238,6 +239,9 @@ namespace torshear::dem
           << summary.membrane_force_membrane << " N); checkpoint " << kept
           << (at_rest || !taken ? "" : " (accepted: --accept-not-at-rest)")
           << std::endl;
+      for (const auto &body : solver.coupled_bodies())
+        if (const auto line = body->summary(); !line.empty())
+          log << "[" << st.name << "] " << line << std::endl;
       if (!taken)
         throw PhysicsError(not_at_rest_message(st, solver, sp, kept));
       previous = solver.particles();
@@ -261,6 +265,7 @@ namespace torshear::dem
     const bool resume = o.resume;
     std::vector<SpecimenStageResult> results;
     const SpecimenBuilder builder(base, sp); // validates, writes nothing
+    require_membrane_model(builder, o.attach_membrane);
     const auto &names = SpecimenBuilder::stage_names();
     const std::string out = base.output_directory;
     auto end_file = [&](unsigned int k) {
@@ -317,7 +322,7 @@ namespace torshear::dem
           {
             results.push_back(run_stage(builder, sp, k, restart, end_file(k),
                                         record(k), o.accept_not_at_rest,
-                                        previous, log));
+                                        o.attach_membrane, previous, log));
           }
         catch (const PhysicsError &)
           {

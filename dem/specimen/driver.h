@@ -2,6 +2,7 @@
 #define TORSHEAR_DEM_SPECIMEN_DRIVER_H
 
 #include "dem/dem_parameters.h"
+#include "dem/specimen/attach_membrane.h"
 #include "dem/specimen/parameters.h"
 #include "dem/specimen/state.h"
 
@@ -21,6 +22,9 @@ namespace torshear::dem
     /// failed build (PhysicsError, exit 3; its end state is kept as
     /// <stage>_not_at_rest.h5); true: it is taken as the next stage's start
     bool accept_not_at_rest = false;
+    /// the FE membrane from phase 3 on ('specimen/phase 3/membrane' = fe;
+    /// InputError then if empty)
+    AttachMembrane attach_membrane;
   };
 
   /** @brief What one stage ended with. */

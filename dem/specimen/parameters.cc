@@ -173,6 +173,14 @@ namespace torshear::dem
                         "the full p x area); cylinder = the generation "
                         "cylinder, as the study (the tether takes k x the "
                         "inward displacement off the pressure) [-].");
+      prm.declare_entry(
+        "membrane", keyword_of(membrane_kind_keywords, d.membrane),
+        Selection(selection_pattern(membrane_kind_keywords)),
+        "tethered = the study's membrane spheres tied by springs to points "
+        "in space (the entries above); fe = a deal.II latex shell sealed to "
+        "base and cap under the cell pressure ('fe membrane'; "
+        "docs/theory/membrane.md) [-].");
+      FeMembraneInputs::declare(prm);
       prm.enter_subsection("confinement");
       declare_timing(prm, d.confinement, "the confinement by the membrane");
       prm.leave_subsection();
@@ -265,6 +273,9 @@ namespace torshear::dem
                    "specimen/phase 3/membrane seal");
     membrane_servo_time = prm.get_double("membrane servo time");
     membrane_servo_tolerance = prm.get_double("membrane servo tolerance");
+    membrane = from_keyword(membrane_kind_keywords, prm.get("membrane"),
+                            "specimen/phase 3/membrane");
+    fe_membrane.parse(prm);
     prm.enter_subsection("confinement");
     confinement = parse_timing(prm);
     prm.leave_subsection();

@@ -2,6 +2,7 @@
 #define TORSHEAR_DEM_SPECIMEN_PARAMETERS_H
 
 #include "common/keywords.h"
+#include "dem/specimen/membrane_inputs.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -89,6 +90,8 @@ namespace torshear::dem
     MembraneSeal membrane_seal = MembraneSeal::cap;
     double membrane_servo_time = 5.0e-3;    ///< 0: constant inward force [s]
     double membrane_servo_tolerance = 0.01; ///< rest: servo error below [-]
+    MembraneKind membrane = MembraneKind::tethered;
+    FeMembraneInputs fe_membrane; ///< when membrane = fe
     StageTiming confinement{0.01, 0.05};
 
     static void declare(dealii::ParameterHandler &prm);

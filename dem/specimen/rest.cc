@@ -173,8 +173,9 @@ namespace torshear::dem
     // the cap held at the angle it has: a schedule of amplitude 0
     auto st = builder.twist_stage(confined, {{{t0, 0.0, 1.0}}},
                                   t0 + settings.max_time, "rest");
-    st.parameters.motion_groups[2].motion.tether_tangential_drag =
-      settings.membrane_tangential_drag;
+    if (st.parameters.motion_groups.size() > 2) // the tethered membrane
+      st.parameters.motion_groups[2].motion.tether_tangential_drag =
+        settings.membrane_tangential_drag;
     const std::string dir = st.parameters.output_directory;
     const std::string out = fs::path(dir).parent_path().string();
     const std::string rested = out + "/rest.h5";
@@ -199,6 +200,9 @@ namespace torshear::dem
     if (restart)
       require_same_inputs(running, record, remedy);
     solver.load_checkpoint(restart ? running : specimen);
+    require_membrane_model(builder, settings.attach_membrane);
+    if (settings.attach_membrane)
+      settings.attach_membrane(builder, confined, solver);
     log << "rest before the test: until no strip turns by more than "
         << settings.drift_limit << " rad in " << settings.window
         << " s, at most " << settings.max_time << " s"

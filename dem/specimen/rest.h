@@ -2,6 +2,7 @@
 #define TORSHEAR_DEM_SPECIMEN_REST_H
 
 #include "common/inputs_record.h"
+#include "dem/specimen/attach_membrane.h"
 
 #include <fstream>
 #include <ostream>
@@ -26,6 +27,7 @@ namespace torshear::dem
       true; ///< strips of the grains in them at the start
     double strip_outlier_cut = 0.0;        ///< strip_twist's outlier cut [-]
     bool membrane_tangential_drag = false; ///< as in the test
+    AttachMembrane attach_membrane;        ///< the FE membrane (or empty)
   };
 
   /**

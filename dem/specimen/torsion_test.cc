@@ -188,6 +188,30 @@ namespace torshear::dem
       }
   }
 
+  std::vector<double> TwistRecorder::state() const
+  {
+    return {next_record_, next_average_, sum_time_,     sum_theta_,
+            sum_top_,     sum_base_,     double(n_sum_)};
+  }
+
+  void TwistRecorder::set_state(const std::vector<double> &v)
+  {
+    if (v.empty())
+      return;
+    if (v.size() != 7 || !(v[6] >= 0.0 && v[6] <= t_.torque_samples))
+      throw InputError("the twist recorder's state in the checkpoint has " +
+                       std::to_string(v.size()) +
+                       " entries (7 expected) or a sample count outside [0, "
+                       "'torque samples']: a damaged checkpoint.");
+    next_record_ = v[0];
+    next_average_ = v[1];
+    sum_time_ = v[2];
+    sum_theta_ = v[3];
+    sum_top_ = v[4];
+    sum_base_ = v[5];
+    n_sum_ = static_cast<unsigned int>(v[6]);
+  }
+
   std::array<double, 2>
   TwistRecorder::band_torques(const DemSolver &solver) const
   {

@@ -69,6 +69,15 @@ namespace torshear::dem
     /** @brief Called after every step; samples when a record is due. */
     void observe(const DemSolver &solver);
 
+    /** @brief The running means of the current row and the next sampling
+     * times, for the checkpoint (DemSolver::attach_state), so that a
+     * resumed run writes the rows of an uninterrupted one. */
+    std::vector<double> state() const;
+    /** @brief Restores state() after a resume (empty: a checkpoint without
+     * it, the row after the resume then averages fewer samples);
+     * InputError if it has the wrong size. */
+    void set_state(const std::vector<double> &state);
+
   private:
     /** Opens (or, resuming, truncates after resume_time) the series. */
     void open_files(double resume_time);

@@ -1,6 +1,7 @@
 // The membrane's explicit time stepping and its rings.
 #include "fem/membrane/explicit_membrane.h"
 
+#include "common/errors.h"
 #include "fem/fem_errors.h"
 
 #include <algorithm>
@@ -50,6 +51,18 @@ namespace torshear::fem
 
   // a held node at its ring's rigid motion (sealed: all of it; axial
   // held: its height only)
+  void ExplicitMembrane::restore(const NodalVectors &x, const NodalVectors &v)
+  {
+    for (const auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z})
+      if (a->size() != kernel_.n_nodes)
+        throw InputError("a saved membrane state has " +
+                         std::to_string(a->size()) + " nodes, the mesh " +
+                         std::to_string(kernel_.n_nodes) +
+                         ": not the same membrane.");
+    position_ = x;
+    velocity_ = v;
+  }
+
   void ExplicitMembrane::place_held(const unsigned int n)
   {
     const RingMotion &m = motion_[ring_[n]];

@@ -67,6 +67,9 @@ namespace torshear::fem
     /** @brief Velocities by h f / m for the given forces only (no damping,
      * held components untouched): a contact impulse. */
     void kick_with(const NodalVectors &f, double h);
+    /** @brief Positions and velocities as saved (a restart); throws
+     * InputError if their sizes are not the mesh's. */
+    void restore(const NodalVectors &position, const NodalVectors &velocity);
     /** @brief The smallest nodal mass [kg]. */
     double min_mass() const;
     /**

@@ -7,8 +7,11 @@
 #include <deal.II/numerics/data_out.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <string>
 
 namespace torshear::fem
 {
@@ -32,6 +35,28 @@ namespace torshear::fem
   std::string MembraneOutput::write(const ExplicitMembrane &m,
                                     const double time)
   {
+    return write(m, time, static_cast<unsigned int>(records_.size()));
+  }
+
+  void MembraneOutput::take_over(const unsigned int index)
+  {
+    // our own index: one '<DataSet timestep="t" ... file="f"/>' per line
+    std::ifstream pvd(directory_ + "/membrane.pvd");
+    const std::regex entry("timestep=\"([^\"]+)\".*file=\"([^\"]+)\"");
+    std::smatch m;
+    for (std::string line; std::getline(pvd, line) && records_.size() < index;)
+      if (line.size() < 1000 && std::regex_search(line, m, entry))
+        records_.emplace_back(std::strtod(m[1].str().c_str(), nullptr),
+                              m[2].str());
+  }
+
+  std::string MembraneOutput::write(const ExplicitMembrane &m,
+                                    const double time, const unsigned int index)
+  {
+    if (records_.empty() && index > 0)
+      take_over(index);
+    if (records_.size() > index)
+      records_.resize(index);
     const auto &k = m.kernel();
     const auto &x = m.position();
     dealii::Vector<double> u(dof_handler_.n_dofs());
@@ -63,8 +88,7 @@ namespace torshear::fem
     out.add_data_vector(shear, "shear_force_N_per_m");
     out.build_patches();
     char name[32];
-    std::snprintf(name, sizeof name, "membrane_%05u.vtu",
-                  static_cast<unsigned int>(records_.size()));
+    std::snprintf(name, sizeof name, "membrane_%05u.vtu", index);
     const std::string file = directory_ + "/" + name;
     {
       std::ofstream f(file + ".part");

@@ -30,8 +30,18 @@ namespace torshear::fem
     /** @brief Writes one snapshot at `time` [s] and rewrites the index;
      * returns the VTU file's path. */
     std::string write(const ExplicitMembrane &membrane, double time);
+    /** @brief The same as snapshot number `index` (membrane_<index>.vtu,
+     * beside the particles' snapshot_<index>.h5): entries from `index` on
+     * are replaced; after a restart (an output made anew with index > 0)
+     * the earlier entries are taken over from the directory's
+     * membrane.pvd. */
+    std::string write(const ExplicitMembrane &membrane, double time,
+                      unsigned int index);
 
   private:
+    /** The entries of an earlier run's membrane.pvd before `index`. */
+    void take_over(unsigned int index);
+
     dealii::Triangulation<2, 3> triangulation_;
     dealii::FESystem<2, 3> fe_;
     dealii::DoFHandler<2, 3> dof_handler_;

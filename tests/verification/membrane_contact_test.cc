@@ -199,3 +199,70 @@ TEST(MembraneContact, BouncingSphereConservesEnergy)
             << " steps\n";
   EXPECT_LT((e_max - e_min) / k0, 1e-3);
 }
+
+// The node penalty (docs/theory/membrane.md, "Contact"): a grain larger than
+// the cells pressed into the membrane pushes every node within r + t/2 out
+// along the line from its centre with k_a A_n delta; the grain takes the
+// sum, so forces and moments balance to round-off, and a node's force is
+// the law's to 1e-12.
+TEST(MembraneContact, NodePenaltyOnAGrainLargerThanTheCells)
+{
+  auto m = make_membrane();
+  coupling::MembraneContact contact(m.kernel(), e_star, 1e-3);
+  const double k_a = E / t;
+  std::vector<double> area(m.mass());
+  for (auto &a : area)
+    a /= 930.0 * t;
+  contact.use_node_penalty(k_a, area, 0.5 * t);
+  // an 8 mm grain (cells 2.45 x 3.1 mm) centred on node column 0 at
+  // mid-height, 1 mm into it: it reaches the two neighbours around too
+  const double r = 4e-3, depth = 1e-3;
+  Sphere s{R - r - 0.5 * t + depth, 0.0, H / 2, r};
+  fem::NodalVectors f;
+  f.assign(m.kernel().n_nodes);
+  auto view = s.view();
+  ASSERT_EQ(contact.add_forces(view, m.position(), f), 1u);
+  const auto &x = m.position();
+  double sum[3] = {s.fx, s.fy, s.fz}, moment[3];
+  moment[0] = s.y * s.fz - s.z * s.fy;
+  moment[1] = s.z * s.fx - s.x * s.fz;
+  moment[2] = s.x * s.fy - s.y * s.fx;
+  unsigned int pushed = 0;
+  double expected_largest = 0.0;
+  for (unsigned int n = 0; n < m.kernel().n_nodes; ++n)
+    {
+      const double d = std::hypot(x.x[n] - s.x, x.y[n] - s.y, x.z[n] - s.z);
+      const double overlap = r + 0.5 * t - d;
+      const double fn = std::hypot(f.x[n], f.y[n], f.z[n]);
+      if (overlap > 0.0)
+        {
+          ++pushed;
+          EXPECT_NEAR(fn / (k_a * area[n] * overlap), 1.0, 1e-12);
+          // outwards along the line from the centre
+          EXPECT_NEAR((f.x[n] * (x.x[n] - s.x) + f.y[n] * (x.y[n] - s.y) +
+                       f.z[n] * (x.z[n] - s.z)) /
+                        (fn * d),
+                      1.0, 1e-12);
+          expected_largest = std::max(expected_largest, overlap);
+        }
+      else
+        EXPECT_EQ(fn, 0.0);
+      sum[0] += f.x[n];
+      sum[1] += f.y[n];
+      sum[2] += f.z[n];
+      moment[0] += x.y[n] * f.z[n] - x.z[n] * f.y[n];
+      moment[1] += x.z[n] * f.x[n] - x.x[n] * f.z[n];
+      moment[2] += x.x[n] * f.y[n] - x.y[n] * f.x[n];
+    }
+  EXPECT_EQ(pushed, 3u); // larger than a cell: more than one node
+  EXPECT_NEAR(contact.largest_overlap(), expected_largest, 1e-15);
+  EXPECT_NEAR(contact.largest_overlap(), depth, 1e-12); // the node at y = 0
+  const double scale = std::abs(s.fx);
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(s.fx, 0.0); // the grain is pushed inwards
+  for (unsigned int d = 0; d < 3; ++d)
+    {
+      EXPECT_LT(std::abs(sum[d]), 1e-14 * scale);
+      EXPECT_LT(std::abs(moment[d]), 1e-14 * scale * H);
+    }
+}

@@ -200,3 +200,43 @@ TEST(FeMembrane, SnapshotHoldsTheFields)
   EXPECT_NE(index.find("membrane_00001.vtu"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir + "/membrane.pvd.part"));
 }
+
+// The tension field (docs/theory/membrane.md, "Wrinkling"): S's negative
+// principal values are zero, the positive one keeps its value and
+// direction; exact cases to round-off.
+TEST(FeMembrane, TensionFieldDropsCompressionOnly)
+{
+  // biaxial tension: unchanged
+  double a[3] = {3.0, 1.0, 0.5};
+  SvkMembraneMaterial::tension_only(a);
+  EXPECT_EQ(a[0], 3.0);
+  EXPECT_EQ(a[1], 1.0);
+  EXPECT_EQ(a[2], 0.5);
+  // biaxial compression: slack
+  double b[3] = {-3.0, -1.0, 0.5};
+  SvkMembraneMaterial::tension_only(b);
+  EXPECT_EQ(b[0], 0.0);
+  EXPECT_EQ(b[1], 0.0);
+  EXPECT_EQ(b[2], 0.0);
+  // pure shear tau: taut at 45 degrees with tau, S = tau/2 [1 1; 1 1]
+  const double tau = 2.0;
+  double c[3] = {0.0, 0.0, tau};
+  SvkMembraneMaterial::tension_only(c);
+  for (const double v : c)
+    EXPECT_NEAR(v, 0.5 * tau, 1e-15);
+  // principal values 5 and -2 at angle 0.3 rad: s1 n n^T remains
+  const double s1 = 5.0, s2 = -2.0, th = 0.3, co = std::cos(th),
+               si = std::sin(th);
+  double d[3] = {s1 * co * co + s2 * si * si, s1 * si * si + s2 * co * co,
+                 (s1 - s2) * co * si};
+  SvkMembraneMaterial::tension_only(d);
+  EXPECT_NEAR(d[0], s1 * co * co, 1e-14);
+  EXPECT_NEAR(d[1], s1 * si * si, 1e-14);
+  EXPECT_NEAR(d[2], s1 * co * si, 1e-14);
+  // uniaxial along 2 with S12 = 0 (the other branch of the eigenvector)
+  double e[3] = {-1.0, 4.0, 0.0};
+  SvkMembraneMaterial::tension_only(e);
+  EXPECT_EQ(e[0], 0.0);
+  EXPECT_NEAR(e[1], 4.0, 1e-15);
+  EXPECT_EQ(e[2], 0.0);
+}

@@ -7,4 +7,5 @@ torshear_add_gtest(dem_unit_tests unit
   force_partition_test.cc
   series_file_test.cc
   watchdog_test.cc
+  attached_state_test.cc
 )
