@@ -3,6 +3,7 @@
 
 #include "dem/particle_arrays.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,13 @@ namespace torshear::dem
     /** @brief Restores state() (from a checkpoint loaded before or after
      * the body is attached); InputError naming what does not fit. */
     virtual void set_state(const std::vector<double> &) {}
+    /** @brief The force along z it applied to the particles tagged
+     * `group` (a motion group's members) at the last step, contacts and
+     * seals together [N]; 0 by default. */
+    virtual double axial_force_on_group(std::uint16_t /*group*/) const
+    {
+      return 0.0;
+    }
     /** @brief One line of its state for the log (contacts, loads); empty
      * by default. */
     virtual std::string summary() const { return std::string(); }

@@ -45,14 +45,30 @@ namespace torshear::coupling
     s.fz = p.fz.data();
     auto &f = contact_force_;
     f.assign(membrane_.kernel().n_nodes);
+    const double before = react_group_ >= 0 ? group_fz(p) : 0.0;
     n_contacts_ = contact_.add_forces(s, membrane_.position(), f);
     // the contacts' impulse at once, in step with the spheres'
     membrane_.kick_with(f, dt);
     if (react_group_ >= 0)
-      react_on_cap(p);
+      group_axial_force_ = group_fz(p) - before + react_on_cap(p);
   }
 
-  void FeMembraneBody::react_on_cap(dem::ParticleArrays &p) const
+  double FeMembraneBody::group_fz(const dem::ParticleArrays &p) const
+  {
+    double sum = 0.0;
+    for (unsigned int i = 0; i < p.n_local; ++i)
+      if (p.group[i] == react_group_)
+        sum += p.fz[i];
+    return sum;
+  }
+
+  double FeMembraneBody::axial_force_on_group(const std::uint16_t group) const
+  {
+    return react_group_ >= 0 && group == react_group_ ? group_axial_force_ :
+                                                        0.0;
+  }
+
+  double FeMembraneBody::react_on_cap(dem::ParticleArrays &p) const
   {
     // what the membrane does to the cap: minus what ring 1 does to it; the
     // torque as hoop forces a r_i / sum r^2 (their moments sum to it)
@@ -66,7 +82,7 @@ namespace torshear::coupling
           ++n;
         }
     if (n == 0)
-      return;
+      return 0.0;
     const double a = sum_r2 > 0.0 ? torque / sum_r2 : 0.0;
     for (unsigned int i = 0; i < p.n_local; ++i)
       if (p.group[i] == react_group_)
@@ -75,6 +91,7 @@ namespace torshear::coupling
           p.fy[i] += a * p.x[i];
           p.fz[i] += fz / n;
         }
+    return fz;
   }
 
   void FeMembraneBody::enable_snapshots(const dealii::Triangulation<2, 3> &mesh)
@@ -136,12 +153,13 @@ namespace torshear::coupling
     const double s = contact_.largest_stiffness();
     const double contact =
       s > 0.0 ? 2.0 * std::sqrt(membrane_.min_mass() / s) : 1e300;
-    return std::min(membrane_.stable_time_step(), 0.5 * contact);
+    return std::min(membrane_.current_stable_time_step(), 0.5 * contact);
   }
 
-  void FeMembraneBody::check_step(const double h, const double factor) const
+  void FeMembraneBody::check_step(const double h, const double factor,
+                                  const double limit) const
   {
-    if (h <= factor * step_limit())
+    if (h <= factor * limit)
       return;
     const double s = contact_.largest_stiffness();
     std::ostringstream m;
@@ -162,7 +180,8 @@ namespace torshear::coupling
     if (++step_in_cycle_ < substeps_)
       return;
     const double h = substeps_ * dt;
-    check_step(h, adaptive_ ? 2.0 : 1.0);
+    const double limit = step_limit();
+    check_step(h, adaptive_ ? 2.0 : 1.0, limit);
     // the internal and pressure forces (external_force() stays zero: the
     // contacts have kicked the nodes at every DEM step)
     membrane_.evaluate_forces();

@@ -58,6 +58,9 @@ namespace torshear::coupling
     double stored_energy() const override;
     std::string name() const override { return "FE membrane"; }
     std::string summary() const override;
+    /** @brief On the cap's rigid body (react_on_group's): the contacts with
+     * its particles and the seal's pull [N]; 0 for another group. */
+    double axial_force_on_group(std::uint16_t group) const override;
     /** @brief The step within the membrane's cycle and the cycle's length,
      * then the nodes' positions and velocities (x, y, z of each). */
     std::vector<double> state() const override;
@@ -90,10 +93,13 @@ namespace torshear::coupling
     /** The longest membrane step both limits allow now [s]. */
     double step_limit() const;
     /** PhysicsError naming both limits if step h exceeds `factor` x the
-     * limit. */
-    void check_step(double h, double factor) const;
-    /** Ring 1's reactions added to the particles of react_group_. */
-    void react_on_cap(dem::ParticleArrays &particles) const;
+     * limit (step_limit()). */
+    void check_step(double h, double factor, double limit) const;
+    /** Ring 1's reactions added to the particles of react_group_; returns
+     * the pull along z. */
+    double react_on_cap(dem::ParticleArrays &particles) const;
+    /** Sum of fz over the particles of react_group_ [N]. */
+    double group_fz(const dem::ParticleArrays &particles) const;
 
     fem::ExplicitMembrane membrane_;
     MembraneContact contact_;
@@ -101,7 +107,8 @@ namespace torshear::coupling
     unsigned int substeps_, step_in_cycle_ = 0;
     fem::NodalVectors contact_force_; ///< at the last DEM step [N]
     unsigned int n_contacts_ = 0;
-    int react_group_ = -1; ///< -1: none
+    int react_group_ = -1;           ///< -1: none
+    double group_axial_force_ = 0.0; ///< on react_group_ at the last step
     bool adaptive_ = false;
     std::shared_ptr<dealii::Triangulation<2, 3>> mesh_; ///< for snapshots
     std::shared_ptr<fem::MembraneOutput> output_;

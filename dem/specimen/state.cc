@@ -122,6 +122,9 @@ namespace torshear::dem
           const std::uint64_t other = bi ? c.id_j : c.id_i;
           (is_membrane[other] ? s.cap_force_membrane : s.cap_force_soil) += fz;
         }
+      // the FE membrane's contacts with the cap and band and its seal
+      for (const auto &body : solver.coupled_bodies())
+        s.cap_force_membrane += body->axial_force_on_group(1);
     }
 
     /** The confinement as the soil feels it: outward radial contact force

@@ -83,6 +83,29 @@ namespace torshear::fem
     return 0.5 * kernel_.min_edge / material_.wave_speed();
   }
 
+  double ExplicitMembrane::current_stable_time_step() const
+  {
+    // the edges of a cell in deal.II's lexicographic vertex order
+    constexpr unsigned int edges[4][2] = {{0, 1}, {2, 3}, {0, 2}, {1, 3}};
+    const auto &x = position_;
+    const auto &k = kernel_;
+    double worst = 1e300; // min over edges of L0 / growth of the speed
+    for (const auto &cell : k.cells)
+      for (const auto &e : edges)
+        {
+          const unsigned int a = cell[e[0]], b = cell[e[1]];
+          const double l0 =
+            std::hypot(k.x0[a] - k.x0[b], k.y0[a] - k.y0[b], k.z0[a] - k.z0[b]);
+          const double l =
+            std::hypot(x.x[a] - x.x[b], x.y[a] - x.y[b], x.z[a] - x.z[b]);
+          const double lambda = l / l0;
+          const double growth =
+            lambda > 1.0 ? std::sqrt(0.5 * (3.0 * lambda * lambda - 1.0)) : 1.0;
+          worst = std::min(worst, l0 / growth);
+        }
+    return 0.5 * worst / material_.wave_speed();
+  }
+
   void ExplicitMembrane::evaluate_forces()
   {
     force_ = external_;

@@ -49,6 +49,11 @@ namespace torshear::fem
     /** @brief Critical step of the lumped central-difference scheme, with
      * safety 0.5: 0.5 h_min / c_d [s]. */
     double stable_time_step() const;
+    /** @brief The same at the current stretch: per cell edge of reference
+     * length L0 stretched by lambda = L / L0 > 1, SVK's tangent wave speed
+     * grows by sqrt((3 lambda^2 - 1) / 2), so the step is 0.5 min L0 /
+     * (c_d sqrt((3 lambda^2 - 1) / 2)) over the edges [s]. */
+    double current_stable_time_step() const;
     /** @brief One leapfrog step: forces at x_n (external_force() as set),
      * then velocities to n+1/2 and positions to n+1. */
     void step(double dt);

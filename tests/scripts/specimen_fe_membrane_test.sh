@@ -6,10 +6,15 @@
 # byte-identical to the uninterrupted one. Checks of the end of phase 3
 # (stage.csv, final_state.csv): at rest; every grain inside the membrane's
 # reference cylinder (no centre beyond R - r/2; the pressure moves the
-# membrane inwards); the cap load carried by the soil within 5 % (the FE
-# membrane pulls on the cap only through its seal); the strip-averaged mean
-# stress within 10 % of the cell pressure (isotropic confinement); the
-# membrane's VTU snapshots beside every particle snapshot.
+# membrane inwards); the cap's force balance, soil + membrane (contacts and
+# seal) = p pi R^2 within 5 %; the membrane's share below 25 % and the
+# strip-averaged mean stress within [0.7, 1.1] p. Those two are looser than
+# the full specimen's (docs/membrane.md): with three grains across, the
+# membrane spans pores a grain wide, and its tension, which carries part of
+# the pressure to the seals, is of the order 2 T / (R p) of the load
+# (T from the membrane's dip into a pore, about 0.2 at R = 10 mm and
+# 200 kPa, about 0.09 at R = 25 mm). The membrane's VTU snapshots beside
+# every particle snapshot.
 # usage: specimen_fe_membrane_test.sh TORSHEAR CASE.prm
 set -u
 exe=$1; case_file=$2
@@ -30,11 +35,12 @@ awk -F, -v p=$p '$1 == "phase3" {
   load = p * 3.14159265 * 0.010 ^ 2
   ok = 1
   if ($5 != 1) { print "phase 3 not at rest"; ok = 0 }
-  if ($14 < 0.95 * load || $14 > 1.05 * load) { print "cap load on the soil", $14, "N of", load; ok = 0 }
-  if ($13 < 0.9 * p || $13 > 1.1 * p) { print "strip-averaged mean stress", $13, "Pa, target", p; ok = 0 }
+  if ($14 + $15 < 0.95 * load || $14 + $15 > 1.05 * load) { print "cap force balance off: soil", $14, "+ membrane", $15, "N vs", load; ok = 0 }
+  if ($15 > 0.25 * load) { print "the membrane carries", $15, "N of", load; ok = 0 }
+  if ($13 < 0.7 * p || $13 > 1.1 * p) { print "strip-averaged mean stress", $13, "Pa, target", p; ok = 0 }
   if ($8 != 300) { print "soil count", $8; ok = 0 }
   if ($10 < 0.4 || $10 > 1.0) { print "void ratio", $10; ok = 0 }
-  printf "cap on soil %.4f of the load, strip mean stress %.4f of p, e %.3f\n", $14 / load, $13 / p, $10
+  printf "cap on soil %.4f and on the membrane %.4f of the load, strip mean stress %.4f of p, e %.3f\n", $14 / load, $15 / load, $13 / p, $10
   exit !ok }' $s/stage.csv || exit 1
 awk -F, 'NR > 2 && $11 == "glass" { r = sqrt($1 * $1 + $2 * $2);
   if (r + 0.5 * $10 > 0.010) { out++ } if (r + $10 > worst) worst = r + $10 }
