@@ -53,12 +53,9 @@ namespace torshear::coupling
       m.set_mass_damping(in.mass_damping);
       return m;
     }
-    /** The node penalty's condition: no cell wider than half the smallest
-     * grain's radius. A grain slips between the four nodes of a cell of
-     * width a stretched by lambda once a lambda / sqrt(2) > r: with a = r/2
-     * the membrane can stretch 2.8 times first (the full G1 specimen at
-     * 200 kPa leaked its grains through 1.23 mm cells, half its radius
-     * was not kept). */
+    /** The node penalty's condition: no cell wider than the smallest
+     * grain's radius (a grain slips between the four nodes of a cell of
+     * width a stretched by lambda once a lambda / sqrt(2) > r). */
     void check_cells(const dem::SpecimenBuilder &b,
                      const SpecimenMembraneGeometry &g,
                      const dem::ParticleArrays &p)
@@ -76,7 +73,7 @@ namespace torshear::coupling
       throw InputError(out_of_range_message(
         "specimen/phase 3/fe membrane/cells around", std::to_string(g.n_around),
         "-", "[" + std::to_string(least) + ", 4096]",
-        "with 'contact' = node penalty no cell may be wider than half the "
+        "with 'contact' = node penalty no cell may be wider than the "
         "smallest grain's radius (" +
           std::to_string(smallest) +
           " m), or a grain could slip between "

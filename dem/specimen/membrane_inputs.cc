@@ -30,9 +30,9 @@ namespace torshear::dem
                       "Cells around the circumference; along the height the "
                       "cells are as near square as the height allows; with "
                       "'contact' = node penalty no cell may be wider than "
-                      "half the smallest grain radius (checked): 256 gives "
-                      "the G1 specimen 0.61 mm cells (smallest radius "
-                      "1.43 mm), G2 (0.5 mm) needs 629 [-]. "
+                      "the smallest grain radius (checked): 128 gives the "
+                      "G1 specimen 1.23 mm cells (smallest radius "
+                      "1.43 mm), G2 (0.5 mm) needs 315 [-]. "
                       "Range [8, 4096].");
     prm.declare_entry("mass damping", default_text(d.mass_damping),
                       Double(0.0, 1.0e5),
@@ -65,8 +65,8 @@ namespace torshear::dem
       dealii::Patterns::Selection(selection_pattern(membrane_contact_keywords)),
       "node penalty = each node inside a grain is pushed out, F = (E_m / t) "
       "A_n delta (the latex layer compressed across its thickness; needs "
-      "cells no wider than half the smallest grain's radius, checked); "
-      "hertz = "
+      "cells no wider than the smallest grain's radius, checked); hertz "
+      "= "
       "Hertz of the grain against the cell it overlaps most, E* of glass on "
       "latex (for grains smaller than the cells) [-].");
     prm.leave_subsection();

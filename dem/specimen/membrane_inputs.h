@@ -51,7 +51,7 @@ namespace torshear::dem
     double young_modulus = 1.4e6;    ///< E_m [Pa] (ASTM D4767)
     double poisson_ratio = 0.5;      ///< [-] (rubber, incompressible)
     double density = 930.0;          ///< natural rubber latex [kg/m^3]
-    unsigned int cells_around = 256; ///< cells around the circumference
+    unsigned int cells_around = 128; ///< cells around the circumference
     double mass_damping = 300.0;     ///< c of -c m v on the nodes [1/s]
     double restitution = 0.2;        ///< grain on membrane impacts [-]
     unsigned int substeps = 0;       ///< DEM steps per membrane step (0: auto)

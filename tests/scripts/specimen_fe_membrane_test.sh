@@ -15,6 +15,9 @@
 # (T from the membrane's dip into a pore, about 0.2 at R = 10 mm and
 # 200 kPa, about 0.09 at R = 25 mm). The membrane's VTU snapshots beside
 # every particle snapshot.
+# The membrane is the default one (128 cells around, 0.49 mm here). Known
+# fragile (docs/membrane.md): the same case with 96 cells around blows up
+# in phase 3, so this test is not yet evidence of robustness; label slow.
 # usage: specimen_fe_membrane_test.sh TORSHEAR CASE.prm
 set -u
 exe=$1; case_file=$2
