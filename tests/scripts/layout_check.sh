@@ -36,8 +36,8 @@ check dem/specimen          common dem
 check fem                   common fem
 check fem/membrane          common fem
 check coupling/analysis     common coupling/analysis
-check coupling/torsion      common dem fem coupling/analysis coupling/torsion
-check coupling/gap          common dem fem coupling/analysis coupling/torsion coupling/gap
+check coupling/torsion      common dem fem coupling/analysis coupling/exchange coupling/torsion
+check coupling/gap          common dem fem coupling/analysis coupling/exchange coupling/torsion coupling/gap
 check coupling/exchange     common dem fem coupling/exchange
 if [ -e layout_check_failures.txt ]; then status=1; rm -f layout_check_failures.txt; fi
 for f in coupling/gap_*; do
