@@ -404,7 +404,13 @@ namespace torshear::dem
     const auto loaded =
       loaded_state("coupled body " + std::to_string(bodies_.size()));
     if (!loaded.empty())
-      body->set_state(loaded); // (a checkpoint loaded before it came)
+      {
+        // a checkpoint loaded before it came: its state, and the loaded
+        // particle forces already hold its contact forces
+        body->set_state(loaded);
+        bodies_.push_back(std::move(body));
+        return;
+      }
     body->add_forces(particles_, dt_);
     bodies_.push_back(std::move(body));
   }

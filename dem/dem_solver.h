@@ -83,7 +83,9 @@ namespace torshear::dem
     /**
      * @brief Steps `body` with the particles from now on (dem/
      * coupled_body.h); its contact forces at the current state are added
-     * to the particles' forces at once.
+     * to the particles' forces at once, unless a loaded checkpoint holds
+     * its state ("coupled body k"): then that state is restored, and the
+     * loaded forces already hold its contacts.
      */
     void attach(std::shared_ptr<CoupledBody> body);
     const std::vector<std::shared_ptr<CoupledBody>> &coupled_bodies() const

@@ -118,8 +118,9 @@ namespace torshear::coupling
   {
     const auto &x = membrane_.position();
     const auto &v = membrane_.velocity();
+    const auto &f = membrane_.force();
     std::vector<double> s{double(step_in_cycle_), double(substeps_)};
-    for (const auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z})
+    for (const auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z, &f.x, &f.y, &f.z})
       s.insert(s.end(), a->begin(), a->end());
     return s;
   }
@@ -127,22 +128,22 @@ namespace torshear::coupling
   void FeMembraneBody::set_state(const std::vector<double> &s)
   {
     const std::size_t n = membrane_.kernel().n_nodes;
-    if (s.size() != 2 + 6 * n || !(s[1] >= 1.0 && s[1] <= 1e5) ||
+    if (s.size() != 2 + 9 * n || !(s[1] >= 1.0 && s[1] <= 1e5) ||
         !(s[0] >= 0.0 && s[0] < s[1]))
       throw InputError("the FE membrane's state in the checkpoint has " +
                        std::to_string(s.size()) + " numbers, this membrane " +
-                       std::to_string(2 + 6 * n) + " (" + std::to_string(n) +
+                       std::to_string(2 + 9 * n) + " (" + std::to_string(n) +
                        " nodes), or a cycle of DEM steps outside [1, 1e5] "
                        "or a step in it outside the cycle: not the same "
                        "membrane ('specimen/phase 3/fe membrane').");
-    fem::NodalVectors x, v;
+    fem::NodalVectors x, v, f;
     std::size_t at = 2;
-    for (auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z})
+    for (auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z, &f.x, &f.y, &f.z})
       {
         a->assign(s.begin() + at, s.begin() + at + n);
         at += n;
       }
-    membrane_.restore(x, v);
+    membrane_.restore(x, v, f);
     step_in_cycle_ = static_cast<unsigned int>(s[0]);
     substeps_ = static_cast<unsigned int>(s[1]);
     contact_.invalidate();

@@ -62,7 +62,8 @@ namespace torshear::coupling
      * its particles and the seal's pull [N]; 0 for another group. */
     double axial_force_on_group(std::uint16_t group) const override;
     /** @brief The step within the membrane's cycle and the cycle's length,
-     * then the nodes' positions and velocities (x, y, z of each). */
+     * then the nodes' positions, velocities and last evaluated forces
+     * (x, y, z of each). */
     std::vector<double> state() const override;
     void set_state(const std::vector<double> &state) override;
 

@@ -51,9 +51,10 @@ namespace torshear::fem
 
   // a held node at its ring's rigid motion (sealed: all of it; axial
   // held: its height only)
-  void ExplicitMembrane::restore(const NodalVectors &x, const NodalVectors &v)
+  void ExplicitMembrane::restore(const NodalVectors &x, const NodalVectors &v,
+                                 const NodalVectors &f)
   {
-    for (const auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z})
+    for (const auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z, &f.x, &f.y, &f.z})
       if (a->size() != kernel_.n_nodes)
         throw InputError("a saved membrane state has " +
                          std::to_string(a->size()) + " nodes, the mesh " +
@@ -61,6 +62,7 @@ namespace torshear::fem
                          ": not the same membrane.");
     position_ = x;
     velocity_ = v;
+    force_ = f;
   }
 
   void ExplicitMembrane::place_held(const unsigned int n)

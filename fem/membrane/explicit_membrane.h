@@ -72,9 +72,14 @@ namespace torshear::fem
     /** @brief Velocities by h f / m for the given forces only (no damping,
      * held components untouched): a contact impulse. */
     void kick_with(const NodalVectors &f, double h);
-    /** @brief Positions and velocities as saved (a restart); throws
-     * InputError if their sizes are not the mesh's. */
-    void restore(const NodalVectors &position, const NodalVectors &velocity);
+    /** @brief Positions, velocities and the forces of the last evaluation
+     * as saved (a restart: the seals' reactions are read from those forces
+     * until the next evaluation); throws InputError if their sizes are not
+     * the mesh's. */
+    void restore(const NodalVectors &position, const NodalVectors &velocity,
+                 const NodalVectors &force);
+    /** @brief Nodal forces of the last evaluate_forces() [N]. */
+    const NodalVectors &force() const { return force_; }
     /** @brief The smallest nodal mass [kg]. */
     double min_mass() const;
     /**
