@@ -9,6 +9,7 @@ add_library(torshear_common
   inputs_record.cc
   version.cc
   default_text.cc
+  file_checksum.cc
 )
 torshear_setup_target(torshear_common)
 # one source of the version: project() in the top CMakeLists.txt; the

@@ -1,5 +1,6 @@
 // Checkpoint and restart of DemSolver in HDF5 (docs/theory/checkpoint.md).
 #include "common/errors.h"
+#include "common/file_checksum.h"
 #include "dem/dem_solver.h"
 #include "dem/hdf5_checks.h"
 
@@ -66,6 +67,13 @@ namespace torshear::dem
     {
       if (!std::filesystem::exists(file))
         throw InputError("checkpoint '" + file + "' does not exist.");
+      // before HDF5 parses it: HDF5 1.10.8 reads past a buffer on some
+      // damaged object headers (docs/verification/fuzzing.md)
+      std::string why;
+      if (file_checksum::verify(file, why) == file_checksum::Status::damaged)
+        throw InputError("checkpoint '" + file + "' is damaged: " + why +
+                         " (a flipped byte, an interrupted copy). Resume "
+                         "from an earlier checkpoint or rebuild it.");
       bool found = false;
       if (read_string_attribute(file, "format", found) !=
           "torshear dem checkpoint 1")
@@ -331,6 +339,7 @@ namespace torshear::dem
         }
       write_attached_states(f);
     }
+    file_checksum::append(temporary);
     std::rename(temporary.c_str(), file_name.c_str());
   }
 

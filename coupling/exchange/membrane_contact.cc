@@ -93,11 +93,32 @@ namespace torshear::coupling
           candidates_.push_back(hit.second);
         offsets_.push_back(static_cast<unsigned int>(candidates_.size()));
       }
+    if (node_penalty_)
+      collect_candidate_nodes(s.n);
     sx_.assign(s.x, s.x + s.n);
     sy_.assign(s.y, s.y + s.n);
     sz_.assign(s.z, s.z + s.n);
     built_ = m;
     ++n_builds_;
+  }
+
+  void MembraneContact::collect_candidate_nodes(const unsigned int n_spheres)
+  {
+    node_offsets_.assign(1, 0);
+    node_candidates_.clear();
+    for (unsigned int i = 0; i < n_spheres; ++i)
+      {
+        const auto first = node_candidates_.size();
+        for (unsigned int k = offsets_[i]; k < offsets_[i + 1]; ++k)
+          for (const unsigned int n : cells_[candidates_[k]])
+            node_candidates_.push_back(n);
+        const auto begin = node_candidates_.begin() + first;
+        std::sort(begin, node_candidates_.end());
+        node_candidates_.erase(std::unique(begin, node_candidates_.end()),
+                               node_candidates_.end());
+        node_offsets_.push_back(
+          static_cast<unsigned int>(node_candidates_.size()));
+      }
   }
 
   MembraneContact::Touch
@@ -175,7 +196,7 @@ namespace torshear::coupling
     stiffness_per_area_ = stiffness_per_area;
     node_area_ = std::move(node_area);
     offset_ = offset;
-    stamp_.assign(node_area_.size(), 0u);
+    invalidate(); // the lists of a build before hold no nodes
   }
 
   bool MembraneContact::node_touch(const SphereView &s, const unsigned int i,
@@ -223,17 +244,10 @@ namespace torshear::coupling
     for (unsigned int i = 0; i < s.n; ++i)
       {
         bool touching = false;
-        // the nodes of the candidate cells, each once (stamp)
-        for (unsigned int k = offsets_[i]; k < offsets_[i + 1]; ++k)
-          for (const unsigned int n : cells_[candidates_[k]])
-            if (stamp_[n] != i + 1)
-              {
-                stamp_[n] = i + 1;
-                touching = node_touch(s, i, m, n, f) || touching;
-              }
+        for (unsigned int k = node_offsets_[i]; k < node_offsets_[i + 1]; ++k)
+          touching = node_touch(s, i, m, node_candidates_[k], f) || touching;
         n_contacts += touching ? 1u : 0u;
       }
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
     return n_contacts;
   }
 

@@ -121,19 +121,25 @@ namespace torshear::coupling
                         const double (&shape)[4]) const;
     bool stale(const SphereView &s, const fem::NodalVectors &m) const;
     void build(const SphereView &s, const fem::NodalVectors &m);
+    /** node_candidates_ from the candidate cells (node penalty). */
+    void collect_candidate_nodes(unsigned int n_spheres);
 
     std::vector<std::array<unsigned int, 4>> cells_;
     double e_star_, skin_;
     std::vector<unsigned int> offsets_, candidates_; ///< per sphere (CSR)
-    std::vector<double> sx_, sy_, sz_;               ///< at the last build
-    fem::NodalVectors built_;                        ///< nodes at the build
-    double beta_ = 0.0; ///< ln e / sqrt(ln^2 e + pi^2)
+    /// node penalty: per sphere the nodes of its candidate cells, each once
+    /// and in ascending order, so that a sphere's node forces are summed in
+    /// an order that does not depend on when the list was built (a resumed
+    /// run builds it at another step than the uninterrupted one)
+    std::vector<unsigned int> node_offsets_, node_candidates_;
+    std::vector<double> sx_, sy_, sz_; ///< at the last build
+    fem::NodalVectors built_;          ///< nodes at the build
+    double beta_ = 0.0;                ///< ln e / sqrt(ln^2 e + pi^2)
     const fem::NodalVectors *velocity_ = nullptr;
     const std::vector<double> *mass_ = nullptr;
     bool node_penalty_ = false;
     double stiffness_per_area_ = 0.0, offset_ = 0.0;
     std::vector<double> node_area_;
-    std::vector<unsigned int> stamp_; ///< per node: last sphere + 1
     double energy_ = 0.0, largest_overlap_ = 0.0, dissipation_rate_ = 0.0,
            largest_stiffness_ = 0.0;
     unsigned int n_builds_ = 0;

@@ -36,6 +36,24 @@ namespace torshear::dem
       add_timing(r, p + "gluing", s.gluing);
     }
 
+    /** The FE membrane's entries, recorded only when it is the membrane
+     * (a tethered specimen does not depend on them). */
+    void add_fe_membrane(InputsRecord &r, const FeMembraneInputs &m)
+    {
+      const std::string p = "specimen/phase 3/fe membrane/";
+      r.add(p + "thickness", m.thickness);
+      r.add(p + "young modulus", m.young_modulus);
+      r.add(p + "poisson ratio", m.poisson_ratio);
+      r.add(p + "density", m.density);
+      r.add(p + "cells around", m.cells_around);
+      r.add(p + "mass damping", m.mass_damping);
+      r.add(p + "restitution", m.restitution);
+      r.add(p + "substeps", m.substeps);
+      r.add(p + "wrinkling",
+            keyword_of(membrane_wrinkling_keywords, m.wrinkling));
+      r.add(p + "contact", keyword_of(membrane_contact_keywords, m.contact));
+    }
+
     void add_phase3(InputsRecord &r, const SpecimenParameters &s)
     {
       const std::string p = "specimen/phase 3/";
@@ -53,6 +71,9 @@ namespace torshear::dem
             keyword_of(membrane_seal_keywords, s.membrane_seal));
       r.add(p + "membrane servo time", s.membrane_servo_time);
       r.add(p + "membrane servo tolerance", s.membrane_servo_tolerance);
+      r.add(p + "membrane", keyword_of(membrane_kind_keywords, s.membrane));
+      if (s.membrane == MembraneKind::fe)
+        add_fe_membrane(r, s.fe_membrane);
       add_timing(r, p + "confinement", s.confinement);
     }
   } // namespace

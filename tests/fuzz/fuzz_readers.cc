@@ -15,6 +15,7 @@
 #include "mutator.h"
 
 #include "apps/case_check.h"
+#include "common/file_checksum.h"
 #include "coupling/analysis/hysteresis_loops.h"
 #include "coupling/analysis/lab_data.h"
 #include "dem/dem_solver.h"
@@ -79,19 +80,30 @@ namespace
       solver.load_checkpoint(file);
     };
     h.require_read("checkpoint", "checkpoint.h5", c.bytes, read);
-    // bytes flipped inside the file are not fed: HDF5 1.10.8 itself reads
-    // past a heap buffer on a flipped byte of an object header (found by
-    // this driver; H5Aexists -> H5O__msg_iterate_real), which no reader of
-    // ours can prevent without a checksum checked before HDF5 parses the
-    // file (docs/verification/fuzzing.md)
+    // the structure is damaged by a writer (HDF5 on the file without its
+    // checksum trailer, then checksummed again): a well-formed file with
+    // wrong datasets, which the readers' own checks must refuse
+    const std::size_t t = file_checksum::trailer_size;
+    if (c.bytes.size() < t ||
+        c.bytes.compare(c.bytes.size() - t, 15, "torshear crc32 ") != 0)
+      throw std::runtime_error("the checkpoint seed has no checksum trailer");
+    const std::string bare = c.bytes.substr(0, c.bytes.size() - t);
     for (unsigned int k = 0; k < n; ++k)
-      if (k % 2 == 1) // the structure: datasets removed, resized, retyped
+      if (k % 3 == 1) // the structure: datasets removed, resized, retyped
         h.feed_prepared(
-          "checkpoint", "checkpoint.h5", c.bytes,
+          "checkpoint", "checkpoint.h5", bare,
           [&rng](const std::string &f) {
-            return fuzz::damage_structure(f, rng);
+            const std::string what = fuzz::damage_structure(f, rng);
+            file_checksum::append(f);
+            return what;
           },
           read);
+      else if (k % 3 == 2) // bytes flipped anywhere, trailer included:
+        // refused by the checksum before HDF5 parses the file (HDF5 1.10.8
+        // reads past a heap buffer on a flipped byte of an object header,
+        // H5Aexists -> H5O__msg_iterate_real, found by this driver)
+        h.feed("checkpoint", "checkpoint.h5", fuzz::flip_bytes(c.bytes, rng),
+               read);
       else
         h.feed("checkpoint", "checkpoint.h5",
                fuzz::truncate_bytes(c.bytes, rng), read);

@@ -153,4 +153,13 @@ namespace torshear::fuzz
   {
     return bytes.substr(0, bytes.empty() ? 0 : rng() % bytes.size());
   }
+
+  std::string flip_bytes(const std::string &bytes, std::mt19937_64 &rng)
+  {
+    std::string s = bytes;
+    const unsigned int n = 1 + rng() % 8;
+    for (unsigned int k = 0; k < n && !s.empty(); ++k)
+      s[rng() % s.size()] ^= static_cast<char>(1 + rng() % 255);
+    return s;
+  }
 } // namespace torshear::fuzz

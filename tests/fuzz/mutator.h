@@ -36,6 +36,9 @@ namespace torshear::fuzz
 
   /** @brief The file cut at a random length. */
   std::string truncate_bytes(const std::string &bytes, std::mt19937_64 &rng);
+
+  /** @brief 1-8 bytes at random places each xor'ed with a nonzero byte. */
+  std::string flip_bytes(const std::string &bytes, std::mt19937_64 &rng);
 } // namespace torshear::fuzz
 
 #endif

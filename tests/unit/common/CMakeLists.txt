@@ -4,5 +4,6 @@ torshear_add_gtest(common_unit_tests unit
   keywords_test.cc
   inputs_record_test.cc
   process_pool_test.cc
+  file_checksum_test.cc
 )
 target_link_libraries(common_unit_tests torshear_common)
