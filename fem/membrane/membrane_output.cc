@@ -87,6 +87,9 @@ namespace torshear::fem
     out.add_data_vector(axial, "axial_force_N_per_m");
     out.add_data_vector(shear, "shear_force_N_per_m");
     out.build_patches();
+    dealii::DataOutBase::VtkFlags flags;
+    flags.print_date_and_time = false; // the same state, the same bytes
+    out.set_flags(flags);
     char name[32];
     std::snprintf(name, sizeof name, "membrane_%05u.vtu", index);
     const std::string file = directory_ + "/" + name;
