@@ -21,7 +21,11 @@ namespace torshear::apps
     add_case_file(*c, *file, "the file to check");
     return {c,
             [file] {
-              std::cout << *file << ": ok (" << check_case_file(*file) << ")\n";
+              // checked before anything is printed: since C++17 the operands
+              // of << run left to right, and "ok (" was printed before a
+              // rejection's message
+              const std::string summary = check_case_file(*file);
+              std::cout << *file << ": ok (" << summary << ")\n";
               return 0;
             },
             Distribution::one_rank, false};

@@ -1,6 +1,7 @@
 #include "coupling/torsion/settle_check.h"
 
 #include "common/csv_table.h"
+#include "coupling/torsion/profile_lockin.h"
 #include "dem/specimen/rest.h"
 
 #include <algorithm>
@@ -14,54 +15,60 @@ namespace torshear::coupling
 {
   namespace
   {
-    /** The strip twists of the row of strip_twist.csv nearest to t. */
-    std::vector<double> strips_at(const std::string &file, const double t,
-                                  double &t_row)
+    /** The rows of strip_twist.csv in [from, to]: times and strip twists. */
+    void strips_between(const std::string &file, const double from,
+                        const double to, std::vector<double> &t,
+                        std::vector<std::vector<double>> &strips)
     {
-      std::vector<double> best;
       if (!std::filesystem::exists(file))
-        return best;
+        return;
       const CsvTable table = CsvTable::read(file);
-      double best_gap = INFINITY;
+      const std::size_t n = table.columns().size() - 1;
+      strips.assign(n, {});
+      const double tol = 1e-9 * (to - from);
       for (std::size_t r = 0; r < table.n_rows(); ++r)
         {
           const double time = table.number(r, std::size_t(0));
-          if (std::abs(time - t) < best_gap)
-            {
-              best_gap = std::abs(time - t);
-              t_row = time;
-              best.clear();
-              for (std::size_t c = 1; c < table.columns().size(); ++c)
-                best.push_back(table.number(r, c));
-            }
+          if (time < from - tol || time > to + tol)
+            continue;
+          t.push_back(time);
+          for (std::size_t c = 0; c < n; ++c)
+            strips[c].push_back(table.number(r, c + 1));
         }
-      return best;
     }
   } // namespace
 
   SettleCheck settle_check(const std::string &directory,
                            const std::vector<dem::TwistSegment> &segments,
-                           const double start_time)
+                           const double start_time, const unsigned int cycles)
   {
     SettleCheck c;
-    c.drift = NAN;
-    c.ratio = NAN;
-    if (segments.empty())
+    c.drift = c.in_phase = c.ratio = NAN;
+    if (segments.empty() || !(segments.front().period > 0.0))
       return c;
     const auto &first = segments.front();
-    const double to = first.drive_start;
-    const double from = std::max(start_time, to - first.period);
-    if (!(to > from))
+    c.to = first.drive_start;
+    const double settle = (c.to - start_time) / first.period;
+    c.periods =
+      std::min<unsigned int>(std::max(1u, cycles),
+                             static_cast<unsigned int>(settle + 1e-9));
+    if (c.periods == 0)
       return c;
-    const std::string file = directory + "/strip_twist.csv";
-    const auto a = strips_at(file, from, c.from);
-    const auto b = strips_at(file, to, c.to);
-    if (a.empty() || a.size() != b.size() || !(c.to > c.from))
+    c.from = c.to - c.periods * first.period;
+    std::vector<double> t;
+    std::vector<std::vector<double>> strips;
+    strips_between(directory + "/strip_twist.csv", c.from, c.to, t, strips);
+    if (t.size() < 5 || strips.empty())
       return c;
-    c.drift = 0.0;
-    for (std::size_t j = 0; j < a.size(); ++j)
-      c.drift = std::max(c.drift, std::abs(b[j] - a[j]));
-    c.ratio = c.drift / first.theta0;
+    c.drift = c.in_phase = 0.0;
+    for (const auto &y : strips)
+      {
+        c.drift = std::max(c.drift, std::abs(y.back() - y.front()));
+        const double a =
+          in_phase_amplitude(t, y, c.from, first.period, c.periods);
+        c.in_phase = std::max(c.in_phase, std::abs(a));
+      }
+    c.ratio = c.in_phase / first.theta0;
     return c;
   }
 
@@ -82,22 +89,30 @@ namespace torshear::coupling
                           "on a creeping specimen).")
           << ' ';
       }
-    if (std::isfinite(c.drift))
+    if (std::isfinite(c.ratio))
       {
-        s << "Over the " << c.to - c.from
-          << " s before the first amplitude's drive a strip turned by up to "
-          << c.drift << " rad, " << c.ratio
-          << " times that amplitude's top twist";
-        if (c.ratio > 0.1)
-          s << ": **the specimen was still creeping** when the test began. "
-               "The in-phase amplitudes remove a drift linear in time, not "
-               "one that changes within the cycles: check the smallest "
-               "amplitude's twist profile, and if it is not linear rest the "
-               "specimen longer ('rest max time', "
+        s << "Over the " << c.periods << " first-amplitude period"
+          << (c.periods == 1 ? "" : "s")
+          << " before its drive a strip's twist changed by up to " << c.drift
+          << " rad; analysed as the profile is (offset and linear drift "
+             "removed, the part in phase with the drive kept), that creep "
+             "would put up to "
+          << c.in_phase << " rad, " << c.ratio
+          << " times that amplitude's top twist, into a strip's twist";
+        if (c.ratio > creep_limit)
+          s << ": **the specimen was still creeping** when the test began "
+               "(above "
+            << creep_limit
+            << "). Check the smallest amplitude's twist profile (its R^2) and "
+               "rest the specimen longer ('settle time' or 'rest max time', "
                "docs/theory/torsion_test.md).";
         else
-          s << " (at most 0.1: at rest).";
+          s << " (at most " << creep_limit << ": at rest for the profile).";
       }
+    else
+      s << "The settle time before the first drive is shorter than one of "
+           "its periods (or has no recorded rows): the creep was not "
+           "checked.";
     return s.str();
   }
 } // namespace torshear::coupling

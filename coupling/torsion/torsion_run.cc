@@ -458,7 +458,7 @@ namespace torshear::coupling
     summary << specimen_summary(c, base, sp, builder);
     summary << "\n\n"
             << settle_summary(settle_check(c.twist_directory, segments,
-                                           c.start_time),
+                                           c.start_time, tp.cycles),
                               c.rest_csv);
     // 5. the continuum reference alongside, from the DEM's own G0, and the
     // profiles against it and the study

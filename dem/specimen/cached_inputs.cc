@@ -71,9 +71,13 @@ namespace torshear::dem
             keyword_of(membrane_seal_keywords, s.membrane_seal));
       r.add(p + "membrane servo time", s.membrane_servo_time);
       r.add(p + "membrane servo tolerance", s.membrane_servo_tolerance);
-      r.add(p + "membrane", keyword_of(membrane_kind_keywords, s.membrane));
+      // the kind only when it is not the study's tethered membrane, so that
+      // a tethered specimen cached before the FE membrane existed is reused
       if (s.membrane == MembraneKind::fe)
-        add_fe_membrane(r, s.fe_membrane);
+        {
+          r.add(p + "membrane", keyword_of(membrane_kind_keywords, s.membrane));
+          add_fe_membrane(r, s.fe_membrane);
+        }
       add_timing(r, p + "confinement", s.confinement);
     }
   } // namespace

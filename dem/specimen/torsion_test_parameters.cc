@@ -153,8 +153,10 @@ namespace torshear::dem
                         "wander by millimetres while the skeleton turns by "
                         "micro-radians. With a cut the twists of every grain "
                         "are written beside, in strip_twist_all.csv. 0: every "
-                        "grain [-]. Range 0 or [2, 100] (below 2 a normal "
-                        "strip loses a twentieth of its grains).");
+                        "grain (then the rattlers' creep dominates the "
+                        "profile at 1e-4 % and the settle check) [-]. Range 0 "
+                        "or [2, 100] (below 2 a normal strip loses a "
+                        "twentieth of its grains).");
       prm.declare_entry(
         "membrane tangential drag",
         default_text(defaults.membrane_tangential_drag),

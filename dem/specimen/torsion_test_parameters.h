@@ -54,7 +54,7 @@ namespace torshear::dem
     unsigned int continuum_refinements = 3;   ///< its mesh [-]
     unsigned int profile_strips = 10;         ///< twist profile strips [-]
     StripMembership strip_membership = StripMembership::start;
-    double strip_outlier_cut = 0.0; ///< scaled MADs; 0: every grain [-]
+    double strip_outlier_cut = 3.0; ///< scaled MADs; 0: every grain [-]
     std::string specimen_from;      ///< another case's output directory
     /// twist a specimen whose preparation did not come to rest (set by
     /// --accept-not-at-rest or a driver that checks it itself, not by the

@@ -28,6 +28,11 @@ got=$?
 cat "err_$name.txt"
 test "$got" -eq "$status" || { echo "exit status $got, expected $status"; exit 1; }
 grep -q -- "$pattern" "err_$name.txt" || { echo "standard error does not match: $pattern"; exit 1; }
+# a refused input is never reported as accepted (prm-check printed
+# "FILE: ok (" before the rejection's message)
+if [ "$status" -ne 0 ] && grep -q ": ok (" "out_$name.txt"; then
+  echo "standard output says ok:"; cat "out_$name.txt"; exit 1
+fi
 if [ "$absent" != "-" ] && [ -e "$absent" ]; then
   echo "$absent was written"; exit 1
 fi

@@ -33,7 +33,7 @@ TEST(CachedInputs, TheMembraneKindIsRecorded)
   const auto d = changed(tethered, fe);
   ASSERT_FALSE(d.empty());
   EXPECT_NE(std::find(d.begin(), d.end(),
-                      "specimen/phase 3/membrane: tethered -> fe"),
+                      "specimen/phase 3/membrane: (absent) -> fe"),
             d.end());
   // Phase 2 does not depend on the membrane of phase 3.
   EXPECT_TRUE(changed(tethered, fe, 2).empty());
