@@ -50,6 +50,12 @@ namespace torshear::dem
     {
       return 0.0;
     }
+    /** @brief The same for the torque about z [N m]: what it takes from a
+     * twisted cap is minus this (the FE membrane's seal and contacts). */
+    virtual double torque_on_group(std::uint16_t /*group*/) const
+    {
+      return 0.0;
+    }
     /** @brief One line of its state for the log (contacts, loads); empty
      * by default. */
     virtual std::string summary() const { return std::string(); }

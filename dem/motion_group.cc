@@ -106,9 +106,11 @@ namespace torshear::dem
       force_ramp_time > 0.0 ? std::min(1.0, time / force_ramp_time) : 1.0;
     body_force = fz + ramp * applied_force;
     body_torque = tz + applied_torque;
+    if (drive_stiffness > 0.0 && !rotation_free) // eq. (8a): the cap's spring
+      body_torque += drive_stiffness * (angle(time) - body_angle);
     if (kick && translation_free)
       z_velocity += 0.5 * dt * body_force / mass;
-    if (kick && rotation_free)
+    if (kick && rotation_integrated())
       body_rate += 0.5 * dt * body_torque / inertia;
     last_body_mass_ = mass;
     last_body_inertia_ = inertia;
@@ -243,7 +245,7 @@ namespace torshear::dem
           z_velocity += 0.5 * dt * body_force / last_body_mass_;
         z_offset += dt * z_velocity;
       }
-    if (rotation_free)
+    if (rotation_integrated())
       {
         if (last_body_inertia_ > 0.0)
           body_rate += 0.5 * dt * body_torque / last_body_inertia_;

@@ -38,15 +38,21 @@ namespace torshear::dem
     std::vector<std::array<double, 3>> schedule;
 
     // rigid_body: body state and loads (eqs. 6-8 of the theory page)
-    bool translation_free = true;            ///< vertical translation free
-    bool rotation_free = false;              ///< else theta(t) as 'rotation'
-    double applied_force = 0.0;              ///< axial load F_z on the body [N]
-    double force_ramp_time = 0.0;            ///< F_z rises linearly over it [s]
-    double applied_torque = 0.0;             ///< T_z about the axis [N m]
-    double body_mass = 0.0;                  ///< 0: sum of member masses [kg]
-    double body_inertia = 0.0;               ///< 0: sum m r^2 + I_p [kg m^2]
-    double z_offset = 0.0, z_velocity = 0.0; ///< [m], [m/s]
-    double body_angle = 0.0, body_rate = 0.0;   ///< [rad], [rad/s]
+    bool translation_free = true; ///< vertical translation free
+    bool rotation_free = false;   ///< else theta(t) as 'rotation'
+    double applied_force = 0.0;   ///< axial load F_z on the body [N]
+    double force_ramp_time = 0.0; ///< F_z rises linearly over it [s]
+    double applied_torque = 0.0;  ///< T_z about the axis [N m]
+    /// > 0 (with rotation_free = false): theta(t) is the angle of the drive,
+    /// which turns the body through a torsional spring of this stiffness
+    /// (an elastic cap between the drive and its glued band, eq. 8a of
+    /// docs/theory/time_integration.md); 0: the body turns by theta(t)
+    /// itself [N m/rad]
+    double drive_stiffness = 0.0;
+    double body_mass = 0.0;                   ///< 0: sum of member masses [kg]
+    double body_inertia = 0.0;                ///< 0: sum m r^2 + I_p [kg m^2]
+    double z_offset = 0.0, z_velocity = 0.0;  ///< [m], [m/s]
+    double body_angle = 0.0, body_rate = 0.0; ///< [rad], [rad/s]
     double body_force = 0.0, body_torque = 0.0; ///< last resultant [N], [N m]
 
     // tethered: F = -k (x - x_ref) - c v - f_radial (x_ref,h - axis)/|...|
@@ -119,8 +125,10 @@ namespace torshear::dem
           case Kind::rotation:
             return twist;
           case Kind::rigid_body:
+            // through an elastic cap both the drive and a torque do
             return (translation_free && applied_force != 0.0) ||
-                   (rotation_free ? applied_torque != 0.0 : twist);
+                   (rotation_free ? applied_torque != 0.0 : twist) ||
+                   (drive_stiffness > 0.0 && applied_torque != 0.0);
           case Kind::tethered:
             return true;
         }
@@ -152,6 +160,19 @@ namespace torshear::dem
 
     /** @brief Angle theta(t) [rad]. */
     double angle(double time) const;
+    /** @brief The angle a twist is measured by, at the drive as in the lab
+     * (theta(t) for a body driven through drive_stiffness, else the
+     * body's angle) [rad]. */
+    double measured_angle(double time) const
+    {
+      return drive_stiffness > 0.0 && !rotation_free ? angle(time) : body_angle;
+    }
+    /** @brief True if the body's rotation is integrated (free, or driven
+     * through a spring). */
+    bool rotation_integrated() const
+    {
+      return rotation_free || drive_stiffness > 0.0;
+    }
     /** @brief Rate d theta / dt [rad/s]. */
     double angle_rate(double time) const;
 

@@ -46,11 +46,18 @@ namespace torshear::coupling
     auto &f = contact_force_;
     f.assign(membrane_.kernel().n_nodes);
     const double before = react_group_ >= 0 ? group_fz(p) : 0.0;
+    const double before_mz = react_group_ >= 0 ? group_mz(p) : 0.0;
     n_contacts_ = contact_.add_forces(s, membrane_.position(), f);
     // the contacts' impulse at once, in step with the spheres'
     membrane_.kick_with(f, dt);
     if (react_group_ >= 0)
-      group_axial_force_ = group_fz(p) - before + react_on_cap(p);
+      {
+        const double contacts_fz = group_fz(p) - before;
+        const double contacts_mz = group_mz(p) - before_mz;
+        const auto seal = react_on_cap(p);
+        group_axial_force_ = contacts_fz + seal[0];
+        group_torque_ = contacts_mz + seal[1];
+      }
   }
 
   double FeMembraneBody::group_fz(const dem::ParticleArrays &p) const
@@ -62,13 +69,28 @@ namespace torshear::coupling
     return sum;
   }
 
+  double FeMembraneBody::group_mz(const dem::ParticleArrays &p) const
+  {
+    double sum = 0.0;
+    for (unsigned int i = 0; i < p.n_local; ++i)
+      if (p.group[i] == react_group_)
+        sum += p.x[i] * p.fy[i] - p.y[i] * p.fx[i];
+    return sum;
+  }
+
+  double FeMembraneBody::torque_on_group(const std::uint16_t group) const
+  {
+    return react_group_ >= 0 && group == react_group_ ? group_torque_ : 0.0;
+  }
+
   double FeMembraneBody::axial_force_on_group(const std::uint16_t group) const
   {
     return react_group_ >= 0 && group == react_group_ ? group_axial_force_ :
                                                         0.0;
   }
 
-  double FeMembraneBody::react_on_cap(dem::ParticleArrays &p) const
+  std::array<double, 2>
+  FeMembraneBody::react_on_cap(dem::ParticleArrays &p) const
   {
     // what the membrane does to the cap: minus what ring 1 does to it; the
     // torque as hoop forces a r_i / sum r^2 (their moments sum to it)
@@ -82,7 +104,7 @@ namespace torshear::coupling
           ++n;
         }
     if (n == 0)
-      return 0.0;
+      return {{0.0, 0.0}};
     const double a = sum_r2 > 0.0 ? torque / sum_r2 : 0.0;
     for (unsigned int i = 0; i < p.n_local; ++i)
       if (p.group[i] == react_group_)
@@ -91,7 +113,7 @@ namespace torshear::coupling
           p.fy[i] += a * p.x[i];
           p.fz[i] += fz / n;
         }
-    return fz;
+    return {{fz, torque}};
   }
 
   void FeMembraneBody::enable_snapshots(const dealii::Triangulation<2, 3> &mesh)
@@ -122,17 +144,22 @@ namespace torshear::coupling
     std::vector<double> s{double(step_in_cycle_), double(substeps_)};
     for (const auto *a : {&x.x, &x.y, &x.z, &v.x, &v.y, &v.z, &f.x, &f.y, &f.z})
       s.insert(s.end(), a->begin(), a->end());
+    // the reactions on the cap of the last evaluation, which a resumed
+    // run reports until its next one (older checkpoints lack them)
+    s.push_back(group_axial_force_);
+    s.push_back(group_torque_);
     return s;
   }
 
   void FeMembraneBody::set_state(const std::vector<double> &s)
   {
     const std::size_t n = membrane_.kernel().n_nodes;
-    if (s.size() != 2 + 9 * n || !(s[1] >= 1.0 && s[1] <= 1e5) ||
-        !(s[0] >= 0.0 && s[0] < s[1]))
+    const bool reactions = s.size() == 4 + 9 * n;
+    if ((s.size() != 2 + 9 * n && !reactions) ||
+        !(s[1] >= 1.0 && s[1] <= 1e5) || !(s[0] >= 0.0 && s[0] < s[1]))
       throw InputError("the FE membrane's state in the checkpoint has " +
                        std::to_string(s.size()) + " numbers, this membrane " +
-                       std::to_string(2 + 9 * n) + " (" + std::to_string(n) +
+                       std::to_string(4 + 9 * n) + " (" + std::to_string(n) +
                        " nodes), or a cycle of DEM steps outside [1, 1e5] "
                        "or a step in it outside the cycle: not the same "
                        "membrane ('specimen/phase 3/fe membrane').");
@@ -144,6 +171,8 @@ namespace torshear::coupling
         at += n;
       }
     membrane_.restore(x, v, f);
+    group_axial_force_ = reactions ? s[2 + 9 * n] : 0.0;
+    group_torque_ = reactions ? s[3 + 9 * n] : 0.0;
     step_in_cycle_ = static_cast<unsigned int>(s[0]);
     substeps_ = static_cast<unsigned int>(s[1]);
     contact_.invalidate();

@@ -6,6 +6,7 @@
 #include "fem/membrane/explicit_membrane.h"
 #include "fem/membrane/membrane_output.h"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -61,6 +62,8 @@ namespace torshear::coupling
     /** @brief On the cap's rigid body (react_on_group's): the contacts with
      * its particles and the seal's pull [N]; 0 for another group. */
     double axial_force_on_group(std::uint16_t group) const override;
+    /** @brief The same for the torque about z [N m]. */
+    double torque_on_group(std::uint16_t group) const override;
     /** @brief The step within the membrane's cycle and the cycle's length,
      * then the nodes' positions, velocities and last evaluated forces
      * (x, y, z of each). */
@@ -97,10 +100,12 @@ namespace torshear::coupling
      * limit (step_limit()). */
     void check_step(double h, double factor, double limit) const;
     /** Ring 1's reactions added to the particles of react_group_; returns
-     * the pull along z. */
-    double react_on_cap(dem::ParticleArrays &particles) const;
+     * the pull along z [N] and the torque about z [N m] added. */
+    std::array<double, 2> react_on_cap(dem::ParticleArrays &particles) const;
     /** Sum of fz over the particles of react_group_ [N]. */
     double group_fz(const dem::ParticleArrays &particles) const;
+    /** Sum of x fy - y fx over the particles of react_group_ [N m]. */
+    double group_mz(const dem::ParticleArrays &particles) const;
 
     fem::ExplicitMembrane membrane_;
     MembraneContact contact_;
@@ -110,6 +115,7 @@ namespace torshear::coupling
     unsigned int n_contacts_ = 0;
     int react_group_ = -1;           ///< -1: none
     double group_axial_force_ = 0.0; ///< on react_group_ at the last step
+    double group_torque_ = 0.0;      ///< the same about z [N m]
     bool adaptive_ = false;
     std::shared_ptr<dealii::Triangulation<2, 3>> mesh_; ///< for snapshots
     std::shared_ptr<fem::MembraneOutput> output_;

@@ -9,6 +9,7 @@ add_library(torshear_torsion
   profile_lockin.cc
   torsion_run.cc
   settle_check.cc
+  fe_cap.cc
 )
 torshear_setup_target(torshear_torsion)
 target_link_libraries(torshear_torsion torshear_exchange torshear_specimen torshear_fem

@@ -39,6 +39,13 @@ namespace torshear::coupling
     s.top = table.numbers("torque_top" + suffix);
     s.base = table.numbers("torque_base" + suffix);
     s.tau = table.numbers("tau" + suffix);
+    if (table.has_column("torque_membrane"))
+      {
+        s.membrane = table.numbers("torque_membrane");
+        if (std::all_of(s.membrane.begin(), s.membrane.end(),
+                        [](const double v) { return v == 0.0; }))
+          s.membrane.clear();
+      }
     return s;
   }
 
@@ -68,7 +75,7 @@ namespace torshear::coupling
         const double t0 = seg.t_start, t1 = seg.t_start + cycles * seg.period;
         LoopSeries ls;
         ls.source = series_csv;
-        std::vector<double> ls_top, ls_base;
+        std::vector<double> ls_top, ls_base, ls_membrane;
         for (std::size_t k = 0; k < s.time.size(); ++k)
           if (s.time[k] >= t0 - 1e-12 && s.time[k] <= t1 + 1e-12)
             {
@@ -77,6 +84,8 @@ namespace torshear::coupling
               ls.tau.push_back(s.tau[k]);
               ls_top.push_back(s.top[k]);
               ls_base.push_back(s.base[k]);
+              if (k < s.membrane.size())
+                ls_membrane.push_back(s.membrane[k]);
             }
         // amplitudes in phase with the twist (offsets, drift and noise off
         // the drive frequency do not count)
@@ -86,6 +95,12 @@ namespace torshear::coupling
           in_phase_amplitude(ls.time, ls_base, seg.t_start, seg.period, cycles);
         // the soil's torque balance: T_base = -T_top when quasi-static
         r.base_to_top_torque = top != 0.0 ? -base / top : NAN;
+        r.membrane_to_top_torque = NAN;
+        if (!ls_membrane.empty() && ls_membrane.size() == ls.time.size())
+          r.membrane_to_top_torque =
+            in_phase_amplitude(ls.time, ls_membrane, seg.t_start, seg.period,
+                               cycles) /
+            top;
         // at least 7 harmonics: the odd ones of a strongly nonlinear loop
         // are its steady shape, not unsteadiness
         r.torque_unsteadiness = unsteadiness(ls.time, ls.tau, t0, seg.period,
@@ -164,15 +179,17 @@ namespace torshear::coupling
                   "amplitude commanded [%],gamma measured [%],G mean of cycles "
                   "[Pa],D mean [%],G cycle 1 [Pa],D cycle 1 [%],base/top "
                   "torque in phase torque [-],period [s],transit time [s],"
-                  "inertial number [-],cycles [-]",
+                  "inertial number [-],cycles [-],membrane/top torque in "
+                  "phase (NaN: no coupled membrane) [-]",
                   {"amplitude", "gamma", "G", "D", "G_first", "D_first",
-                   "base_to_top", "period", "transit", "inertial", "cycles"},
+                   "base_to_top", "period", "transit", "inertial", "cycles",
+                   "membrane_to_top"},
                   8);
       for (const auto &a : r)
         f.row(a.amplitude_percent, a.gamma_percent, a.modulus,
               a.damping_percent, a.modulus_first, a.damping_first_percent,
               a.base_to_top_torque, a.period, a.transit_time, a.inertial_number,
-              a.n_cycles);
+              a.n_cycles, a.membrane_to_top_torque);
       f.close();
     }
 
@@ -270,9 +287,9 @@ namespace torshear::coupling
        << " harmonics (0: raw samples), averaged over the cycles "
           "(docs/theory/torsion_test.md).\n\n"
        << "| amplitude [%] | gamma [%] | G [MPa] | G/G0 | D [%] | G cycle 1 "
-          "[MPa] | D cycle 1 [%] | base/top torque | period [s] | transit "
-          "[s] | inertial number |\n|---|---|---|---|---|---|---|---|---|---|"
-          "---|\n";
+          "[MPa] | D cycle 1 [%] | base/top torque | membrane/top torque | "
+          "period [s] | transit [s] | inertial number |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     const double g0 = dem.modulus_ratio.empty() ? NAN : r.front().modulus;
     for (const auto &a : r)
       md << "| " << format_number(a.amplitude_percent) << " | "
@@ -283,7 +300,10 @@ namespace torshear::coupling
          << format_number(1e-6 * a.modulus_first) << " | "
          << format_number(a.damping_first_percent) << " | "
          << format_number(a.base_to_top_torque, 3) << " | "
-         << format_number(a.period, 3) << " | "
+         << (std::isfinite(a.membrane_to_top_torque) ?
+               format_number(a.membrane_to_top_torque, 3) :
+               std::string("-"))
+         << " | " << format_number(a.period, 3) << " | "
          << format_number(a.transit_time, 3) << " | "
          << format_number(a.inertial_number, 3) << " |\n";
     md

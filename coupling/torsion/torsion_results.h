@@ -19,6 +19,9 @@ namespace torshear::coupling
     double modulus_first = 0.0, damping_first_percent = 0.0;  ///< cycle 1
     std::vector<double> cycle_modulus, cycle_damping_percent; ///< each cycle
     double base_to_top_torque = 0.0; ///< in-phase torque amplitude ratio [-]
+    /// in phase, the torque the cap passes to a coupled (FE) membrane over
+    /// the torque it passes to the soil; NaN without one [-]
+    double membrane_to_top_torque = 0.0;
     /// RMS of the torque off a steady periodic loop over the analysed
     /// cycles, over the fundamental's amplitude (response_quality.h) [-]
     double torque_unsteadiness = 0.0;
@@ -35,6 +38,9 @@ namespace torshear::coupling
   struct TwistSeries
   {
     std::vector<double> time, gamma, tau, top, base;
+    /// the torque the cap passes to a coupled membrane, sampled at the
+    /// rows; empty if none did (the tethered membrane) or an older file
+    std::vector<double> membrane;
   };
 
   /** @brief Reads series.csv; InputError if it cannot be opened. */

@@ -3,6 +3,7 @@
 #include "common/errors.h"
 #include "coupling/exchange/specimen_membrane.h"
 #include "coupling/torsion/continuum_alongside.h"
+#include "coupling/torsion/fe_cap.h"
 #include "coupling/torsion/profile_lockin.h"
 #include "coupling/torsion/profile_report.h"
 #include "coupling/torsion/settle_check.h"
@@ -261,13 +262,17 @@ namespace torshear::coupling
   } // namespace
 
   CyclicTwist run_cyclic_twist(const dem::DemParameters &base,
-                               const dem::SpecimenParameters &sp,
+                               const dem::SpecimenParameters &requested,
                                const dem::TorsionTestParameters &tp,
                                const std::string &parameters_text,
                                const TorsionRunMode mode, std::ostream &log)
   {
     const bool analyse_only = mode == TorsionRunMode::analyse;
-    const dem::SpecimenBuilder builder(base, sp); // validates, writes nothing
+    // validates, writes nothing; the FE cap's stiffness solved (once)
+    const dem::SpecimenParameters sp =
+      with_fe_cap(requested, dem::SpecimenBuilder(base, requested).radius(),
+                  log);
+    const dem::SpecimenBuilder builder(base, sp);
     const std::string out = base.output_directory;
     const std::string lab_csv =
       (fs::path(base.input_directory) / tp.lab_data).string();

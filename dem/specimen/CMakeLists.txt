@@ -6,6 +6,7 @@ add_library(torshear_specimen
   measurement.cc
   parameters.cc
   membrane_inputs.cc
+  cap_inputs.cc
   builder.cc
   state.cc
   driver.cc

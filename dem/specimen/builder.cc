@@ -192,6 +192,15 @@ namespace torshear::dem
     Spec body, base, membrane;
     body.motion = loaded_cap(); // the load is held
     body.motion.schedule = schedule;
+    if (s_.cap_kind == CapKind::fe)
+      {
+        // the drive turns the clump through the elastic cap
+        if (!(s_.fe_cap.torsional_stiffness > 0.0))
+          throw InputError("'specimen/phase 2/cap' = fe: the FE cap's "
+                           "torsional stiffness has not been solved "
+                           "(coupling/torsion/fe_cap.h) before the twist.");
+        body.motion.drive_stiffness = s_.fe_cap.torsional_stiffness;
+      }
     base.motion.kind = MotionGroup::Kind::fixed;
     for (unsigned int i = 0; i < confined.size(); ++i)
       {

@@ -22,6 +22,14 @@ namespace torshear::dem
       r.add("specimen/confining pressure", s.confining_pressure);
       r.add("specimen/test friction", s.test_friction);
       r.add(p + "cap", keyword_of(cap_kind_keywords, s.cap_kind));
+      if (s.cap_kind == CapKind::fe)
+        {
+          r.add(p + "fe cap/height", s.fe_cap.height);
+          r.add(p + "fe cap/young modulus", s.fe_cap.young_modulus);
+          r.add(p + "fe cap/poisson ratio", s.fe_cap.poisson_ratio);
+          r.add(p + "fe cap/degree", s.fe_cap.degree);
+          r.add(p + "fe cap/refinements", s.fe_cap.refinements);
+        }
       r.add(p + "cap mass", s.cap_mass);
       r.add(p + "cap sphere diameter", s.cap_sphere_diameter);
       r.add(p + "cap outer radius", s.cap_outer_radius);

@@ -137,19 +137,24 @@ namespace torshear::dem
     std::string not_at_rest_message(const SpecimenStage &st,
                                     const DemSolver &solver,
                                     const SpecimenParameters &sp,
+                                    const double radius,
                                     const std::string &kept)
     {
+      const double escape = escape_radius_factor * radius;
+      const auto lost = escaped_grains(solver, escape);
       std::ostringstream m;
       m.precision(4);
       m << "the specimen's " << st.name << " (" << st.title
         << ") ended at its max time t = " << solver.time()
-        << " s without coming to rest: rms speed " << rms_speed(solver)
+        << " s without coming to rest: rms speed " << rms_speed(solver, escape)
         << " m/s (at rest below 'specimen/rest speed' = " << sp.rest_speed
         << " m/s), cap load imbalance " << rigid_body_imbalance(solver)
         << " (below 0.02), membrane servo error "
         << membrane_servo_error(solver) << " (below 'specimen/phase 3/"
         << "membrane servo tolerance' = " << sp.membrane_servo_tolerance
-        << "). A specimen still moving is not the soil's response: it was "
+        << "), grains escaped through the membrane " << lost.count << " of "
+        << lost.of << " (at most " << 100.0 * max_escaped_fraction
+        << " %). A specimen still moving is not the soil's response: it was "
            "not taken as built. Its end state is kept in "
         << kept
         << " for inspection. Give the stage more time (its 'max time'), or "
@@ -207,9 +212,11 @@ namespace torshear::dem
         if (s.time() < next_check * (1.0 - 1e-12))
           return false;
         next_check += dt_check;
-        at_rest = rms_speed(s) < sp.rest_speed &&
+        const double escape = escape_radius_factor * builder.radius();
+        at_rest = rms_speed(s, escape) < sp.rest_speed &&
                   rigid_body_imbalance(s) < 0.02 &&
-                  membrane_servo_error(s) < sp.membrane_servo_tolerance;
+                  membrane_servo_error(s) < sp.membrane_servo_tolerance &&
+                  escaped_grains(s, escape).fraction() <= max_escaped_fraction;
         return at_rest;
       };
       const double seconds =
@@ -226,6 +233,16 @@ namespace torshear::dem
       write_text(st.parameters.output_directory + "/stage.csv",
                  stage_record_csv(
                    stage_record(st, solver, summary, seconds, at_rest)));
+      const auto lost =
+        escaped_grains(solver, escape_radius_factor * builder.radius());
+      if (lost.count > 0)
+        log << "[" << st.name << "] " << lost.count << " of " << lost.of
+            << " free grains escaped the specimen through the membrane "
+               "(centre beyond "
+            << escape_radius_factor << " R; the first: id " << lost.first_id
+            << "): left out of the rest test; more than "
+            << 100.0 * max_escaped_fraction << " % fails the build"
+            << std::endl;
       log << "[" << st.name << "] " << (at_rest ? "at rest" : "NOT at rest")
           << " (rms speed " << summary.rms_speed
           << " m/s) at t = " << solver.time() << " s; H = " << summary.height
@@ -243,7 +260,8 @@ namespace torshear::dem
         if (const auto line = body->summary(); !line.empty())
           log << "[" << st.name << "] " << line << std::endl;
       if (!taken)
-        throw PhysicsError(not_at_rest_message(st, solver, sp, kept));
+        throw PhysicsError(
+          not_at_rest_message(st, solver, sp, builder.radius(), kept));
       previous = solver.particles();
       return {st.name, solver.time(), solver.n_steps(),
               seconds, at_rest,       summary};

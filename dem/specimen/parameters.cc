@@ -60,7 +60,10 @@ namespace torshear::dem
         "cap", keyword_of(cap_kind_keywords, d.cap_kind),
         Selection(selection_pattern(cap_kind_keywords)),
         "clump: the study's 3 discs x 16 rings; plate: a single "
-        "disc of the same rings (lighter) [-].");
+        "disc of the same rings (lighter); fe: the clump, turned by the "
+        "drive through the torsional stiffness of a deal.II elastic solid "
+        "of the cap ('fe cap', docs/theory/cap.md) [-].");
+      FeCapInputs::declare(prm);
       prm.declare_entry("cap mass", default_text(d.cap_mass),
                         Double(1.0e-6, 1.0e3),
                         "Mass of the actuator; sets the density of the cap "
@@ -245,6 +248,7 @@ namespace torshear::dem
     cap_inner_radius = prm.get_double("cap inner radius");
     cap_rings = prm.get_integer("cap rings");
     cap_discs = cap_kind == CapKind::plate ? 1 : prm.get_integer("cap discs");
+    fe_cap.parse(prm);
     cap_spacing = prm.get_double("cap spacing");
     load_ramp_time = prm.get_double("load ramp time");
     band_fraction = prm.get_double("band fraction");

@@ -2,6 +2,7 @@
 #define TORSHEAR_DEM_SPECIMEN_PARAMETERS_H
 
 #include "common/keywords.h"
+#include "dem/specimen/cap_inputs.h"
 #include "dem/specimen/membrane_inputs.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -21,10 +22,13 @@ namespace torshear::dem
   enum class CapKind
   {
     clump, ///< the study's 3 discs x 16 rings
-    plate  ///< a single disc of the same rings
+    plate, ///< a single disc of the same rings
+    fe     ///< the clump, turned through an elastic FE cap ('fe cap')
   };
-  constexpr KeywordTable<CapKind, 2> cap_kind_keywords{
-    {{CapKind::clump, "clump"}, {CapKind::plate, "plate"}}};
+  constexpr KeywordTable<CapKind, 3> cap_kind_keywords{
+    {{CapKind::clump, "clump"},
+     {CapKind::plate, "plate"},
+     {CapKind::fe, "fe"}}};
 
   /** @brief Where each membrane sphere is tethered. */
   enum class TetherReference
@@ -64,6 +68,7 @@ namespace torshear::dem
 
     // phase 2: cap (seated under the ramped load, then the band is glued)
     CapKind cap_kind = CapKind::clump;
+    FeCapInputs fe_cap;                  ///< when cap = fe
     double cap_mass = 0.5;               ///< actuator mass [kg]
     double cap_sphere_diameter = 1.0e-3; ///< [m]
     double cap_outer_radius = 23.5e-3;   ///< centre radius of ring 1 [m]

@@ -10,7 +10,35 @@
 
 namespace torshear::dem
 {
-  double rms_speed(const DemSolver &solver)
+  namespace
+  {
+    bool escaped(const ParticleArrays &p, const unsigned int i,
+                 const double escape_radius)
+    {
+      return escape_radius > 0.0 &&
+             p.x[i] * p.x[i] + p.y[i] * p.y[i] > escape_radius * escape_radius;
+    }
+  } // namespace
+
+  EscapedGrains escaped_grains(const DemSolver &solver,
+                               const double escape_radius)
+  {
+    const auto &p = solver.particles();
+    EscapedGrains e;
+    for (unsigned int i = 0; i < p.n_local; ++i)
+      if (p.group[i] == 0)
+        {
+          ++e.of;
+          if (!escaped(p, i, escape_radius))
+            continue;
+          if (e.count == 0)
+            e.first_id = p.id[i];
+          ++e.count;
+        }
+    return e;
+  }
+
+  double rms_speed(const DemSolver &solver, const double escape_radius)
   {
     const auto &p = solver.particles();
     const auto &groups = solver.motion_groups();
@@ -18,7 +46,7 @@ namespace torshear::dem
     unsigned int n = 0;
     for (unsigned int i = 0; i < p.n_local; ++i)
       {
-        if (p.group[i] == 0)
+        if (p.group[i] == 0 && !escaped(p, i, escape_radius))
           {
             sum += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
             ++n;
@@ -211,7 +239,7 @@ namespace torshear::dem
     s.height = cap < 1.0e299 ? cap : top;
     s.void_ratio = area * s.height / solid - 1.0;
     s.void_ratio_core = core_void_ratio(p, area, s.height);
-    s.rms_speed = rms_speed(solver);
+    s.rms_speed = rms_speed(solver, escape_radius_factor * R);
     const auto contacts = solver.contact_forces();
     std::uint64_t max_id = 0;
     for (const auto id : all.id)

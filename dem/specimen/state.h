@@ -1,6 +1,7 @@
 #ifndef TORSHEAR_DEM_SPECIMEN_STATE_H
 #define TORSHEAR_DEM_SPECIMEN_STATE_H
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -43,11 +44,36 @@ namespace torshear::dem
   };
 
   /**
+   * @brief A free grain whose centre is further than this many specimen
+   * radii from the axis has left the specimen through the membrane: a
+   * confined grain's centre stays within R plus the membrane's bulge, a few
+   * percent of R [-].
+   */
+  constexpr double escape_radius_factor = 1.2;
+  /** @brief More escaped grains than this fraction of the soil fail the
+   * build: the specimen has lost part of itself [-]. */
+  constexpr double max_escaped_fraction = 0.01;
+
+  /**
    * @brief rms speed of the free particles and of the vertical motion of
    * rigid bodies [m/s]: the rest test (tethered membrane spheres, light
-   * and driven by the pressure, are left out).
+   * and driven by the pressure, are left out). With `escape_radius` > 0
+   * the free particles further than it from the axis are left out too (a
+   * grain lost through the membrane slides on the frictionless base for
+   * ever: 2.9 m/s kept a 640-grain specimen at 0.13 m/s rms).
    */
-  double rms_speed(const DemSolver &solver);
+  double rms_speed(const DemSolver &solver, double escape_radius = 0.0);
+
+  /** @brief The free particles further than `escape_radius` from the axis:
+   * their number and the first one's id (escaped grains). */
+  struct EscapedGrains
+  {
+    unsigned int count = 0;
+    unsigned int of = 0; ///< the free particles (soil) counted
+    std::uint64_t first_id = 0;
+    double fraction() const { return of > 0 ? double(count) / of : 0.0; }
+  };
+  EscapedGrains escaped_grains(const DemSolver &solver, double escape_radius);
 
   /**
    * @brief Largest resultant force on a rigid body free to translate,

@@ -103,10 +103,13 @@ namespace torshear::dem
       "band [N m],tau = r T / J_p [Pa],vertical load on the cap [N],cap "
       "height change [m],then the means over the interval before the row: "
       "time [s],theta [rad],gamma [-],torque from the cap band [N m],from the "
-      "base band [N m],tau [Pa],samples [-]\n"
+      "base band [N m],tau [Pa],samples [-],torque the cap passes to a "
+      "coupled membrane through its seal and contacts at the row [N m] (0 "
+      "for the tethered membrane, whose share is in the base band's "
+      "torque)\n"
       "time,segment,theta,gamma,torque_top,torque_base,tau,cap_force,cap_z,"
       "time_mean,theta_mean,gamma_mean,torque_top_mean,torque_base_mean,"
-      "tau_mean,samples\n";
+      "tau_mean,samples,torque_membrane\n";
   } // namespace
 
   TwistRecorder::TwistRecorder(
@@ -224,11 +227,19 @@ namespace torshear::dem
     return {{-t[0], -t[1]}};
   }
 
+  double TwistRecorder::membrane_torque(const DemSolver &solver) const
+  {
+    double t = 0.0; // the cap's particles are tagged 1 (band_torques)
+    for (const auto &b : solver.coupled_bodies())
+      t -= b->torque_on_group(1);
+    return t;
+  }
+
   void TwistRecorder::accumulate(const DemSolver &solver)
   {
     const auto t = band_torques(solver);
     sum_time_ += solver.time();
-    sum_theta_ += solver.motion_groups()[0].body_angle;
+    sum_theta_ += solver.motion_groups()[0].measured_angle(solver.time());
     sum_top_ += t[0];
     sum_base_ += t[1];
     ++n_sum_;
@@ -238,7 +249,7 @@ namespace torshear::dem
   {
     const auto &g = solver.motion_groups();
     const auto t = band_torques(solver);
-    const double theta = g[0].body_angle;
+    const double theta = g[0].measured_angle(solver.time());
     const double r = t_.representative_radius * radius_;
     const double jp = M_PI * std::pow(radius_, 4) / 2.0;
     unsigned int seg = 0;
@@ -255,7 +266,7 @@ namespace torshear::dem
             << (n_sum_ ? sum_time_ / n : solver.time()) << ',' << theta_mean
             << ',' << theta_mean * r / height_ << ',' << top_mean << ','
             << (n_sum_ ? sum_base_ / n : t[1]) << ',' << r * top_mean / jp
-            << ',' << n_sum_ << '\n';
+            << ',' << n_sum_ << ',' << membrane_torque(solver) << '\n';
     series_.flush();
     profiles(solver);
     sum_time_ = sum_theta_ = sum_top_ = sum_base_ = 0.0;

@@ -87,6 +87,9 @@ namespace torshear::dem
     void profiles(const DemSolver &solver);
     /** Torques on the soil from the cap band and the base band [N m]. */
     std::array<double, 2> band_torques(const DemSolver &solver) const;
+    /** The torque the cap passes to the coupled bodies (the FE membrane's
+     * seal and contacts) [N m]. */
+    double membrane_torque(const DemSolver &solver) const;
 
     std::string directory_;
     std::vector<TwistSegment> segments_;

@@ -16,7 +16,7 @@ target_link_libraries(membrane_verification_tests torshear_exchange
 
 # Continuum reference: deal.II + PETSc, run on 1 and 2 MPI ranks.
 add_executable(continuum_verification_tests
-  continuum_torsion_test.cc continuum_alongside_test.cc
+  continuum_torsion_test.cc continuum_alongside_test.cc fe_cap_test.cc
   ../common/mpi_gtest_main.cc)
 torshear_setup_target(continuum_verification_tests)
 target_link_libraries(continuum_verification_tests torshear_torsion

@@ -307,6 +307,34 @@ TEST(RigidBody, TranslatesAndRotatesUnderConstantLoads)
               1e-12);
 }
 
+// A body turned through an elastic cap (drive_stiffness K, the drive held
+// at 0) released from rest under a torque T: theta = (T / K)(1 - cos w t),
+// w^2 = K / I, so 2 T / K at half a period; the twist is measured at the
+// drive (0), not at the body.
+TEST(RigidBody, ElasticDriveGivesTheHarmonicResponse)
+{
+  dem::MotionGroup m;
+  m.kind = dem::MotionGroup::Kind::rigid_body;
+  m.translation_free = false;
+  m.rotation_free = false;
+  m.drive_stiffness = 1e-2;
+  m.applied_torque = 2e-5;
+  dem::DemSolver s = group_of_four(m, false);
+  const auto &p = s.particles();
+  double inertia = 0;
+  for (unsigned int i = 0; i < 4; ++i)
+    inertia += p.mass[i] * (p.x[i] * p.x[i] + p.y[i] * p.y[i]) + p.inertia[i];
+  const double half_period = M_PI * std::sqrt(inertia / m.drive_stiffness);
+  s.run_steps(
+    static_cast<unsigned long>(std::round(half_period / s.time_step())));
+  const double peak = 2.0 * m.applied_torque / m.drive_stiffness;
+  const auto &g = s.motion_groups()[0];
+  EXPECT_NEAR(g.body_angle, peak, 1e-3 * peak);
+  EXPECT_NEAR(std::atan2(p.y[s.index_of(0)], p.x[s.index_of(0)]), g.body_angle,
+              1e-12);
+  EXPECT_EQ(g.measured_angle(s.time()), 0.0);
+}
+
 // A tethered particle released from rest under an inward force f oscillates
 // about x0 - f/k: the largest inward displacement is 2 f/k at t = pi/omega.
 TEST(Tethers, SpringAndRadialForceGiveTheHarmonicResponse)

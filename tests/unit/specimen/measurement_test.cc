@@ -4,6 +4,7 @@
 #include "dem/particle_insertion.h"
 #include "dem/specimen/boundary_torques.h"
 #include "dem/specimen/measurement.h"
+#include "dem/specimen/state.h"
 #include "dem/wall_forces.h"
 
 #include <gtest/gtest.h>
@@ -314,4 +315,29 @@ TEST(SpecimenMeasurement, SolverBandAndPlaneTorquesMatchTheContactList)
   for (std::size_t k = 0; k < radii.size(); ++k)
     EXPECT_NEAR(plane[k], list[k], 1e-12 * std::abs(list.back()));
   ASSERT_GT(std::abs(list.back()), 1e-9);
+}
+
+// A grain lost through the membrane slides on the frictionless base for
+// ever: the rest test leaves out the free grains beyond the escape radius
+// (dem/specimen/state.h) and counts them. Nine grains at rest near the axis
+// and one at 0.4 m moving at 3 m/s: rms 0.95 m/s with it, 0 without; one
+// escaped grain of ten, its id named. (A 640-grain screening specimen
+// failed its build at 0.13 m/s rms for one such grain.)
+TEST(SpecimenState, AnEscapedGrainIsLeftOutOfTheRestTest)
+{
+  auto m = test_support::glass(0.2, 0.2);
+  auto prm = test_support::scenario(m);
+  dem::ParticleArrays p;
+  for (unsigned int k = 0; k < 9; ++k)
+    p.add(k, 0.004 * (k % 3), 0.004 * (k / 3), 0.01, 1e-3, m.density, 0);
+  p.add(9, 0.4, 0.0, 0.01, 1e-3, m.density, 0);
+  p.vy[9] = 3.0;
+  const dem::DemSolver s(prm, &p);
+  EXPECT_NEAR(dem::rms_speed(s), 3.0 / std::sqrt(10.0), 1e-12);
+  EXPECT_EQ(dem::rms_speed(s, 0.03), 0.0);
+  const auto lost = dem::escaped_grains(s, 0.03);
+  EXPECT_EQ(lost.count, 1u);
+  EXPECT_EQ(lost.of, 10u);
+  EXPECT_EQ(lost.first_id, 9u);
+  EXPECT_EQ(dem::escaped_grains(s, 1.0).count, 0u);
 }
