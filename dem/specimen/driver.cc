@@ -132,6 +132,17 @@ namespace torshear::dem
       write_text(out + "/specimen_report.md", r.str());
     }
 
+    /** The rest test of a preparation stage (docs/theory/specimen.md). */
+    bool is_at_rest(const DemSolver &s, const SpecimenParameters &sp,
+                    const double radius)
+    {
+      const double escape = escape_radius_factor * radius;
+      return rms_speed(s, escape) < sp.rest_speed &&
+             rigid_body_imbalance(s) < 0.02 &&
+             membrane_servo_error(s) < sp.membrane_servo_tolerance &&
+             escaped_grains(s, escape).fraction() <= max_escaped_fraction;
+    }
+
     /** Why a stage that ended at its max time is not at rest, with the
      * numbers of each rest criterion and the remedies. */
     std::string not_at_rest_message(const SpecimenStage &st,
@@ -212,15 +223,15 @@ namespace torshear::dem
         if (s.time() < next_check * (1.0 - 1e-12))
           return false;
         next_check += dt_check;
-        const double escape = escape_radius_factor * builder.radius();
-        at_rest = rms_speed(s, escape) < sp.rest_speed &&
-                  rigid_body_imbalance(s) < 0.02 &&
-                  membrane_servo_error(s) < sp.membrane_servo_tolerance &&
-                  escaped_grains(s, escape).fraction() <= max_escaped_fraction;
+        at_rest = is_at_rest(s, sp, builder.radius());
         return at_rest;
       };
       const double seconds =
         run_stepping_loop(solver, st.parameters, output, loop, log);
+      // the state at the max time is checked too (a stage resumed at its
+      // end takes no step, so the loop's check never ran)
+      if (!at_rest && solver.time() >= st.timing.min_time * (1.0 - 1e-12))
+        at_rest = is_at_rest(solver, sp, builder.radius());
       const bool taken = at_rest || accept_not_at_rest;
       const std::string kept =
         taken ? end_file :
